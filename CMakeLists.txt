@@ -1,0 +1,64 @@
+cmake_minimum_required(VERSION 3.22)
+project(traction VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Multibody simulation of cervical traction therapy")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TRACTION_WITH_BULLET "Build the Bullet backend" ON)
+option(TRACTION_WITH_ODE "Build the ODE backend" ON)
+option(TRACTION_BUILD_TESTS "Build the tests" ON)
+option(TRACTION_BUILD_EXAMPLES "Build the examples" ON)
+option(TRACTION_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+
+if(TRACTION_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(GNUInstallDirs)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(urdfdom REQUIRED)
+find_package(tinyxml2 REQUIRED)
+find_package(PkgConfig REQUIRED)
+
+# Where the shipped models live in the source tree and once installed; the
+# library searches both (see model_search_path()).
+set(TRACTION_SOURCE_MODELS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/models")
+set(TRACTION_INSTALL_MODELS_DIR "${CMAKE_INSTALL_FULL_DATADIR}/traction/models")
+
+add_compile_options(-Wall -Wextra)
+
+add_subdirectory(src/core)
+add_subdirectory(src/backends)
+add_subdirectory(src/cli)
+
+if(TRACTION_BUILD_EXAMPLES OR TRACTION_BUILD_TESTS)
+  enable_testing()
+endif()
+if(TRACTION_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(TRACTION_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
+
+# ---- install and the exported package -------------------------------------
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/traction DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/traction/models)
+install(EXPORT tractionTargets NAMESPACE traction::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/traction)
+configure_package_config_file(cmake/tractionConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/tractionConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/traction)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/tractionConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/tractionConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/tractionConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/traction)

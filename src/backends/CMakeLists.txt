@@ -1,0 +1,27 @@
+# The physics backends, and traction::backends, which registers those built.
+set(_builtin_defs)
+if(TRACTION_WITH_BULLET)
+  pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+  add_subdirectory(bullet)
+  list(APPEND _builtin_defs TRACTION_HAVE_BULLET=1)
+endif()
+if(TRACTION_WITH_ODE)
+  pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+  add_subdirectory(ode)
+  list(APPEND _builtin_defs TRACTION_HAVE_ODE=1)
+endif()
+
+add_library(traction_backends builtin_backends.cpp)
+add_library(traction::backends ALIAS traction_backends)
+set_target_properties(traction_backends PROPERTIES EXPORT_NAME backends)
+target_link_libraries(traction_backends PUBLIC traction::core)
+target_compile_definitions(traction_backends PRIVATE ${_builtin_defs})
+if(TRACTION_WITH_BULLET)
+  target_link_libraries(traction_backends PUBLIC traction::bullet)
+endif()
+if(TRACTION_WITH_ODE)
+  target_link_libraries(traction_backends PUBLIC traction::ode)
+endif()
+install(TARGETS traction_backends EXPORT tractionTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -1,0 +1,75 @@
+// traction run: one trial, its summary, time series and pictures.
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "model_options.hpp"
+#include "trial_output.hpp"
+#include "traction/model_io.hpp"
+#include "traction/trial.hpp"
+
+namespace traction::cli {
+
+namespace {
+struct RunOptions {
+  ModelOptions model;
+  std::string device = "inclined", engine = "bullet", protocol = "ch45", out;
+  double angle_deg = 30, force = 148, dt = 0;
+  int substeps = 0;
+  bool json = false, allow_out_of_range = false;
+};
+
+int run(const RunOptions& o) {
+  TrialSpec t;
+  t.model = o.model.build();
+  t.device = load_device(o.device);
+  t.angle = deg2rad(o.angle_deg);
+  t.force = o.force;
+  t.protocol = protocol_by_name(o.protocol);
+  if (o.dt > 0) t.protocol.dt = o.dt;
+  t.engine = o.engine;
+  t.substeps = o.substeps;
+  t.allow_out_of_range = o.allow_out_of_range;
+  ProgressLine progress("traction run " + t.model->name() + " " + t.device.name + " " + std::to_string(int(o.angle_deg)) +
+                        " deg");
+  const TrialResult r = run_trial(t, [&](double f, double ts) { progress(f, ts); });
+  for (const auto& w : r.warnings) std::cerr << "traction: warning: " << w << "\n";
+  if (!o.out.empty()) write_trial_outputs(o.out, *t.model, r);
+  if (o.json) {
+    std::cout << summary_json(r).dump(2) << "\n";
+  } else {
+    std::printf("%s on %s, %s at %.1f deg, %.1f N, protocol %s, %d substeps per %.5f s step\n", r.model.c_str(),
+                r.engine.c_str(), r.device.c_str(), o.angle_deg, o.force, r.protocol.c_str(), r.substeps, r.dt);
+    std::printf("%-6s %12s %12s\n", "", "anterior mm", "posterior mm");
+    for (std::size_t i = 0; i < r.changes.names.size(); ++i)
+      std::printf("%-6s %12.4f %12.4f\n", r.changes.names[i].c_str(), r.changes.segments[i].anterior * 1e3,
+                  r.changes.segments[i].posterior * 1e3);
+    std::printf("%-6s %12.4f %12.4f\n", "C2-C7", r.changes.c2c7.anterior * 1e3, r.changes.c2c7.posterior * 1e3);
+    std::printf("trunk lean %.2f deg, head moved %.2f mm, left backrest: %s, end speed %.3g mm/s, wall %.2f s\n",
+                rad2deg(r.movement.trunk_lean), r.movement.head_displacement * 1e3,
+                r.movement.left_backrest ? "yes" : "no", r.max_body_speed_end * 1e3, r.wall_time_s);
+    if (!o.out.empty()) std::printf("wrote %s/{summary.json,series.csv,time_response.svg,spine.svg}\n", o.out.c_str());
+  }
+  return 0;
+}
+}  // namespace
+
+void add_run_command(CLI::App& app, int& rc) {
+  auto o = std::make_shared<RunOptions>();
+  CLI::App* c = app.add_subcommand("run", "run one traction trial");
+  o->model.add_to(*c);
+  c->add_option("--device", o->device, "device name (sitting, inclined) or file")->capture_default_str();
+  c->add_option("--angle", o->angle_deg, "traction angle, deg")->capture_default_str();
+  c->add_option("--force", o->force, "traction force, N")->capture_default_str();
+  c->add_option("--engine", o->engine, "physics engine (bullet, ode)")->capture_default_str();
+  c->add_option("--protocol", o->protocol, "ch45 (10 s ramp, 5 s hold), ch3 (60 s ramp), intermittent")
+      ->capture_default_str();
+  c->add_option("--dt", o->dt, "time step, s (default: the protocol's, 1/360)");
+  c->add_option("--substeps", o->substeps, "internal steps per time step (default: the engine's choice)");
+  c->add_option("--out", o->out, "directory for summary.json, series.csv and the figures");
+  c->add_flag("--json", o->json, "print the summary as JSON on stdout");
+  c->add_flag("--allow-out-of-range", o->allow_out_of_range, "run outside the device's angle/force ranges");
+  c->callback([o, &rc] { rc = run(*o); });
+}
+
+}  // namespace traction::cli

@@ -1,0 +1,25 @@
+// traction: the command-line front end. Thin: parses arguments, calls the library.
+#include <exception>
+#include <iostream>
+
+#include "commands.hpp"
+#include "traction/backend.hpp"
+
+int main(int argc, char** argv) {
+  traction::register_builtin_backends();
+  CLI::App app{"traction: multibody simulation of cervical traction therapy"};
+  app.require_subcommand(1);
+  int rc = 0;
+  traction::cli::add_validate_command(app, rc);
+  traction::cli::add_describe_command(app, rc);
+  traction::cli::add_run_command(app, rc);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::cerr << "traction: error: " << e.what() << "\n";
+    return 1;
+  }
+  return rc;
+}

@@ -1,0 +1,79 @@
+#include "model_options.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <stdexcept>
+
+#include "traction/model_io.hpp"
+
+namespace traction::cli {
+
+void ModelOptions::add_to(CLI::App& app) {
+  app.add_option("--model", model, "model name (e.g. model2) or file")->capture_default_str();
+  app.add_option("--scale", scales, "scale a parameter group, GROUP=FACTOR (rotational, axial, tension, "
+                                    "compression, shear, ligament, hip, all_disc); repeatable");
+  app.add_option("--set", sets, "set a named parameter in SI units, NAME=VALUE (e.g. hip.theta.k=3); repeatable");
+}
+
+std::pair<std::string, double> split_assignment(const std::string& text, const std::string& option) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw std::invalid_argument(option + " expects NAME=VALUE, got '" + text + "'");
+  const std::string name = text.substr(0, eq), value = text.substr(eq + 1);
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(value, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != value.size() || value.empty())
+    throw std::invalid_argument(option + " " + name + ": '" + value + "' is not a number");
+  return {name, v};
+}
+
+ModelPtr ModelOptions::build() const {
+  Diagnostics d;
+  ModelSpec spec = read_model_file(resolve_model_path(model), d);
+  d.throw_if_errors("cannot read model '" + model + "'");
+  for (const auto& s : scales) {
+    const auto [g, f] = split_assignment(s, "--scale");
+    scale_group(spec, g, f);
+  }
+  for (const auto& s : sets) {
+    const auto [n, v] = split_assignment(s, "--set");
+    set_parameter(spec, n, v);
+  }
+  return Model::compile(std::move(spec));
+}
+
+namespace {
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+}  // namespace
+
+ProgressLine::ProgressLine(std::string label) : label_(std::move(label)), start_(now_s()) {}
+
+ProgressLine::~ProgressLine() {
+  if (shown_) std::fprintf(stderr, isatty(2) ? "\n" : "");
+}
+
+void ProgressLine::operator()(double fraction, double t_sim) {
+  const double el = now_s() - start_;
+  if (el < 1.0) return;
+  const int pct = static_cast<int>(fraction * 100);
+  const bool tty = isatty(2);
+  if (!tty && pct / 10 == last_percent_ / 10) return;  // logs: one line per 10%
+  if (tty && pct == last_percent_) return;
+  last_percent_ = pct;
+  shown_ = true;
+  const double eta = fraction > 0 ? el * (1 - fraction) / fraction : 0;
+  std::fprintf(stderr, "%s%s: %3d%%  simulated %.1f s, elapsed %.1f s, remaining ~%.1f s%s", tty ? "\r" : "",
+               label_.c_str(), pct, t_sim, el, eta, tty ? "" : "\n");
+  std::fflush(stderr);
+}
+
+}  // namespace traction::cli

@@ -1,0 +1,32 @@
+// Minimal SVG figures: line plots with axes, and sagittal spine pictures.
+// Plain SVG so every browser and Markdown viewer shows them; no plotting
+// dependency needed for a handful of figure types.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "traction/trial.hpp"
+
+namespace traction::cli {
+
+struct Series {
+  std::string label;
+  std::vector<double> x, y;
+  std::string color = "#1f77b4";
+  bool dashed = false;
+  bool markers = false;
+};
+
+struct LinePlot {
+  std::string title, xlabel, ylabel;
+  std::vector<Series> series;
+  int width = 640, height = 400;
+  std::string svg() const;
+};
+
+/// The spine in the sagittal plane at baseline (grey) and during traction
+/// (blue), each vertebra drawn as its endplates and its disc-height sensors,
+/// in chair coordinates, with the pull direction.
+std::string spine_picture_svg(const Model& m, const TrialResult& r, const std::string& title);
+
+}  // namespace traction::cli

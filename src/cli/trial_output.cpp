@@ -1,0 +1,90 @@
+#include "trial_output.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+#include "atomic_file.hpp"
+#include "svg_plot.hpp"
+
+namespace traction::cli {
+
+namespace {
+constexpr double kMm = 1000.0;
+nlohmann::ordered_json sides(const SidePair& p) {
+  return {{"anterior_mm", p.anterior * kMm}, {"posterior_mm", p.posterior * kMm}};
+}
+}  // namespace
+
+nlohmann::ordered_json summary_json(const TrialResult& r) {
+  nlohmann::ordered_json j;
+  j["engine"] = r.engine;
+  j["model"] = r.model;
+  j["device"] = r.device;
+  j["angle_deg"] = rad2deg(r.angle);
+  j["force_N"] = r.force;
+  j["protocol"] = r.protocol;
+  j["dt_s"] = r.dt;
+  j["substeps"] = r.substeps;
+  nlohmann::ordered_json seg;
+  for (std::size_t i = 0; i < r.changes.names.size(); ++i) seg[r.changes.names[i]] = sides(r.changes.segments[i]);
+  j["segments"] = seg;
+  j["c2c7"] = sides(r.changes.c2c7);
+  j["upper_c2c4"] = sides(r.changes.upper);
+  j["lower_c4c7"] = sides(r.changes.lower);
+  j["movement"] = {{"head_displacement_mm", r.movement.head_displacement * kMm},
+                   {"c2_displacement_mm", r.movement.c2_displacement * kMm},
+                   {"c2_rotation_deg", rad2deg(r.movement.c2_rotation)},
+                   {"trunk_lean_deg", rad2deg(r.movement.trunk_lean)},
+                   {"left_backrest", r.movement.left_backrest}};
+  j["end_state"] = {{"max_body_speed_mm_s", r.max_body_speed_end * kMm}};
+  j["warnings"] = r.warnings;
+  j["wall_time_s"] = r.wall_time_s;
+  return j;
+}
+
+std::string series_csv(const TrialResult& r) {
+  std::ostringstream o;
+  o << "# traction time series; t from the start of traction; changes from baseline\n";
+  o << "t_s,force_N,hip_deg";
+  for (const auto& n : r.changes.names) o << "," << n << "_anterior_mm," << n << "_posterior_mm";
+  o << ",c2c7_anterior_mm,c2c7_posterior_mm\n";
+  char b[64];
+  for (const auto& row : r.series) {
+    std::snprintf(b, sizeof b, "%.6f,%.6f,%.6f", row.t, row.force, rad2deg(row.hip_angle));
+    o << b;
+    SidePair tot;
+    for (const auto& c : row.change) {
+      std::snprintf(b, sizeof b, ",%.9g,%.9g", c.anterior * kMm, c.posterior * kMm);
+      o << b;
+      tot += c;
+    }
+    std::snprintf(b, sizeof b, ",%.9g,%.9g\n", tot.anterior * kMm, tot.posterior * kMm);
+    o << b;
+  }
+  return o.str();
+}
+
+void write_trial_outputs(const std::string& dir, const Model& m, const TrialResult& r) {
+  write_file_atomic(dir + "/summary.json", summary_json(r).dump(2) + "\n");
+  write_file_atomic(dir + "/series.csv", series_csv(r));
+  LinePlot p;
+  std::ostringstream t;
+  t << r.model << ", " << r.device << " " << rad2deg(r.angle) << " deg, " << r.force << " N (" << r.engine << ")";
+  p.title = "C2-C7 separation change: " + t.str();
+  p.xlabel = "time since start of traction (s)";
+  p.ylabel = "change of disc space, C2-C7 sum (mm)";
+  Series ant{"anterior", {}, {}, "#d62728"}, post{"posterior", {}, {}, "#1f77b4"};
+  for (const auto& row : r.series) {
+    SidePair tot;
+    for (const auto& c : row.change) tot += c;
+    ant.x.push_back(row.t);
+    ant.y.push_back(tot.anterior * kMm);
+    post.x.push_back(row.t);
+    post.y.push_back(tot.posterior * kMm);
+  }
+  p.series = {ant, post};
+  write_file_atomic(dir + "/time_response.svg", p.svg());
+  write_file_atomic(dir + "/spine.svg", spine_picture_svg(m, r, "Spine, sagittal plane: " + t.str()));
+}
+
+}  // namespace traction::cli

@@ -1,0 +1,19 @@
+// A trial's outputs: the summary (JSON), the time series (CSV) and its figures.
+#pragma once
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "traction/trial.hpp"
+
+namespace traction::cli {
+
+/// The summary of issue 3 in report units (mm, deg, N, s).
+nlohmann::ordered_json summary_json(const TrialResult& r);
+/// Time series: t_s, force_N, hip_deg, then <seg>_anterior_mm, <seg>_posterior_mm
+/// per segment, c2c7_anterior_mm, c2c7_posterior_mm.
+std::string series_csv(const TrialResult& r);
+/// Writes summary.json, series.csv, time_response.svg and spine.svg into `dir`,
+/// each atomically.
+void write_trial_outputs(const std::string& dir, const Model& m, const TrialResult& r);
+
+}  // namespace traction::cli
