@@ -36,6 +36,7 @@ add_compile_options(-Wall -Wextra)
 
 add_subdirectory(src/core)
 add_subdirectory(src/backends)
+add_subdirectory(src/report)
 add_subdirectory(src/cli)
 
 if(TRACTION_BUILD_EXAMPLES OR TRACTION_BUILD_TESTS)

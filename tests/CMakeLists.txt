@@ -26,7 +26,7 @@ file(GLOB TRACTION_CONSISTENCY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DI
 if(TRACTION_CONSISTENCY_TESTS)
   add_executable(traction_consistency_tests ${TRACTION_CONSISTENCY_TESTS})
   target_link_libraries(traction_consistency_tests PRIVATE traction::core traction::backends GTest::gtest_main)
-  gtest_discover_tests(traction_consistency_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200)
+  gtest_discover_tests(traction_consistency_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200 LABELS consistency)
 endif()
 
 # Command-line and install tests (shell scripts run by ctest).

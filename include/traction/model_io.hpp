@@ -42,6 +42,11 @@ std::vector<std::string> model_search_path();
 std::string resolve_model_path(const std::string& path_or_name);
 std::string resolve_device_path(const std::string& path_or_name);
 
+/// What a file holds, from its root element: <robot> or <traction> = a model,
+/// <device> = a device; unknown if unreadable or anything else.
+enum class FileKind { unknown, model, device };
+FileKind file_kind(const std::string& path);
+
 /// Names of the shipped models and devices found on the search path.
 std::vector<std::string> list_models();
 std::vector<std::string> list_devices();

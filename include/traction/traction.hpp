@@ -12,3 +12,5 @@
 #include "traction/sensors.hpp"
 #include "traction/trial.hpp"
 #include "traction/units.hpp"
+#include "traction/engine_comparison.hpp"
+#include "traction/measured_data.hpp"

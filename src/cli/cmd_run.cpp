@@ -34,9 +34,9 @@ int run(const RunOptions& o) {
                         " deg");
   const TrialResult r = run_trial(t, [&](double f, double ts) { progress(f, ts); });
   for (const auto& w : r.warnings) std::cerr << "traction: warning: " << w << "\n";
-  if (!o.out.empty()) write_trial_outputs(o.out, *t.model, r);
+  if (!o.out.empty()) report::write_trial_outputs(o.out, *t.model, r);
   if (o.json) {
-    std::cout << summary_json(r).dump(2) << "\n";
+    std::cout << report::summary_json(r).dump(2) << "\n";
   } else {
     std::printf("%s on %s, %s at %.1f deg, %.1f N, protocol %s, %d substeps per %.5f s step\n", r.model.c_str(),
                 r.engine.c_str(), r.device.c_str(), o.angle_deg, o.force, r.protocol.c_str(), r.substeps, r.dt);

@@ -8,5 +8,7 @@ namespace traction::cli {
 void add_validate_command(CLI::App& app, int& rc);
 void add_describe_command(CLI::App& app, int& rc);
 void add_run_command(CLI::App& app, int& rc);
+void add_compare_engines_command(CLI::App& app, int& rc);
+void add_study_command(CLI::App& app, int& rc, int argc, char** argv);
 
 }  // namespace traction::cli

@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   traction::cli::add_validate_command(app, rc);
   traction::cli::add_describe_command(app, rc);
   traction::cli::add_run_command(app, rc);
+  traction::cli::add_compare_engines_command(app, rc);
+  traction::cli::add_study_command(app, rc, argc, argv);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <stdexcept>
 
-namespace traction::cli {
+namespace traction::report {
 
 void write_file_atomic(const std::string& path, const std::string& content) {
   namespace fs = std::filesystem;
@@ -38,4 +38,4 @@ void write_file_atomic(const std::string& path, const std::string& content) {
   }
 }
 
-}  // namespace traction::cli
+}  // namespace traction::report

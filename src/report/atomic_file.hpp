@@ -3,10 +3,10 @@
 #pragma once
 #include <string>
 
-namespace traction::cli {
+namespace traction::report {
 
 /// Writes `content` to `path` atomically (temp file + fsync + rename).
 /// Creates missing parent directories. Throws std::runtime_error naming the path.
 void write_file_atomic(const std::string& path, const std::string& content);
 
-}  // namespace traction::cli
+}  // namespace traction::report

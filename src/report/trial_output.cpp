@@ -6,7 +6,7 @@
 #include "atomic_file.hpp"
 #include "svg_plot.hpp"
 
-namespace traction::cli {
+namespace traction::report {
 
 namespace {
 constexpr double kMm = 1000.0;
@@ -87,4 +87,4 @@ void write_trial_outputs(const std::string& dir, const Model& m, const TrialResu
   write_file_atomic(dir + "/spine.svg", spine_picture_svg(m, r, "Spine, sagittal plane: " + t.str()));
 }
 
-}  // namespace traction::cli
+}  // namespace traction::report

@@ -5,7 +5,7 @@
 
 #include "traction/trial.hpp"
 
-namespace traction::cli {
+namespace traction::report {
 
 /// The summary of issue 3 in report units (mm, deg, N, s).
 nlohmann::ordered_json summary_json(const TrialResult& r);
@@ -16,4 +16,4 @@ std::string series_csv(const TrialResult& r);
 /// each atomically.
 void write_trial_outputs(const std::string& dir, const Model& m, const TrialResult& r);
 
-}  // namespace traction::cli
+}  // namespace traction::report

@@ -7,7 +7,7 @@
 
 #include "traction/trial.hpp"
 
-namespace traction::cli {
+namespace traction::report {
 
 struct Series {
   std::string label;
@@ -24,9 +24,28 @@ struct LinePlot {
   std::string svg() const;
 };
 
+/// Grouped bars: one group per category, one bar per series; a series may
+/// also carry reference values drawn as black markers over its bars.
+struct BarSeries {
+  std::string label;
+  std::vector<double> values;
+  std::string color = "#1f77b4";
+  std::vector<double> reference;  ///< optional, same length as values (NaN = none)
+};
+struct BarChart {
+  std::string title, ylabel, reference_label = "measured";
+  std::vector<std::string> categories;
+  std::vector<BarSeries> series;
+  int width = 640, height = 400;
+  std::string svg() const;
+};
+
+/// A colour from a fixed palette.
+std::string palette(int i);
+
 /// The spine in the sagittal plane at baseline (grey) and during traction
 /// (blue), each vertebra drawn as its endplates and its disc-height sensors,
 /// in chair coordinates, with the pull direction.
 std::string spine_picture_svg(const Model& m, const TrialResult& r, const std::string& title);
 
-}  // namespace traction::cli
+}  // namespace traction::report

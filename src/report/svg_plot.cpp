@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
-namespace traction::cli {
+namespace traction::report {
 
 namespace {
 
@@ -91,6 +91,71 @@ std::string LinePlot::svg() const {
   return o.str();
 }
 
+std::string palette(int i) {
+  static const char* c[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f"};
+  return c[((i % 8) + 8) % 8];
+}
+
+std::string BarChart::svg() const {
+  double y0 = 0, y1 = 0;
+  for (const auto& s : series) {
+    for (double v : s.values) { y0 = std::min(y0, v); y1 = std::max(y1, v); }
+    for (double v : s.reference)
+      if (std::isfinite(v)) { y0 = std::min(y0, v); y1 = std::max(y1, v); }
+  }
+  if (y1 - y0 < 1e-12) y1 = y0 + 1;
+  const double pad = 0.08 * (y1 - y0);
+  y0 -= (y0 < 0 ? pad : 0); y1 += pad;
+  const double L = 70, R = 150, T = 40, B = 45;
+  const double pw = width - L - R, ph = height - T - B;
+  auto Y = [&](double y) { return T + (y1 - y) / (y1 - y0) * ph; };
+  std::ostringstream o;
+  o << "<svg xmlns='http://www.w3.org/2000/svg' width='" << width << "' height='" << height
+    << "' font-family='sans-serif' font-size='12'>\n<rect width='100%' height='100%' fill='white'/>\n";
+  o << "<text x='" << width / 2 << "' y='20' text-anchor='middle' font-size='14'>" << esc(title) << "</text>\n";
+  const double ys = tick_step(y1 - y0);
+  for (double t = std::ceil(y0 / ys) * ys; t <= y1 + 1e-9; t += ys)
+    o << "<line x1='" << L << "' y1='" << Y(t) << "' x2='" << L + pw << "' y2='" << Y(t)
+      << "' stroke='#eee'/><text x='" << L - 6 << "' y='" << Y(t) + 4 << "' text-anchor='end'>" << num(t)
+      << "</text>\n";
+  const std::size_t nc = categories.size(), ns = std::max<std::size_t>(1, series.size());
+  const double gw = pw / std::max<std::size_t>(1, nc), bw = 0.8 * gw / ns;
+  for (std::size_t c = 0; c < nc; ++c) {
+    const double gx = L + c * gw + 0.1 * gw;
+    o << "<text x='" << gx + 0.4 * gw << "' y='" << T + ph + 16 << "' text-anchor='middle'>" << esc(categories[c])
+      << "</text>\n";
+    for (std::size_t s = 0; s < series.size(); ++s) {
+      if (c >= series[s].values.size()) continue;
+      const double v = series[s].values[c], x = gx + s * bw;
+      o << "<rect x='" << x << "' y='" << std::min(Y(v), Y(0)) << "' width='" << bw * 0.92 << "' height='"
+        << std::abs(Y(v) - Y(0)) << "' fill='" << series[s].color << "'/>\n";
+      if (c < series[s].reference.size() && std::isfinite(series[s].reference[c]))
+        o << "<rect x='" << x + bw * 0.2 << "' y='" << Y(series[s].reference[c]) - 2 << "' width='" << bw * 0.52
+          << "' height='4' fill='black'/>\n";
+    }
+  }
+  o << "<line x1='" << L << "' y1='" << Y(0) << "' x2='" << L + pw << "' y2='" << Y(0) << "' stroke='black'/>\n";
+  o << "<rect x='" << L << "' y='" << T << "' width='" << pw << "' height='" << ph
+    << "' fill='none' stroke='black'/>\n";
+  o << "<text transform='translate(16," << T + ph / 2 << ") rotate(-90)' text-anchor='middle'>" << esc(ylabel)
+    << "</text>\n";
+  int li = 0;
+  bool any_ref = false;
+  for (const auto& s : series) {
+    any_ref = any_ref || !s.reference.empty();
+    const double ly = T + 10 + 18 * li++;
+    o << "<rect x='" << L + pw + 10 << "' y='" << ly - 6 << "' width='14' height='12' fill='" << s.color
+      << "'/><text x='" << L + pw + 30 << "' y='" << ly + 4 << "'>" << esc(s.label) << "</text>\n";
+  }
+  if (any_ref) {
+    const double ly = T + 10 + 18 * li;
+    o << "<rect x='" << L + pw + 10 << "' y='" << ly - 2 << "' width='14' height='4' fill='black'/><text x='"
+      << L + pw + 30 << "' y='" << ly + 4 << "'>" << esc(reference_label) << "</text>\n";
+  }
+  o << "</svg>\n";
+  return o.str();
+}
+
 std::string spine_picture_svg(const Model& m, const TrialResult& r, const std::string& title) {
   // Chair coordinates, so both pictures share the frame of the seed's figures.
   const int W = 520, H = 620;
@@ -127,4 +192,4 @@ std::string spine_picture_svg(const Model& m, const TrialResult& r, const std::s
   return o.str();
 }
 
-}  // namespace traction::cli
+}  // namespace traction::report

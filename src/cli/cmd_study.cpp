@@ -1,0 +1,41 @@
+// traction study NAME: the seed's studies as programs writing a report directory.
+#include <cstdio>
+#include <memory>
+
+#include "commands.hpp"
+#include "model_options.hpp"
+#include "study_positions.hpp"
+
+namespace traction::cli {
+
+namespace {
+std::string joined_args(int argc, char** argv) {
+  std::string s;
+  for (int i = 0; i < argc; ++i) s += (i ? " " : "") + std::string(argv[i]);
+  return s;
+}
+}  // namespace
+
+void add_study_command(CLI::App& app, int& rc, int argc, char** argv) {
+  CLI::App* study = app.add_subcommand("study", "run one of the seed's studies and write its report");
+  study->require_subcommand(1);
+  auto o = std::make_shared<report::PositionsStudyOptions>();
+  o->command_line = joined_args(argc, argv);
+  CLI::App* pos = study->add_subcommand("positions", "inclined vs sitting at 10–40° and 148 N (the main job)");
+  pos->add_option("--model", o->model, "model")->capture_default_str();
+  pos->add_option("--engine", o->engine, "physics engine")->capture_default_str();
+  pos->add_option("--protocol", o->protocol, "protocol")->capture_default_str();
+  pos->add_option("--angles", o->angles_deg, "traction angles, deg")->capture_default_str();
+  pos->add_option("--force", o->force, "traction force, N")->capture_default_str();
+  pos->add_option("--data", o->data, "measured data CSV")->capture_default_str();
+  pos->add_option("--out", o->out, "report directory")->capture_default_str();
+  pos->callback([o, &rc] {
+    ProgressLine line("study positions");
+    const std::string report =
+        report::run_positions_study(*o, [&](double f, const std::string&) { line(f, 0.0); });
+    std::printf("wrote %s\n", report.c_str());
+    rc = 0;
+  });
+}
+
+}  // namespace traction::cli
