@@ -1,0 +1,249 @@
+#include "ode_chain.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace traction::ode_detail {
+
+double DofLink::position() const {
+  return is_hinge() ? dJointGetHingeAngle(joint) : dJointGetSliderPosition(joint);
+}
+
+void DofLink::set_stops(double lo, double hi, double erp, double cfm) const {
+  auto set = is_hinge() ? dJointSetHingeParam : dJointSetSliderParam;
+  // Widen first so that lo <= hi holds after every call.
+  set(joint, dParamLoStop, -dInfinity);
+  set(joint, dParamHiStop, hi);
+  set(joint, dParamLoStop, lo);
+  set(joint, dParamStopERP, erp);
+  set(joint, dParamStopCFM, cfm);
+}
+
+void DofLink::clear_stops() const {
+  auto set = is_hinge() ? dJointSetHingeParam : dJointSetSliderParam;
+  set(joint, dParamLoStop, -dInfinity);
+  set(joint, dParamHiStop, dInfinity);
+}
+
+void set_body_pose(dBodyID b, const Pose2& pose) {
+  dBodySetPosition(b, 0.0, pose.p.x(), pose.p.y());
+  dMatrix3 R;
+  dRFromAxisAndAngle(R, 1.0, 0.0, 0.0, pose.theta);
+  dBodySetRotation(b, R);
+  dBodySetLinearVel(b, 0.0, 0.0, 0.0);
+  dBodySetAngularVel(b, 0.0, 0.0, 0.0);
+}
+
+namespace {
+
+dBodyID make_body(dWorldID w, double mass, double ixx, double iyy, double izz) {
+  dBodyID b = dBodyCreate(w);
+  dMass M;
+  dMassSetParameters(&M, mass, 0, 0, 0, ixx, iyy, izz, 0, 0, 0);
+  dBodySetMass(b, &M);
+  return b;
+}
+
+/// Unit axis of a DOF's slider in the world: the parent's y or z axis.
+Vec2 slider_axis(Dof d, double theta_parent) {
+  return rotate(theta_parent, d == Dof::shear ? Vec2(1, 0) : Vec2(0, 1));
+}
+
+}  // namespace
+
+OdeMultibody::OdeMultibody(const Model& m, const Scene& scene) : model_(m) {
+  if (static_cast<int>(scene.initial_poses.size()) != m.body_count())
+    throw std::invalid_argument("ODE backend: the scene has " +
+                                std::to_string(scene.initial_poses.size()) +
+                                " initial poses for " + std::to_string(m.body_count()) +
+                                " bodies");
+  world_ = dWorldCreate();
+  dWorldSetGravity(world_, 0.0, scene.gravity_W.x(), scene.gravity_W.y());
+  // The default 1e-10 leaves a steady constraint error of a few nm (engine-notes).
+  dWorldSetCFM(world_, 1e-14);
+  dWorldSetAutoDisableFlag(world_, 0);
+
+  // Build at zero joint coordinates so ODE's joint measures are the core's.
+  const std::vector<std::array<double, 3>> zeros(m.joint_count(), {0.0, 0.0, 0.0});
+  const std::vector<Pose2> zero_poses =
+      forward_kinematics(m, scene.initial_poses[m.base_body()], zeros);
+  create_bodies(zero_poses);
+  chains_.resize(m.joint_count());
+  for (int j : m.joint_order()) create_chain(j, zero_poses);
+  move_to(scene);
+}
+
+OdeMultibody::~OdeMultibody() {
+  if (world_) dWorldDestroy(world_);  // destroys its bodies and joints
+}
+
+int OdeMultibody::intermediate_count() const {
+  int n = 0;
+  for (const auto& c : chains_) n += static_cast<int>(c.intermediates.size());
+  return n;
+}
+
+void OdeMultibody::create_bodies(const std::vector<Pose2>& poses) {
+  bodies_.assign(model_.body_count(), nullptr);
+  for (int b = 0; b < model_.body_count(); ++b) {
+    if (b == model_.base_body()) continue;
+    const BodySpec& spec = model_.body(b);
+    const double ixx = spec.inertia.x();
+    if (!(spec.mass > 0.0) || !(ixx > 0.0))
+      throw std::invalid_argument("ODE backend: body '" + spec.name +
+                                  "' needs a positive mass and Ixx");
+    // Out-of-plane inertias do not enter the planar motion; ODE only needs
+    // them positive.
+    const double iyy = spec.inertia.y() > 0.0 ? spec.inertia.y() : ixx;
+    const double izz = spec.inertia.z() > 0.0 ? spec.inertia.z() : ixx;
+    bodies_[b] = make_body(world_, spec.mass, ixx, iyy, izz);
+    set_body_pose(bodies_[b], poses[b]);
+  }
+}
+
+void OdeMultibody::create_chain(int j, const std::vector<Pose2>& zero_poses) {
+  JointChain& chain = chains_[j];
+  chain.joint = j;
+  const JointSpec& spec = model_.joint(j);
+  const int parent = model_.joint_parent(j), child = model_.joint_child(j);
+  dBodyID parent_body = bodies_[parent];  // nullptr = static environment
+  dBodyID child_body = bodies_[child];
+  const Pose2& P = zero_poses[parent];
+  const Vec2 anchor_W = P.to_world(model_.anchor_in_parent(j));
+
+  std::vector<Dof> free;
+  for (Dof d : kAllDofs)
+    if (spec.dof(d).mode != DofMode::locked) free.push_back(d);
+
+  if (free.empty()) {
+    chain.fixed = dJointCreateFixed(world_, nullptr);
+    dJointAttach(chain.fixed, child_body, parent_body);
+    dJointSetFixed(chain.fixed);
+    return;
+  }
+
+  dBodyID prev = parent_body;
+  for (std::size_t i = 0; i < free.size(); ++i) {
+    const Dof d = free[i];
+    dBodyID body1 = child_body;
+    if (i + 1 < free.size()) {
+      body1 = make_body(world_, kIntermediateMass, kIntermediateInertia, kIntermediateInertia,
+                        kIntermediateInertia);
+      dBodySetGravityMode(body1, 0);
+      set_body_pose(body1, Pose2{anchor_W, P.theta});
+      chain.intermediates.push_back(body1);
+    }
+    DofLink link;
+    link.dof = d;
+    if (d == Dof::theta) {
+      link.joint = dJointCreateHinge(world_, nullptr);
+      dJointAttach(link.joint, body1, prev);
+      dJointSetHingeAnchor(link.joint, 0.0, anchor_W.x(), anchor_W.y());
+      dJointSetHingeAxis(link.joint, 1.0, 0.0, 0.0);
+    } else {
+      link.joint = dJointCreateSlider(world_, nullptr);
+      dJointAttach(link.joint, body1, prev);
+      const Vec2 u = slider_axis(d, P.theta);
+      dJointSetSliderAxis(link.joint, 0.0, u.x(), u.y());
+    }
+    chain.link_index[static_cast<int>(d)] = static_cast<int>(chain.links.size());
+    chain.links.push_back(link);
+    prev = body1;
+  }
+}
+
+void OdeMultibody::move_to(const Scene& scene) {
+  SimState s;
+  s.bodies.resize(model_.body_count());
+  for (int b = 0; b < model_.body_count(); ++b) {
+    s.bodies[b].pose = scene.initial_poses[b];
+    if (bodies_[b]) set_body_pose(bodies_[b], scene.initial_poses[b]);
+  }
+  held_q_.resize(model_.joint_count());
+  for (int j = 0; j < model_.joint_count(); ++j) held_q_[j] = joint_coords(model_, j, s).q;
+  // Intermediate bodies follow the joint coordinates of the initial poses.
+  for (const JointChain& chain : chains_) {
+    if (chain.intermediates.empty()) continue;
+    const int j = chain.joint;
+    const Pose2& P = s.bodies[model_.joint_parent(j)].pose;
+    const JointCoords jc = joint_coords(model_, j, s);
+    Vec2 slide(0, 0);
+    for (std::size_t i = 0; i < chain.intermediates.size(); ++i) {
+      const Dof d = chain.links[i].dof;
+      if (d == Dof::shear) slide.x() = jc[Dof::shear];
+      if (d == Dof::axial) slide.y() = jc[Dof::axial];
+      const Vec2 p = P.to_world(model_.anchor_in_parent(j) + slide);
+      set_body_pose(chain.intermediates[i], Pose2{p, P.theta});
+    }
+  }
+}
+
+void OdeMultibody::read_state(SimState& s) const {
+  for (int b = 0; b < model_.body_count(); ++b) {
+    dBodyID body = bodies_[b];
+    if (!body) continue;
+    BodyState& bs = s.bodies[b];
+    const dReal* p = dBodyGetPosition(body);
+    const dReal* R = dBodyGetRotation(body);  // 3x4, row-major
+    const dReal* v = dBodyGetLinearVel(body);
+    const dReal* w = dBodyGetAngularVel(body);
+    const double wrapped = std::atan2(R[9], R[5]);  // rotation about x: R21 = sin, R11 = cos
+    bs.pose.theta += std::remainder(wrapped - bs.pose.theta, 2.0 * kPi);
+    bs.pose.p = Vec2(p[1], p[2]);
+    bs.v = Vec2(v[1], v[2]);
+    bs.omega = w[0];
+  }
+}
+
+namespace {
+void set_body_state(dBodyID b, const BodyState& s) {
+  set_body_pose(b, s.pose);
+  dBodySetLinearVel(b, 0.0, s.v.x(), s.v.y());
+  dBodySetAngularVel(b, s.omega, 0.0, 0.0);
+}
+}  // namespace
+
+void OdeMultibody::project(SimState& s) const {
+  for (int j : model_.joint_order()) {
+    const JointSpec& spec = model_.joint(j);
+    const JointCoords raw = joint_coords(model_, j, s);
+    std::array<double, 3> q = raw.q, qd = raw.qd;
+    for (Dof d : kAllDofs)
+      if (spec.dof(d).mode == DofMode::locked) {
+        q[static_cast<int>(d)] = held_q_[j][static_cast<int>(d)];
+        qd[static_cast<int>(d)] = 0.0;
+      }
+    const BodyState& P = s.bodies[model_.joint_parent(j)];
+    const int child = model_.joint_child(j);
+    BodyState& C = s.bodies[child];
+    const Vec2 ap = model_.anchor_in_parent(j);
+    // A point fixed in the parent frame at ap + slide, moving with the rates.
+    auto carried = [&](const Vec2& slide, const Vec2& slide_rate) {
+      BodyState x;
+      x.pose = Pose2{P.pose.to_world(ap + slide), P.pose.theta};
+      x.v = P.v + omega_cross(P.omega, x.pose.p - P.pose.p) + rotate(P.pose.theta, slide_rate);
+      x.omega = P.omega;
+      return x;
+    };
+    const BodyState a = carried(Vec2(q[0], q[1]), Vec2(qd[0], qd[1]));  // the child's anchor
+    C.pose.theta = P.pose.theta + q[2];
+    C.omega = P.omega + qd[2];
+    C.pose.p = a.pose.p - rotate(C.pose.theta, model_.anchor_in_child(j));
+    C.v = a.v + omega_cross(C.omega, C.pose.p - a.pose.p);
+    if (bodies_[child]) set_body_state(bodies_[child], C);
+
+    const JointChain& chain = chains_[j];
+    Vec2 slide(0, 0), rate(0, 0);
+    for (std::size_t i = 0; i < chain.intermediates.size(); ++i) {
+      const int d = static_cast<int>(chain.links[i].dof);
+      if (d < 2) {
+        slide[d] = q[d];
+        rate[d] = qd[d];
+      }
+      set_body_state(chain.intermediates[i], carried(slide, rate));
+    }
+  }
+}
+
+}  // namespace traction::ode_detail

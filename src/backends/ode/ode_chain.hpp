@@ -1,0 +1,94 @@
+// The model's bodies and joints as an ODE world (see docs/engines.md, "ODE").
+//
+// Every joint is a chain
+//     parent -slider(parent y)- I1 -slider(parent z)- I2 -hinge(x at the anchor)- child
+// with the locked DOFs skipped (all locked: a fixed joint). I1 and I2 are
+// near-massless intermediate bodies (1e-6 kg, gravity off). Each ODE joint has
+// body1 on the child side. The chain is built with every joint coordinate at
+// zero, so ODE's slider positions and hinge angles are the core's (shear, axial,
+// theta) of JointSpec; the bodies are then moved to the scene's initial poses.
+// The base is ODE's static environment (body 0), so the tree of y/z sliders and
+// x hinges from it keeps every body in the sagittal plane.
+#pragma once
+#include <ode/ode.h>
+
+#include <array>
+#include <vector>
+
+#include "traction/device.hpp"
+#include "traction/kinematics.hpp"
+#include "traction/model.hpp"
+
+namespace traction::ode_detail {
+
+inline constexpr double kIntermediateMass = 1e-6;      ///< kg (engine-notes: 1e-3 kg changes the dynamics)
+inline constexpr double kIntermediateInertia = 1e-10;  ///< kg·m², 1e-6 kg at 1 cm
+
+/// One free DOF of a joint and the ODE joint that carries it.
+struct DofLink {
+  Dof dof = Dof::theta;
+  dJointID joint = nullptr;  ///< slider for shear/axial, hinge for theta
+  bool is_hinge() const { return dof == Dof::theta; }
+  /// ODE's measure of the coordinate (slider position or hinge angle).
+  double position() const;
+  /// Sets the joint's stops and their ERP/CFM.
+  void set_stops(double lo, double hi, double erp, double cfm) const;
+  /// Removes the stops (a free DOF).
+  void clear_stops() const;
+};
+
+/// The ODE realisation of one model joint.
+struct JointChain {
+  int joint = -1;
+  std::vector<dBodyID> intermediates;
+  std::vector<DofLink> links;  ///< the free DOFs, in the order shear, axial, theta
+  dJointID fixed = nullptr;    ///< set when every DOF is locked
+  std::array<int, 3> link_index{-1, -1, -1};  ///< per Dof, index into links or -1
+  const DofLink* link(Dof d) const {
+    const int i = link_index[static_cast<int>(d)];
+    return i < 0 ? nullptr : &links[i];
+  }
+};
+
+/// Owns one dWorld with the model's bodies and joints.
+class OdeMultibody {
+ public:
+  OdeMultibody(const Model& m, const Scene& scene);
+  ~OdeMultibody();
+  OdeMultibody(const OdeMultibody&) = delete;
+  OdeMultibody& operator=(const OdeMultibody&) = delete;
+
+  dWorldID world() const { return world_; }
+  /// The ODE body of model body b; nullptr (the static environment) for the base.
+  dBodyID body(int b) const { return bodies_[b]; }
+  const std::vector<JointChain>& chains() const { return chains_; }
+  int intermediate_count() const;
+
+  /// Reads every moving body's pose and velocity into s (the base is left as is).
+  /// Angles are unwrapped against the values already in s.
+  void read_state(SimState& s) const;
+
+  /// Projects s onto the joints' constraints: the free coordinates and rates
+  /// are the core's joint_coords of s, the locked ones are held at their
+  /// initial values, and every body (intermediates included) is placed by
+  /// forward kinematics from the base, in s and in ODE. Removes the drift that
+  /// ODE's velocity-level constraints leave (O(h^2 omega^2 r) per step, a few
+  /// nm; engine-notes). The base's state in s must be its fixed pose.
+  void project(SimState& s) const;
+
+ private:
+  const Model& model_;
+  dWorldID world_ = nullptr;
+  std::vector<dBodyID> bodies_;
+  std::vector<JointChain> chains_;
+  std::vector<std::array<double, 3>> held_q_;  ///< per joint: coordinates at the initial poses
+
+  void create_bodies(const std::vector<Pose2>& poses);
+  void create_chain(int j, const std::vector<Pose2>& zero_poses);
+  void move_to(const Scene& scene);
+};
+
+/// Sets an ODE body's pose (x = 0) and zero velocity.
+void set_body_pose(dBodyID b, const Pose2& pose);
+
+}  // namespace traction::ode_detail
