@@ -5,6 +5,6 @@ foreach(_src IN LISTS TRACTION_EXAMPLES)
   add_executable(example_${_n} ${_src})
   target_link_libraries(example_${_n} PRIVATE traction::core traction::backends)
   add_test(NAME example.${_n} COMMAND example_${_n})
-  set_tests_properties(example.${_n} PROPERTIES TIMEOUT 600
+  set_tests_properties(example.${_n} PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77
     ENVIRONMENT "TRACTION_MODEL_PATH=${TRACTION_SOURCE_MODELS_DIR}")
 endforeach()

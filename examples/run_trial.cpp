@@ -9,6 +9,10 @@
 int main(int argc, char** argv) {
   using namespace traction;
   register_builtin_backends();
+  if (available_backends().empty()) {
+    std::fprintf(stderr, "this build has no physics engine\n");
+    return 77;  // ctest: skipped
+  }
   const std::string engine = argc > 1 ? argv[1] : available_backends().front();
   TrialSpec trial;
   trial.model = load_model("model2");

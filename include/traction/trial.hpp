@@ -77,7 +77,8 @@ struct TrialResult {
   SeparationSummary changes;     ///< during - baseline, m
   std::vector<SidePair> baseline;   ///< disc heights at baseline, m
   Movement movement;
-  double max_body_speed_end = 0.0;  ///< largest body speed over the last second, m/s
+  double max_body_speed_end = 0.0;  ///< largest body (CoM) speed over the last second, m/s
+  std::string fastest_body_end;     ///< the body that had it
   double wall_time_s = 0.0;
   std::vector<SeriesRow> series;
   std::vector<Pose2> poses_baseline, poses_traction;  ///< for drawing the spine

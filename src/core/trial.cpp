@@ -100,11 +100,12 @@ std::vector<SidePair> difference(const std::vector<SidePair>& a, const std::vect
   return d;
 }
 
-double max_speed(const Model& m, const SimState& s) {
-  double v = 0;
+/// The fastest moving body (CoM speed): index and speed.
+std::pair<int, double> fastest(const Model& m, const SimState& s) {
+  std::pair<int, double> f{-1, 0.0};
   for (int b = 0; b < m.body_count(); ++b)
-    if (!m.body(b).is_base) v = std::max(v, s.bodies[b].v.norm());
-  return v;
+    if (!m.body(b).is_base && s.bodies[b].v.norm() > f.second) f = {b, s.bodies[b].v.norm()};
+  return f;
 }
 
 std::vector<Pose2> poses_of(const SimState& s) {
@@ -176,7 +177,13 @@ TrialResult run_trial(const TrialSpec& spec, const ProgressFn& progress) {
     check_state(m, r.scene, s);
     const auto h = disc_heights(m, s);
     if (k >= n_trial - n_meas) during.add(h);
-    if (k >= n_trial - n_rest) r.max_body_speed_end = std::max(r.max_body_speed_end, max_speed(m, s));
+    if (k >= n_trial - n_rest) {
+      const auto [b, v] = fastest(m, s);
+      if (b >= 0 && v > r.max_body_speed_end) {
+        r.max_body_speed_end = v;
+        r.fastest_body_end = m.body(b).name;
+      }
+    }
     if (forces.traction_force() > 0)
       for (int c : back_contacts) r.movement.left_backrest |= !forces.contact_states()[c].touching;
     if (spec.series_stride > 0 && (k + 1) % spec.series_stride == 0) {

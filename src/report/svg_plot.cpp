@@ -157,38 +157,67 @@ std::string BarChart::svg() const {
 }
 
 std::string spine_picture_svg(const Model& m, const TrialResult& r, const std::string& title) {
-  // Chair coordinates, so both pictures share the frame of the seed's figures.
-  const int W = 520, H = 620;
-  const double scale = 1500;  // px per m
-  const Vec2 centre{-0.17, 1.18};
-  auto P = [&](const Vec2& p_W) {
-    const Vec2 c = r.scene.world_to_chair(p_W);
-    return Vec2(W / 2 + (c[0] - centre[0]) * scale, H / 2 - (c[1] - centre[1]) * scale);
-  };
+  // Two panels in chair coordinates: the whole subject with the chair's
+  // planes and the pull, and the cervical spine enlarged. Grey: baseline;
+  // blue: end of traction.
+  const int W = 900, H = 620;
   std::ostringstream o;
   o << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H
     << "' font-family='sans-serif' font-size='12'>\n<rect width='100%' height='100%' fill='white'/>\n"
     << "<text x='" << W / 2 << "' y='20' text-anchor='middle' font-size='14'>" << esc(title) << "</text>\n";
-  auto draw = [&](const std::vector<Pose2>& poses, const char* color, double width) {
-    for (const auto& s : m.sensors()) {
-      for (int side = 0; side < 2; ++side) {
-        const int b = side == 0 ? s.upper : s.lower;
-        const Vec2 a = poses[b].to_world(side == 0 ? s.ai : s.as), p = poses[b].to_world(side == 0 ? s.pi : s.ps);
-        const Vec2 A = P(a), Pp = P(p);
-        o << "<line x1='" << A[0] << "' y1='" << A[1] << "' x2='" << Pp[0] << "' y2='" << Pp[1] << "' stroke='"
-          << color << "' stroke-width='" << width << "'/>\n";
-      }
+  struct Panel { double x0, y0, w, h, scale; Vec2 centre; const char* label; };
+  const Panel panels[2] = {{10, 40, 400, 540, 520, {-0.12, 1.02}, "whole subject (chair frame)"},
+                           {420, 40, 470, 540, 2600, {-0.185, 1.19}, "cervical spine, enlarged, C7 held in place"}};
+  Vec2 shift{0, 0};  // added to chair coordinates (the enlarged panel follows C7)
+  auto line = [&](const Panel& p, Vec2 a, Vec2 b, const char* col, double w, bool chair_frame = false) {
+    auto P = [&](const Vec2& q_W) {
+      const Vec2 c = (chair_frame ? q_W : r.scene.world_to_chair(q_W)) + shift;
+      return Vec2(p.x0 + p.w / 2 + (c[0] - p.centre[0]) * p.scale, p.y0 + p.h / 2 - (c[1] - p.centre[1]) * p.scale);
+    };
+    const Vec2 A = P(a), B = P(b);
+    o << "<line x1='" << A[0] << "' y1='" << A[1] << "' x2='" << B[0] << "' y2='" << B[1] << "' stroke='" << col
+      << "' stroke-width='" << w << "' stroke-linecap='round'/>\n";
+  };
+  const int c7 = m.body_index("C7");
+  auto draw = [&](const Panel& p, const std::vector<Pose2>& poses, const char* col, bool follow_c7) {
+    shift = (follow_c7 && c7 >= 0)
+                ? Vec2(r.scene.world_to_chair(r.poses_baseline[c7].p) - r.scene.world_to_chair(poses[c7].p))
+                : Vec2(0, 0);
+    // Bones: each joint's anchor to both bodies' centres.
+    for (int j = 0; j < m.joint_count(); ++j) {
+      const int pa = m.joint_parent(j), ch = m.joint_child(j);
+      const Vec2 a = poses[ch].to_world(m.anchor_in_child(j));
+      if (!m.body(pa).is_base) line(p, poses[pa].p, a, col, 1.2);
+      line(p, a, poses[ch].p, col, 1.2);
     }
-    for (int b = 0; b < m.body_count(); ++b) {
-      const Vec2 c = P(poses[b].p);
-      o << "<circle cx='" << c[0] << "' cy='" << c[1] << "' r='" << (m.body(b).mass > 3 ? 5 : 2.5) << "' fill='"
-        << color << "'/>\n";
+    // Vertebral bodies: the endplates carrying the sensors.
+    for (const auto& s : m.sensors()) {
+      line(p, poses[s.upper].to_world(s.ai), poses[s.upper].to_world(s.pi), col, 2.2);
+      line(p, poses[s.lower].to_world(s.as), poses[s.lower].to_world(s.ps), col, 2.2);
     }
   };
-  draw(r.poses_baseline, "#999", 3);
-  draw(r.poses_traction, "#1f77b4", 1.5);
-  o << "<text x='10' y='" << H - 30 << "' fill='#999'>grey: baseline</text><text x='10' y='" << H - 12
-    << "' fill='#1f77b4'>blue: end of traction (chair frame; anterior to the right)</text>\n</svg>\n";
+  for (int pi = 0; pi < 2; ++pi) {
+    const Panel& p = panels[pi];
+    o << "<rect x='" << p.x0 << "' y='" << p.y0 << "' width='" << p.w << "' height='" << p.h
+      << "' fill='none' stroke='#ccc'/><text x='" << p.x0 + 6 << "' y='" << p.y0 + 16 << "'>" << p.label
+      << "</text>\n";
+    o << "<svg x='" << p.x0 << "' y='" << p.y0 << "' width='" << p.w << "' height='" << p.h << "' viewBox='" << p.x0
+      << " " << p.y0 << " " << p.w << " " << p.h << "'>\n";
+    for (const auto& pl : r.scene.planes) {  // the chair's planes, in chair coordinates
+      const Vec2 c = r.scene.world_to_chair(pl.point_W);
+      const Vec2 n = rotate(-r.scene.recline, pl.normal_W), t = rotate(kPi / 2, n);
+      if (pi == 0) line(p, c - 0.3 * t, c + 0.3 * t, "#c8a165", 3, true);
+    }
+    draw(p, r.poses_baseline, "#999", pi == 1);
+    draw(p, r.poses_traction, "#1f77b4", pi == 1);
+    const int h = m.halter_body();
+    const Vec2 apex = r.poses_traction[h].to_world(m.to_body(h, m.spec().halter.apex_ref));
+    line(p, apex, apex + 0.12 * r.scene.pull_dir_W, "#d62728", 2);
+    o << "</svg>\n";
+  }
+  o << "<text x='14' y='" << H - 24 << "' fill='#999'>grey: baseline (before traction)</text><text x='14' y='"
+    << H - 8 << "' fill='#1f77b4'>blue: end of traction; red: pull direction; brown: chair planes; anterior to "
+    << "the right</text>\n</svg>\n";
   return o.str();
 }
 

@@ -36,7 +36,7 @@ nlohmann::ordered_json summary_json(const TrialResult& r) {
                    {"c2_rotation_deg", rad2deg(r.movement.c2_rotation)},
                    {"trunk_lean_deg", rad2deg(r.movement.trunk_lean)},
                    {"left_backrest", r.movement.left_backrest}};
-  j["end_state"] = {{"max_body_speed_mm_s", r.max_body_speed_end * kMm}};
+  j["end_state"] = {{"max_body_speed_mm_s", r.max_body_speed_end * kMm}, {"fastest_body", r.fastest_body_end}};
   j["warnings"] = r.warnings;
   j["wall_time_s"] = r.wall_time_s;
   return j;
