@@ -14,3 +14,4 @@
 #include "traction/units.hpp"
 #include "traction/engine_comparison.hpp"
 #include "traction/measured_data.hpp"
+#include "traction/batch.hpp"

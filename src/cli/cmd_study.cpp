@@ -29,10 +29,12 @@ void add_study_command(CLI::App& app, int& rc, int argc, char** argv) {
   pos->add_option("--force", o->force, "traction force, N")->capture_default_str();
   pos->add_option("--data", o->data, "measured data CSV")->capture_default_str();
   pos->add_option("--out", o->out, "report directory")->capture_default_str();
+  pos->add_option("--jobs", o->jobs, "worker threads (0: one per core; results do not depend on it)")
+      ->capture_default_str();
   pos->callback([o, &rc] {
     ProgressLine line("study positions");
     const std::string report =
-        report::run_positions_study(*o, [&](double f, const std::string&) { line(f, 0.0); });
+        report::run_positions_study(*o, [&](double f, const std::string&) { line(f, -1.0); });
     std::printf("wrote %s\n", report.c_str());
     rc = 0;
   });

@@ -71,8 +71,10 @@ void ProgressLine::operator()(double fraction, double t_sim) {
   last_percent_ = pct;
   shown_ = true;
   const double eta = fraction > 0 ? el * (1 - fraction) / fraction : 0;
-  std::fprintf(stderr, "%s%s: %3d%%  simulated %.1f s, elapsed %.1f s, remaining ~%.1f s%s", tty ? "\r" : "",
-               label_.c_str(), pct, t_sim, el, eta, tty ? "" : "\n");
+  char sim[48] = "";
+  if (t_sim >= 0) std::snprintf(sim, sizeof sim, "  simulated %.1f s,", t_sim);
+  std::fprintf(stderr, "%s%s: %3d%%%s elapsed %.1f s, remaining ~%.1f s%s", tty ? "\r" : "", label_.c_str(), pct,
+               sim, el, eta, tty ? "" : "\n");
   std::fflush(stderr);
 }
 

@@ -26,6 +26,7 @@ class ProgressLine {
  public:
   explicit ProgressLine(std::string label);
   ~ProgressLine();
+  /// t_sim < 0: no simulated time to show.
   void operator()(double fraction, double t_sim);
 
  private:

@@ -7,7 +7,8 @@ set_target_properties(traction_core PROPERTIES EXPORT_NAME core OUTPUT_NAME trac
 target_include_directories(traction_core PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(traction_core PUBLIC Eigen3::Eigen PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2)
+find_package(Threads REQUIRED)
+target_link_libraries(traction_core PUBLIC Eigen3::Eigen Threads::Threads PRIVATE urdfdom::urdfdom_model tinyxml2::tinyxml2)
 target_compile_definitions(traction_core PRIVATE
   TRACTION_SOURCE_MODELS_DIR="${TRACTION_SOURCE_MODELS_DIR}"
   TRACTION_INSTALL_MODELS_DIR="${TRACTION_INSTALL_MODELS_DIR}")

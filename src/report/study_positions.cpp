@@ -7,6 +7,7 @@
 #include "atomic_file.hpp"
 #include "svg_plot.hpp"
 #include "trial_output.hpp"
+#include "traction/batch.hpp"
 #include "traction/measured_data.hpp"
 #include "traction/model_io.hpp"
 
@@ -41,9 +42,8 @@ std::string run_positions_study(const PositionsStudyOptions& o,
                                 const std::function<void(double, const std::string&)>& progress) {
   const ModelPtr model = load_model(o.model);
   const MeasuredData data = read_measured_csv(resolve_data_path(o.data));
-  std::vector<Cell> cells;
-  const int total = 2 * static_cast<int>(o.angles_deg.size());
-  int done = 0;
+  std::vector<TrialSpec> trials;
+  std::vector<std::pair<std::string, double>> where;
   for (const char* dev : kDevices) {
     const DeviceSpec device = load_device(dev);
     for (double a : o.angles_deg) {
@@ -54,14 +54,21 @@ std::string run_positions_study(const PositionsStudyOptions& o,
       t.force = o.force;
       t.protocol = protocol_by_name(o.protocol);
       t.engine = o.engine;
-      const std::string label = std::string(dev) + " " + angle_label(a);
-      Cell c{dev, a, run_trial(t, [&](double f, double) {
-               if (progress) progress((done + f) / total, label);
-             })};
-      write_trial_outputs(o.out + "/trials/" + dev + "_" + std::to_string(int(a)), *model, c.r);
-      cells.push_back(std::move(c));
-      ++done;
+      trials.push_back(t);
+      where.emplace_back(dev, a);
     }
+  }
+  BatchOptions batch;
+  batch.jobs = o.jobs;
+  batch.progress = [&](int done, int total) {
+    if (progress) progress(double(done) / total, std::to_string(done) + "/" + std::to_string(total) + " trials");
+  };
+  auto results = run_trials_or_throw(trials, batch);
+  std::vector<Cell> cells;
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    write_trial_outputs(o.out + "/trials/" + where[i].first + "_" + std::to_string(int(where[i].second)), *model,
+                        results[i]);
+    cells.push_back({where[i].first, where[i].second, std::move(results[i])});
   }
   const auto& names = cells.front().r.changes.names;
   auto measured = [&](const std::string& dev, int side, const std::string& seg, double a) {

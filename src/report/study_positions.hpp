@@ -1,6 +1,7 @@
 // The `positions` study (issue 5, the main job): a model in the inclined and
 // the sitting device at 10/20/30/40° and 148 N, against the radiographs.
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@ struct PositionsStudyOptions {
   std::string data = "segment_changes.csv";  ///< measured data (Tables 7/8)
   std::string out = "results/positions";
   std::string command_line;                   ///< recorded in the report
+  int jobs = 0;                               ///< worker threads (0: one per core); results do not depend on it
 };
 
 /// Runs the study, writes report.md, figures (SVG), results.csv/json and every

@@ -59,6 +59,12 @@ OdeMultibody::OdeMultibody(const Model& m, const Scene& scene) : model_(m) {
                                 " initial poses for " + std::to_string(m.body_count()) +
                                 " bodies");
   world_ = dWorldCreate();
+  // Each world gets its own (self-threaded) stepping implementation: ODE's
+  // default one is shared by every world in the process, and two worlds
+  // stepping on two threads then corrupt its job list ("ODE INTERNAL ERROR 1:
+  // ... m_dependencies_count" seen here with two trials on two threads).
+  threading_ = dThreadingAllocateSelfThreadedImplementation();
+  dWorldSetStepThreadingImplementation(world_, dThreadingImplementationGetFunctions(threading_), threading_);
   dWorldSetGravity(world_, 0.0, scene.gravity_W.x(), scene.gravity_W.y());
   // The default 1e-10 leaves a steady constraint error of a few nm (engine-notes).
   dWorldSetCFM(world_, 1e-14);
@@ -75,7 +81,11 @@ OdeMultibody::OdeMultibody(const Model& m, const Scene& scene) : model_(m) {
 }
 
 OdeMultibody::~OdeMultibody() {
-  if (world_) dWorldDestroy(world_);  // destroys its bodies and joints
+  if (world_) {
+    dWorldSetStepThreadingImplementation(world_, nullptr, nullptr);
+    dWorldDestroy(world_);  // destroys its bodies and joints
+  }
+  if (threading_) dThreadingFreeImplementation(threading_);
 }
 
 int OdeMultibody::intermediate_count() const {

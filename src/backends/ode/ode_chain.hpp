@@ -79,6 +79,7 @@ class OdeMultibody {
  private:
   const Model& model_;
   dWorldID world_ = nullptr;
+  dThreadingImplementationID threading_ = nullptr;
   std::vector<dBodyID> bodies_;
   std::vector<JointChain> chains_;
   std::vector<std::array<double, 3>> held_q_;  ///< per joint: coordinates at the initial poses

@@ -1,0 +1,13 @@
+// The Bullet backend ("bullet"): the model as one btMultiBody (Featherstone,
+// double precision), integrated explicitly with substeps; every force law is
+// the core's, applied as joint forces and link wrenches. See docs/engines.md.
+#pragma once
+#include <memory>
+
+#include "traction/backend.hpp"
+
+namespace traction {
+
+std::unique_ptr<Backend> make_bullet_backend();
+
+}  // namespace traction

@@ -1,0 +1,44 @@
+// One placed model as a Bullet multibody, stepped explicitly with substeps.
+#pragma once
+#include <memory>
+#include <vector>
+#include <string>
+
+#include "bullet_internal.hpp"
+
+namespace traction::bullet {
+
+class BulletSimulation final : public Simulation {
+ public:
+  BulletSimulation(ModelPtr model, const Scene& scene, const ForceModel& forces, const BackendOptions& opt);
+  BulletSimulation(const BulletSimulation&) = delete;
+  BulletSimulation& operator=(const BulletSimulation&) = delete;
+
+  void step(ForceModel& forces) override;
+  const SimState& state() const override { return state_; }
+  int substeps() const override { return choice_.n; }
+  std::string engine() const override { return "bullet"; }
+  std::string describe() const override;
+
+ private:
+  ModelPtr model_;
+  Pose2 base_pose_;
+  Vec2 gravity_W_;
+  BackendOptions opt_;
+  LinkMap map_;
+  SubstepChoice choice_;
+  double h_ = 0.0;
+  long long internal_steps_ = 0;
+  SimState state_;
+  std::unique_ptr<btMultiBody> body_;
+  std::vector<btVector3> weight_;  ///< per link: mass * gravity, world
+  btAlignedObjectArray<btScalar> scratch_r_;
+  btAlignedObjectArray<btVector3> scratch_v_;
+  btAlignedObjectArray<btMatrix3x3> scratch_m_;
+  std::unique_ptr<StateReader> reader_;
+
+  /// One internal step of length h_ with the forces applied so far.
+  void integrate_one_step();
+};
+
+}  // namespace traction::bullet
