@@ -1,27 +1,22 @@
-// traction study NAME: the seed's studies as programs writing a report directory.
+// traction study NAME: the seed's studies as programs writing a report
+// directory. Each study registers itself (see registry.hpp); this file adds
+// the `study` command and the `positions` study, the main job.
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 
-#include "commands.hpp"
 #include "model_options.hpp"
+#include "registry.hpp"
 #include "study_positions.hpp"
 
 namespace traction::cli {
 
 namespace {
-std::string joined_args(int argc, char** argv) {
-  std::string s;
-  for (int i = 0; i < argc; ++i) s += (i ? " " : "") + std::string(argv[i]);
-  return s;
-}
-}  // namespace
 
-void add_study_command(CLI::App& app, int& rc, int argc, char** argv) {
-  CLI::App* study = app.add_subcommand("study", "run one of the seed's studies and write its report");
-  study->require_subcommand(1);
+void add_positions_study(CLI::App& study, const CommandContext& ctx) {
   auto o = std::make_shared<report::PositionsStudyOptions>();
-  o->command_line = joined_args(argc, argv);
-  CLI::App* pos = study->add_subcommand("positions", "inclined vs sitting at 10–40° and 148 N (the main job)");
+  o->command_line = ctx.command_line;
+  CLI::App* pos = study.add_subcommand("positions", "inclined vs sitting at 10–40° and 148 N (the main job)");
   pos->add_option("--model", o->model, "model")->capture_default_str();
   pos->add_option("--engine", o->engine, "physics engine")->capture_default_str();
   pos->add_option("--protocol", o->protocol, "protocol")->capture_default_str();
@@ -31,13 +26,27 @@ void add_study_command(CLI::App& app, int& rc, int argc, char** argv) {
   pos->add_option("--out", o->out, "report directory")->capture_default_str();
   pos->add_option("--jobs", o->jobs, "worker threads (0: one per core; results do not depend on it)")
       ->capture_default_str();
-  pos->callback([o, &rc] {
+  int* rc = ctx.rc;
+  pos->callback([o, rc] {
     ProgressLine line("study positions");
     const std::string report =
         report::run_positions_study(*o, [&](double f, const std::string&) { line(f, -1.0); });
     std::printf("wrote %s\n", report.c_str());
-    rc = 0;
+    *rc = 0;
   });
 }
 
+StudyRegistrar positions_registrar("positions", &add_positions_study);
+
+void add_study_command(CLI::App& app, const CommandContext& ctx) {
+  CLI::App* study = app.add_subcommand("study", "run one of the seed's studies and write its report");
+  study->require_subcommand(1);
+  auto adders = study_adders();
+  std::sort(adders.begin(), adders.end());
+  for (const auto& [name, add] : adders) add(*study, ctx);
+}
+
+CommandRegistrar study_registrar("study", &add_study_command);
+
+}  // namespace
 }  // namespace traction::cli

@@ -1,4 +1,5 @@
-// Subcommands of the `traction` command. Each add_* registers one subcommand
+// Subcommands of the `traction` command (new ones register themselves instead:
+// see registry.hpp). Each add_* registers one subcommand
 // on the app; the callback runs it and sets the exit code through `rc`.
 #pragma once
 #include <CLI/CLI.hpp>
@@ -9,6 +10,5 @@ void add_validate_command(CLI::App& app, int& rc);
 void add_describe_command(CLI::App& app, int& rc);
 void add_run_command(CLI::App& app, int& rc);
 void add_compare_engines_command(CLI::App& app, int& rc);
-void add_study_command(CLI::App& app, int& rc, int argc, char** argv);
 
 }  // namespace traction::cli

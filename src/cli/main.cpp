@@ -1,8 +1,10 @@
 // traction: the command-line front end. Thin: parses arguments, calls the library.
+#include <algorithm>
 #include <exception>
 #include <iostream>
 
 #include "commands.hpp"
+#include "registry.hpp"
 #include "traction/backend.hpp"
 
 int main(int argc, char** argv) {
@@ -14,7 +16,11 @@ int main(int argc, char** argv) {
   traction::cli::add_describe_command(app, rc);
   traction::cli::add_run_command(app, rc);
   traction::cli::add_compare_engines_command(app, rc);
-  traction::cli::add_study_command(app, rc, argc, argv);
+  traction::cli::CommandContext ctx{&rc, {}};
+  for (int i = 0; i < argc; ++i) ctx.command_line += (i ? " " : "") + std::string(argv[i]);
+  auto adders = traction::cli::command_adders();
+  std::sort(adders.begin(), adders.end());
+  for (const auto& [name, add] : adders) add(app, ctx);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
