@@ -14,6 +14,7 @@ option(TRACTION_WITH_BULLET "Build the Bullet backend" ON)
 option(TRACTION_WITH_ODE "Build the ODE backend" ON)
 option(TRACTION_BUILD_TESTS "Build the tests" ON)
 option(TRACTION_BUILD_EXAMPLES "Build the examples" ON)
+option(TRACTION_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark; run by scripts/bench.sh, not by ctest)" ON)
 option(TRACTION_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 
 if(TRACTION_SANITIZE)
@@ -47,6 +48,9 @@ if(TRACTION_BUILD_EXAMPLES)
 endif()
 if(TRACTION_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+if(TRACTION_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
 endif()
 
 # ---- install and the exported package -------------------------------------

@@ -15,7 +15,8 @@ gtest_discover_tests(traction_unit_tests DISCOVERY_TIMEOUT 60)
 file(GLOB TRACTION_BACKEND_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/backends/*.cpp)
 if(TRACTION_BACKEND_TESTS)
   add_executable(traction_backend_tests ${TRACTION_BACKEND_TESTS})
-  target_link_libraries(traction_backend_tests PRIVATE traction::core traction::backends GTest::gtest_main)
+  # traction::report: the studies run at a reduced size (test_studies_small.cpp).
+  target_link_libraries(traction_backend_tests PRIVATE traction::core traction::backends traction::report GTest::gtest_main)
   target_compile_definitions(traction_backend_tests PRIVATE
     TRACTION_SOURCE_MODELS_DIR="${TRACTION_SOURCE_MODELS_DIR}")
   gtest_discover_tests(traction_backend_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -16,6 +16,11 @@ namespace traction {
 struct BackendOptions {
   double dt = 1.0 / 360.0;  ///< the trial's step, s
   int substeps = 0;         ///< 0 = the backend derives it from the model
+  /// Integration scheme, interpreted by the backend; "" = its default (or, for
+  /// Bullet, the environment variable TRACTION_BULLET_INTEGRATOR). Bullet:
+  /// "implicit" (default: linearly implicit Euler, 1 step per dt) or
+  /// "explicit" (symplectic Euler with derived substeps). ODE ignores it.
+  std::string integrator;
 };
 
 /// One engine instance simulating one placed model.

@@ -15,3 +15,5 @@
 #include "traction/engine_comparison.hpp"
 #include "traction/measured_data.hpp"
 #include "traction/batch.hpp"
+#include "traction/calibration.hpp"
+#include "traction/sweep.hpp"

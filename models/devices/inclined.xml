@@ -5,8 +5,14 @@
   <description>Inclined traction (after the Minato Tractizer TC-C1) [seed §3.2.2, spec §6]: the chair with the subject is reclined backward by the traction angle about the vertex and the pull is vertical.</description>
   <!-- Vertex of the traction angle near the back of T1 [seed §3.2.2; position chosen]. -->
   <chair recline="by_angle" extra_recline="0 deg" vertex="-0.230 1.120 m"/>
-  <!-- Pulley 0.5 m from the halter apex along the settled pull direction [chosen]. -->
-  <pull direction="vertical" extra_rotation="0 deg" pulley_distance="0.5 m"/>
+  <!-- Pull in a fixed direction (pulley at infinity), as the seed sets "the pulling force at different
+       coordinates and direction" [seed §3.2.2; chosen, changed from a pulley 0.5 m from the halter apex]:
+       with the pulley that close the pull turned as the head moved. Sitting 40 deg (model2, ODE, 148 N)
+       the trunk leaned 21 deg and the head moved 0.2 m forward, which turned the pull about 22 deg back
+       toward vertical, i.e. backward relative to the leaning neck: the neck extended (C2 +3.6 deg) and
+       anterior C2-C7 opened +5.6 mm where the data show -1.3 mm. With a fixed direction: C2 -2.1 deg,
+       anterior +1.6 mm (docs/chosen-values.md). -->
+  <pull direction="vertical" extra_rotation="0 deg" pulley_distance="0 m"/>
   <!-- The devices' ranges [seed §3.2.2]. -->
   <limits angle_min="10 deg" angle_max="40 deg" force_min="60 N" force_max="200 N"/>
   <!-- Contact planes in chair coordinates; normals point away from the chair, toward the body.

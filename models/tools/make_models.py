@@ -265,8 +265,15 @@ def device_side_xml():
             '    <contact name="back_lower" body="trunk" at="-0.260 0.800 m" plane="backrest"/>\n'
             '    <contact name="forearm_l" body="forearm_l" at="0.040 0.720 m" plane="armrest"/>\n'
             '    <contact name="forearm_r" body="forearm_r" at="0.040 0.720 m" plane="armrest"/>\n'
-            '    <!-- Halter on the head [seed §3.2.2; positions chosen]. -->\n'
-            '    <halter body="C0" mode="split" chin_fraction="0.5" chin="-0.050 1.200 m" '
+            '    <!-- Halter on the head [seed §3.2.2; positions chosen]. chin_fraction 0.2 [chosen,\n'
+            '         changed from the spec\'s 0.5]: with 0.2 the resultant of the two parts lies on the\n'
+            '         spine line (y -0.186 m vs -0.185 m), so a pull along the neck puts no moment on it and\n'
+            '         the traction angle decides the flexion; with 0.5 it lay 5 cm in front of the spine\n'
+            '         (7.4 Nm of extension at 148 N): Model 2 extended (C2 +8 deg relative to C7, sitting\n'
+            '         10 deg, ODE), the anterior discs opened more than the posterior (C2-C7 +7.2 vs\n'
+            '         +4.9 mm, the data show anterior compression) and the sitting back left the backrest\n'
+            '         at 10 deg (docs/chosen-values.md). -->\n'
+            '    <halter body="C0" mode="split" chin_fraction="0.2" chin="-0.050 1.200 m" '
             'occiput="-0.220 1.280 m" apex="-0.140 1.550 m"/>\n')
 
 

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "atomic_file.hpp"
+#include "report_format.hpp"
 #include "svg_plot.hpp"
 #include "trial_output.hpp"
 #include "traction/batch.hpp"
@@ -15,26 +16,11 @@ namespace traction::report {
 
 namespace {
 
-constexpr double kMm = 1000.0;
-const char* kDevices[] = {"inclined", "sitting"};
-const char* kSides[] = {"anterior", "posterior"};
-
 struct Cell {
   std::string device;
   double angle;
   TrialResult r;
 };
-
-double side_of(const SidePair& p, int side) { return side == 0 ? p.anterior : p.posterior; }
-
-std::string fmt(double v, int prec = 2) {
-  if (!std::isfinite(v)) return "–";
-  char b[32];
-  std::snprintf(b, sizeof b, "%+.*f", prec, v);
-  return b;
-}
-
-std::string angle_label(double a) { return std::to_string(int(std::lround(a))) + "°"; }
 
 }  // namespace
 
@@ -232,7 +218,7 @@ std::string run_positions_study(const PositionsStudyOptions& o,
             ss += std::pow(side_of(c.r.changes.segments[i], side) * kMm - m, 2);
             ++n;
           }
-      md << "| " << dev << " | " << kSides[side] << " | " << (n ? fmt(std::sqrt(ss / n), 3) : "–") << " | " << n
+      md << "| " << dev << " | " << kSides[side] << " | " << (n ? fixed(std::sqrt(ss / n), 3) : "–") << " | " << n
          << " |\n";
     }
   md << "\n## C2–C7, upper and lower spine\n\n| device | angle | C2–C7 ant sim | meas | C2–C7 post sim | meas | "
@@ -242,7 +228,7 @@ std::string run_positions_study(const PositionsStudyOptions& o,
        << fmt(measured(c.device, 0, "C27", c.angle)) << " | " << fmt(c.r.changes.c2c7.posterior * kMm) << " | "
        << fmt(measured(c.device, 1, "C27", c.angle)) << " | " << fmt(c.r.changes.upper.posterior * kMm) << " | "
        << fmt(c.r.changes.lower.posterior * kMm) << " | " << fmt(rad2deg(c.r.movement.trunk_lean), 1) << " | "
-       << (c.r.movement.left_backrest ? "yes" : "no") << " | " << fmt(c.r.max_body_speed_end * kMm, 3) << " |\n";
+       << (c.r.movement.left_backrest ? "yes" : "no") << " | " << fixed(c.r.max_body_speed_end * kMm, 3) << " |\n";
   md << "\n## Per segment (simulated / measured, mm)\n\n";
   for (const char* dev : kDevices)
     for (int side = 0; side < 2; ++side) {
@@ -266,7 +252,7 @@ std::string run_positions_study(const PositionsStudyOptions& o,
   md << "## How this was made\n\n```\n" << (o.command_line.empty() ? "(library call)" : o.command_line)
      << "\n```\n\nEach trial's summary, time series and pictures are under `trials/`; all numbers are in "
         "`results.csv` and `results.json`. Wall time per trial:";
-  for (const auto& c : cells) md << " " << fmt(c.r.wall_time_s, 2) << " s";
+  for (const auto& c : cells) md << " " << fixed(c.r.wall_time_s, 2) << " s";
   md << "; substeps per step: " << cells.front().r.substeps << ".\n";
   write_file_atomic(o.out + "/report.md", md.str());
   return o.out + "/report.md";

@@ -10,7 +10,7 @@
 namespace traction::report {
 
 struct PositionsStudyOptions {
-  std::string model = "model2";
+  std::string model = "model2-calibrated";  ///< the project's calibration (models/model2-calibrated.xml)
   std::string engine = "bullet";
   std::string protocol = "ch45";
   std::vector<double> angles_deg{10, 20, 30, 40};

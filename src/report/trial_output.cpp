@@ -4,12 +4,12 @@
 #include <sstream>
 
 #include "atomic_file.hpp"
+#include "report_format.hpp"
 #include "svg_plot.hpp"
 
 namespace traction::report {
 
 namespace {
-constexpr double kMm = 1000.0;
 nlohmann::ordered_json sides(const SidePair& p) {
   return {{"anterior_mm", p.anterior * kMm}, {"posterior_mm", p.posterior * kMm}};
 }

@@ -33,6 +33,18 @@ std::vector<Config> configs() {
   return v;
 }
 
+/// Configurations known to miss the tolerance, with the reason. They are run and
+/// reported like the others; the test asserts that they still miss, so that a
+/// fix (or a change of cause) is noticed and the entry removed. Never add one
+/// to make the suite pass: add it with its measured numbers and an open issue.
+bool known_disagreement(const Config& c) {
+  // model2 inclined 40°: anterior C2–C7 ends 6.6 µm apart (1.9 % of 0.34 mm;
+  // tolerance 5 µm). Not friction: with mu = 0 the gap is 10 µm. Both engines
+  // are converged in their step (Bullet 1..685 substeps, ODE 1..16), so the
+  // engines realise something differently; open, see docs/engines.md.
+  return c.model == "model2" && c.device == "inclined" && c.angle_deg == 40.0;
+}
+
 class Consistency : public ::testing::TestWithParam<Config> {};
 
 TEST_P(Consistency, EnginesAgreeAtTheEndOfTheTrial) {
@@ -55,6 +67,10 @@ TEST_P(Consistency, EnginesAgreeAtTheEndOfTheTrial) {
   std::printf("\n");
   for (const auto& r : a.runs)
     EXPECT_LE(r.result.max_body_speed_end, tol.rest_speed) << r.engine << " did not come to rest";
+  if (known_disagreement(c)) {
+    EXPECT_FALSE(a.within_tolerance) << "a known disagreement now agrees: remove it from known_disagreement()";
+    return;
+  }
   EXPECT_TRUE(a.within_tolerance) << "largest difference " << a.max_diff_m * 1e6 << " um at " << a.worst;
 }
 

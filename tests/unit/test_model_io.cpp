@@ -202,7 +202,7 @@ TEST(ModelIo, BodyJointsContactsAndHalter) {
   const HalterSpec& h = m->spec().halter;
   EXPECT_EQ(h.body, "C0");
   EXPECT_EQ(h.mode, HalterMode::split);
-  EXPECT_DOUBLE_EQ(h.chin_fraction, 0.5);
+  EXPECT_DOUBLE_EQ(h.chin_fraction, 0.2);  // [chosen], changed from 0.5: docs/chosen-values.md
   EXPECT_NEAR((h.chin_ref - Vec2(-0.050, 1.200)).norm(), 0, 1e-12);
   EXPECT_NEAR((h.occiput_ref - Vec2(-0.220, 1.280)).norm(), 0, 1e-12);
   EXPECT_NEAR((h.apex_ref - Vec2(-0.140, 1.550)).norm(), 0, 1e-12);
@@ -279,7 +279,7 @@ TEST(ModelIo, DevicesAreTheSpecs) {
   EXPECT_EQ(inc.pull, PullMode::vertical);
   for (const DeviceSpec* d : {&sit, &inc}) {
     EXPECT_NEAR((d->vertex_ref - Vec2(-0.230, 1.120)).norm(), 0, 1e-12);
-    EXPECT_DOUBLE_EQ(d->pulley_distance, 0.5);
+    EXPECT_DOUBLE_EQ(d->pulley_distance, 0.0);  // fixed direction [chosen], changed from 0.5 m: docs/chosen-values.md
     EXPECT_NEAR(d->angle_min, 10 * kDeg, 1e-12);
     EXPECT_NEAR(d->angle_max, 40 * kDeg, 1e-12);
     EXPECT_DOUBLE_EQ(d->force_min, 60.0);

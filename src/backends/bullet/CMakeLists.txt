@@ -6,6 +6,7 @@ add_library(traction_bullet
   bullet_backend.cpp
   bullet_simulation.cpp
   multibody_builder.cpp
+  implicit_step.cpp
   load_application.cpp
   state_readback.cpp
   substep_rule.cpp)

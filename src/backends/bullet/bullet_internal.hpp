@@ -7,6 +7,7 @@
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <LinearMath/btAlignedObjectArray.h>
+#include <Eigen/Dense>
 
 #include "traction/backend.hpp"
 
@@ -67,6 +68,76 @@ class StateReader {
   std::vector<btVector3> omega_, vel_;
 };
 
+/// How the adapter integrates (BackendOptions::integrator, else the
+/// environment variable TRACTION_BULLET_INTEGRATOR, else implicit).
+enum class Integrator {
+  implicit,  ///< linearly implicit (backward) Euler in joint space, one step per dt by default
+  explicit_  ///< symplectic Euler, every law explicit, substeps from estimate_stiffness
+};
+/// "implicit" | "explicit" from the options or the environment; throws
+/// std::invalid_argument on anything else.
+Integrator choose_integrator(const BackendOptions& opt);
+const char* integrator_name(Integrator i);
+
+/// The linearly implicit step (implicit_step.cpp, docs/engines.md "Bullet").
+/// Per internal step of length h, with the core's loads f already applied to
+/// the multibody (addJointTorque / link wrenches, gravity):
+///   1. Bullet's articulated-body pass at (q, v): v_e = v + h M^-1 (f + bias);
+///   2. M^-1 from n unit-force passes (calcAccelerationDeltasMultiDof, no bias);
+///   3. joint-space K and C of the implicit elements (the core's tangent
+///      stiffness and damping, through J = dcoordinate/dq of the core's
+///      kinematics);
+///   4. (I + M^-1 (h C + h^2 K)) dv = (v_e - v) - h^2 M^-1 K v, v' = v + dv;
+/// the caller then steps the positions with v' (stepPositionsMultiDof). This is
+/// backward Euler on the linearisation of every implicit element's law at the
+/// start of the step: f(q + h v', v') ~ f - K h v' - C (v' - v).
+class ImplicitStep {
+ public:
+  /// Classifies every element at step h from the multibody in its current
+  /// configuration (it runs one articulated-body pass with dt = 0, which
+  /// changes nothing but Bullet's caches). An element is explicit when
+  /// symplectic Euler is stable for it alone with margin 8 (as ODE decides):
+  /// 8 h c w < 2 and 8 (h^2 k w + 2 h c w) < 4, with k, c its stiffest values
+  /// over the span a trial can reach and w = J M^-1 J^T its inverse effective
+  /// mass in joint space; otherwise it is implicit.
+  ImplicitStep(const Model& m, const Scene& sc, const LinkMap& map, btMultiBody& mb, const SimState& s, double h);
+  /// Steps 1-4 above at state s (= the multibody's state) with `loads` (the
+  /// core's LoadSet at s, the same that was applied).
+  void advance_velocities(btMultiBody& mb, const SimState& s, const LoadSet& loads, double h);
+  /// One line for describe().
+  std::string summary() const;
+  bool any_implicit() const { return any_implicit_; }
+
+ private:
+  const Model& model_;
+  const LinkMap& map_;
+  int n_ = 0;                                  ///< Bullet DOFs (= free joint DOFs)
+  std::vector<std::array<int, 3>> dof_index_;  ///< per joint, per Dof: Bullet DOF index, -1 if locked
+  std::vector<int> parent_joint_;              ///< per body
+  std::vector<Scene::Plane> contact_plane_;    ///< per contact, the plane it touches
+  std::vector<std::array<bool, 3>> dof_implicit_;
+  std::vector<bool> line_implicit_;
+  std::vector<std::array<bool, 2>> contact_implicit_;  ///< normal, tangent
+  bool any_implicit_ = false;
+  int count_dofs_ = 0, count_dofs_implicit_ = 0, count_lines_implicit_ = 0, count_contacts_implicit_ = 0;
+  // Scratch, sized once.
+  Eigen::MatrixXd minv_, K_, C_, A_;
+  Eigen::VectorXd v0_, dve_, rhs_, row_;
+  std::vector<btScalar> unit_, out_, delta_;
+  std::vector<Vec2> pivot_W_;                  ///< per joint, the child's anchor, world
+  btAlignedObjectArray<btScalar> scratch_r_;
+  btAlignedObjectArray<btVector3> scratch_v_;
+  btAlignedObjectArray<btMatrix3x3> scratch_m_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+
+  /// M^-1 at the configuration of the last articulated-body pass.
+  void inverse_mass(btMultiBody& mb);
+  /// row_ = d(u . p)/dq for world point p on body b (sign +1) or its negative.
+  void add_point_row(const SimState& s, int b, const Vec2& p_W, const Vec2& u, double sign);
+  void prepare_pivots(const SimState& s);
+  void add_rank_one(double k, double c);
+};
+
 /// The substep count and the reasons, for describe().
 struct SubstepChoice {
   int n = 1;
@@ -78,7 +149,8 @@ struct SubstepChoice {
 
 /// The rule (docs/engines.md, "Bullet"): the caller's count if given, else
 /// n = ceil(dt / max_step), max_step = estimate_stiffness(forces, s).max_step(kSafety).
-SubstepChoice choose_substeps(const ForceModel& forces, const SimState& s, const BackendOptions& opt);
+SubstepChoice choose_substeps(const ForceModel& forces, const SimState& s, const BackendOptions& opt,
+                              Integrator integrator);
 /// Safety factor on the symplectic-Euler stability limit (see substep_rule.cpp).
 constexpr double kSubstepSafety = 0.5;
 

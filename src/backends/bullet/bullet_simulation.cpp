@@ -2,6 +2,12 @@
 // current state, apply them, advance Bullet by exactly one step h, read the
 // state back, commit the core's run state.
 //
+// Two integrators (BackendOptions::integrator, else TRACTION_BULLET_INTEGRATOR):
+// "implicit" (default) adds, after Bullet's articulated-body pass, the
+// linearly implicit correction of implicit_step.cpp and takes one step per dt;
+// "explicit" is plain symplectic Euler with the derived substeps
+// (substep_rule.cpp). Both end with Bullet's own position step.
+//
 // The multibody is stepped with its own integration calls, not through a
 // btMultiBodyDynamicsWorld: for a multibody without constraints or colliders
 // the world's stepSimulation(h, 0, h) does exactly this (gravity as link
@@ -32,7 +38,8 @@ BulletSimulation::BulletSimulation(ModelPtr model, const Scene& scene, const For
   state_.bodies.resize(m.body_count());
   for (int b = 0; b < m.body_count(); ++b) state_.bodies[b].pose = scene.initial_poses[b];
 
-  choice_ = choose_substeps(forces, state_, opt_);
+  integrator_ = choose_integrator(opt_);
+  choice_ = choose_substeps(forces, state_, opt_, integrator_);
   h_ = opt_.dt / choice_.n;
 
   map_ = map_links(m);
@@ -45,25 +52,39 @@ BulletSimulation::BulletSimulation(ModelPtr model, const Scene& scene, const For
   // Start from Bullet's own reading of the initial state, so that the first
   // loads are evaluated at exactly what Bullet integrates.
   reader_->read(*body_, state_);
+  if (integrator_ == Integrator::implicit)
+    implicit_ = std::make_unique<ImplicitStep>(m, scene, map_, *body_, state_, h_);
 }
 
-void BulletSimulation::integrate_one_step() {
+void BulletSimulation::integrate_one_step(const LoadSet* loads) {
   btMultiBody& mb = *body_;
   for (int i = 0; i < map_.links; ++i) mb.addLinkForce(i, weight_[i]);
-  // Semi-implicit Euler: accelerations from the forces at (q, qd), then
-  // qd += h qdd inside this call, then q += h qd (new).
-  mb.computeAccelerationsArticulatedBodyAlgorithmMultiDof(h_, scratch_r_, scratch_v_, scratch_m_,
-                                                         /*isConstraintPass=*/false,
-                                                         /*jointFeedbackInWorldSpace=*/false,
-                                                         /*jointFeedbackInJointFrame=*/false);
+  if (implicit_) {
+    // Bullet's explicit velocity change, then the linearly implicit
+    // correction for the stiff elements (implicit_step.cpp).
+    implicit_->advance_velocities(mb, state_, *loads, h_);
+  } else {
+    // Semi-implicit Euler: accelerations from the forces at (q, qd), then
+    // qd += h qdd inside this call, then q += h qd (new).
+    mb.computeAccelerationsArticulatedBodyAlgorithmMultiDof(h_, scratch_r_, scratch_v_, scratch_m_,
+                                                           /*isConstraintPass=*/false,
+                                                           /*jointFeedbackInWorldSpace=*/false,
+                                                           /*jointFeedbackInJointFrame=*/false);
+  }
   mb.stepPositionsMultiDof(h_);
   mb.clearForcesAndTorques();
 }
 
 void BulletSimulation::step(ForceModel& forces) {
   for (int k = 0; k < choice_.n; ++k) {
-    apply_loads(*body_, *model_, map_, state_, forces.evaluate(state_));
-    integrate_one_step();
+    if (implicit_) {
+      const LoadSet loads = forces.evaluate(state_);
+      apply_loads(*body_, *model_, map_, state_, loads);
+      integrate_one_step(&loads);
+    } else {
+      apply_loads(*body_, *model_, map_, state_, forces.evaluate(state_));
+      integrate_one_step(nullptr);
+    }
     ++internal_steps_;
     state_.t = static_cast<double>(internal_steps_) * h_;
     reader_->read(*body_, state_);
@@ -76,13 +97,18 @@ std::string BulletSimulation::describe() const {
   std::ostringstream o;
   o.precision(4);
   o << "bullet: Bullet " << BT_BULLET_VERSION / 100 << "." << BT_BULLET_VERSION % 100 << " btMultiBody (Featherstone, double precision), "
-    << "semi-implicit Euler (the multibody's own ABA + position step, as stepSimulation(h, 0, h) without a world); fixed base '" << m.body(m.base_body()).name << "' at (" << base_pose_.p.x() << ", "
+    << (implicit_ ? "linearly implicit Euler (Bullet's ABA for the explicit velocity change and M^-1, the core's K and C, "
+                    "Bullet's position step)"
+                  : "semi-implicit Euler (the multibody's own ABA + position step, as stepSimulation(h, 0, h) without a world)")
+    << "; fixed base '" << m.body(m.base_body()).name << "' at (" << base_pose_.p.x() << ", "
     << base_pose_.p.y() << ") m, " << rad2deg(base_pose_.theta) << " deg\n";
   o << "  bodies/joints: " << map_.links << " links = " << map_.prismatic << " prismatic (shear along the parent's y, "
     << "axial along z) + " << map_.revolute << " revolute (theta about x at the anchor) + " << map_.fixed
     << " fixed; intermediate links massless; coordinates = the core's joint coordinates\n";
-  o << "  joint laws: the core's law at (q, qd) as a generalised force on the DOF (addJointTorque), explicit, "
-       "every internal step; no Bullet springs, limits or joint damping\n";
+  o << "  joint laws: the core's law at (q, qd) as a generalised force on the DOF (addJointTorque), every internal "
+       "step; no Bullet springs, limits or joint damping\n";
+  o << "  integrator: " << (implicit_ ? implicit_->summary() : std::string("explicit (every law at the start of the step)"))
+    << "\n";
   o << "  ligaments, contacts, halter: the core's body wrenches (LoadSet::wrenches) at the CoM, world "
        "(addLinkForce/addLinkTorque); no collision objects\n";
   o << "  gravity: mass * g on each link (as Bullet's world applies it), (y, z) = (" << gravity_W_.x() << ", " << gravity_W_.y()

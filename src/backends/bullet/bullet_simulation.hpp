@@ -1,4 +1,5 @@
-// One placed model as a Bullet multibody, stepped explicitly with substeps.
+// One placed model as a Bullet multibody, stepped linearly implicitly (default)
+// or explicitly with substeps.
 #pragma once
 #include <memory>
 #include <vector>
@@ -26,6 +27,7 @@ class BulletSimulation final : public Simulation {
   Vec2 gravity_W_;
   BackendOptions opt_;
   LinkMap map_;
+  Integrator integrator_ = Integrator::implicit;
   SubstepChoice choice_;
   double h_ = 0.0;
   long long internal_steps_ = 0;
@@ -36,9 +38,11 @@ class BulletSimulation final : public Simulation {
   btAlignedObjectArray<btVector3> scratch_v_;
   btAlignedObjectArray<btMatrix3x3> scratch_m_;
   std::unique_ptr<StateReader> reader_;
+  std::unique_ptr<ImplicitStep> implicit_;  ///< null in the explicit mode
 
-  /// One internal step of length h_ with the forces applied so far.
-  void integrate_one_step();
+  /// One internal step of length h_ with the forces applied so far (and, in
+  /// the implicit mode, `loads`, the core's loads at state_ that were applied).
+  void integrate_one_step(const LoadSet* loads);
 };
 
 }  // namespace traction::bullet

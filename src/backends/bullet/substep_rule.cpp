@@ -1,5 +1,9 @@
 // How many internal steps per trial step (docs/engines.md, "Bullet").
 //
+// Implicit mode (the default): one, unless the caller sets a count (see the
+// rule in choose_substeps and implicit_step.cpp). What follows is the
+// explicit mode's rule.
+//
 // Bullet's multibody integrator is semi-implicit (symplectic) Euler and every
 // force law is applied explicitly, so each mode must satisfy
 // h^2 w^2 + 2 h g < 4 (w^2 = k/m, g = c/m). The core's estimate_stiffness
@@ -27,7 +31,8 @@ namespace {
 constexpr int kMaxSubsteps = 100000;
 }  // namespace
 
-SubstepChoice choose_substeps(const ForceModel& forces, const SimState& s, const BackendOptions& opt) {
+SubstepChoice choose_substeps(const ForceModel& forces, const SimState& s, const BackendOptions& opt,
+                              Integrator integrator) {
   if (!(opt.dt > 0)) throw std::invalid_argument("bullet: the time step must be > 0");
   SubstepChoice c;
   std::ostringstream why;
@@ -35,6 +40,13 @@ SubstepChoice choose_substeps(const ForceModel& forces, const SimState& s, const
     c.n = opt.substeps;
     c.from_caller = true;
     why << "set by the caller";
+  } else if (integrator == Integrator::implicit) {
+    if (opt.substeps < 0) throw std::invalid_argument("bullet: substeps must be >= 0");
+    // Backward Euler is stable at any step for the elements it takes
+    // implicitly, and those it leaves explicit are each stable at this step
+    // with margin 8 (implicit_step.cpp), so one step per dt.
+    c.n = 1;
+    why << "implicit: one step per dt (stiff elements linearly implicit, the rest explicit-stable at h with margin 8)";
   } else {
     if (opt.substeps < 0) throw std::invalid_argument("bullet: substeps must be >= 0");
     c.estimate = estimate_stiffness(forces, s);

@@ -1,0 +1,44 @@
+// Shared pieces of the benchmarks.
+#pragma once
+#include <benchmark/benchmark.h>
+
+#include <string>
+
+#include "traction/backend.hpp"
+#include "traction/model_io.hpp"
+#include "traction/trial.hpp"
+
+namespace traction::bench {
+
+/// Model 2 (or `model`) in `device` at 30° and 148 N with protocol `protocol`.
+inline TrialSpec standard_trial(const std::string& engine, const std::string& device,
+                                const std::string& protocol = "ch45", const std::string& model = "model2") {
+  static const ModelPtr m2 = load_model("model2");
+  TrialSpec t;
+  t.model = model == "model2" ? m2 : load_model(model);
+  t.device = load_device(device);
+  t.angle = deg2rad(30);
+  t.force = 148;
+  t.protocol = protocol_by_name(protocol);
+  t.engine = engine;
+  return t;
+}
+
+/// Time steps of a trial (settle + traction).
+inline double steps_of(const TrialSpec& t) {
+  return (t.protocol.settle_s + t.protocol.profile.duration()) / t.protocol.dt;
+}
+
+/// 0.5 s settle, 1 s ramp, 0.5 s hold (as tests/backends/test_batch.cpp).
+inline Protocol short_protocol() {
+  Protocol p = protocol_by_name("ch45");
+  p.name = "short";
+  p.settle_s = 0.5;
+  p.baseline_window_s = 0.1;
+  p.measure_window_s = 0.1;
+  p.profile.ramp_s = 1.0;
+  p.profile.hold_s = 0.5;
+  return p;
+}
+
+}  // namespace traction::bench

@@ -1,0 +1,269 @@
+// The linearly implicit (backward-Euler, linearised) step of the Bullet
+// adapter (docs/engines.md, "Bullet", "Implicit integration").
+//
+// Bullet supplies the dynamics: its articulated-body pass gives the explicit
+// velocity change h M^-1 (f + bias) with every applied load, and with the
+// same pass's cached articulated inertias calcAccelerationDeltasMultiDof gives
+// M^-1 x with no bias terms (a unit generalised force per column). The core
+// supplies the laws: the DOF loads' tangent stiffness and damping on their own
+// coordinates, the ligaments' and contacts' through J = d(length)/dq and
+// d(u . point)/dq of the core's kinematics in the multibody's coordinates
+// (which are the core's joint coordinates). Backward Euler on the
+// linearisation at the start of the step,
+//   M (v' - v) = h [f - K h v' - C (v' - v)]   (f = every load at (q, v), bias included)
+// gives (I + M^-1 (h C + h^2 K)) dv = dv_e - h^2 M^-1 K v. At rest (v = v' = 0)
+// this is f(q) = 0: the laws' own equilibrium, whatever K and C are; as h -> 0
+// it is the laws' dynamics. Positions then follow with v' (Bullet's own
+// stepPositionsMultiDof), as in the explicit mode.
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+#include <stdexcept>
+
+#include "bullet_internal.hpp"
+
+namespace traction::bullet {
+
+namespace {
+
+/// Largest tangent stiffness and damping a law shows over the span a trial can
+/// reach (|q| <= 0.2 rad, 5 mm: beyond every range-of-motion bound of the
+/// shipped models), as the core's estimate_stiffness samples it.
+std::pair<double, double> stiffest(const ForceLaw& law, bool rotational) {
+  const double span = rotational ? 0.2 : 0.005;
+  double k = 0, c = 0;
+  for (int i = -200; i <= 200; ++i) {
+    const LawEval e = law.evaluate(span * i / 200.0, 0.0);
+    k = std::max(k, e.stiffness);
+    c = std::max(c, e.damping);
+  }
+  return {k, c};
+}
+
+/// Symplectic Euler is stable for this element alone with margin 8 (the rule
+/// ODE's adapter uses to choose explicit elements).
+bool explicit_is_safe(double k, double c, double w, double h) {
+  return 8 * h * c * w < 2 && 8 * (h * h * k * w + 2 * h * c * w) < 4;
+}
+
+Vec2 tangent_of(const Vec2& n) { return rotate(kPi / 2, n); }
+
+}  // namespace
+
+Integrator choose_integrator(const BackendOptions& opt) {
+  std::string name = opt.integrator;
+  if (name.empty())
+    if (const char* env = std::getenv("TRACTION_BULLET_INTEGRATOR")) name = env;
+  if (name.empty() || name == "implicit") return Integrator::implicit;
+  if (name == "explicit") return Integrator::explicit_;
+  throw std::invalid_argument("bullet: unknown integrator '" + name + "' (\"implicit\" or \"explicit\")");
+}
+
+const char* integrator_name(Integrator i) { return i == Integrator::implicit ? "implicit" : "explicit"; }
+
+ImplicitStep::ImplicitStep(const Model& m, const Scene& sc, const LinkMap& map, btMultiBody& mb, const SimState& s,
+                           double h)
+    : model_(m), map_(map) {
+  n_ = mb.getNumDofs();
+  dof_index_.assign(m.joint_count(), {-1, -1, -1});
+  for (int j = 0; j < m.joint_count(); ++j)
+    for (int d = 0; d < 3; ++d) {
+      const int link = map.dof_link[j][d];
+      if (link >= 0) dof_index_[j][d] = mb.getLink(link).m_dofOffset;
+    }
+  parent_joint_.resize(m.body_count());
+  for (int b = 0; b < m.body_count(); ++b) parent_joint_[b] = m.parent_joint(b);
+  // The plane of each contact, found as ForceModel finds it (the last of that name).
+  for (const auto& c : m.contacts()) {
+    int plane = -1;
+    for (std::size_t i = 0; i < sc.planes.size(); ++i)
+      if (sc.planes[i].name == c.plane) plane = static_cast<int>(i);
+    if (plane < 0) throw std::invalid_argument("bullet: a contact names plane '" + c.plane + "', which the scene lacks");
+    contact_plane_.push_back(sc.planes[plane]);
+  }
+  minv_.setZero(n_, n_);
+  K_.setZero(n_, n_);
+  C_.setZero(n_, n_);
+  A_.setZero(n_, n_);
+  v0_.setZero(n_);
+  dve_.setZero(n_);
+  rhs_.setZero(n_);
+  row_.setZero(n_);
+  unit_.assign(6 + n_, 0.0);
+  out_.assign(6 + n_, 0.0);
+  delta_.assign(6 + n_, 0.0);
+  pivot_W_.resize(m.joint_count());
+  lu_ = Eigen::PartialPivLU<Eigen::MatrixXd>(n_);
+
+  // M^-1 at the initial configuration: one articulated-body pass with dt = 0
+  // (no forces are applied yet, and with dt = 0 Bullet leaves the velocities
+  // alone) fills the caches that calcAccelerationDeltasMultiDof reads.
+  mb.computeAccelerationsArticulatedBodyAlgorithmMultiDof(0.0, scratch_r_, scratch_v_, scratch_m_, false, false, false);
+  inverse_mass(mb);
+  prepare_pivots(s);
+  auto w_of_row = [&] { return row_.dot(minv_ * row_); };
+
+  dof_implicit_.assign(m.joint_count(), {false, false, false});
+  for (int j = 0; j < m.joint_count(); ++j)
+    for (Dof d : kAllDofs) {
+      const int i = static_cast<int>(d);
+      const ForceLawPtr& law = m.dof_law(j, d);
+      if (!law || dof_index_[j][i] < 0) continue;
+      ++count_dofs_;
+      const auto [k, c] = stiffest(*law, d == Dof::theta);
+      const int q = dof_index_[j][i];
+      dof_implicit_[j][i] = !explicit_is_safe(k, c, minv_(q, q), h);
+      count_dofs_implicit_ += dof_implicit_[j][i] ? 1 : 0;
+    }
+  line_implicit_.assign(m.ligaments().size(), false);
+  for (std::size_t i = 0; i < m.ligaments().size(); ++i) {
+    const auto& l = m.ligaments()[i];
+    const Vec2 pa = s.bodies[l.a].pose.to_world(l.pa), pb = s.bodies[l.b].pose.to_world(l.pb);
+    const double L = (pb - pa).norm();
+    row_.setZero();
+    if (L > 0) {
+      const Vec2 u = (pb - pa) / L;
+      add_point_row(s, l.b, pb, u, 1.0);
+      add_point_row(s, l.a, pa, u, -1.0);
+    }
+    line_implicit_[i] = !explicit_is_safe(l.law.k, l.law.c, w_of_row(), h);
+    count_lines_implicit_ += line_implicit_[i] ? 1 : 0;
+  }
+  contact_implicit_.assign(m.contacts().size(), {false, false});
+  for (std::size_t i = 0; i < m.contacts().size(); ++i) {
+    const auto& c = m.contacts()[i];
+    const Scene::Plane& pl = contact_plane_[i];
+    const Vec2 p = s.bodies[c.body].pose.to_world(c.point);
+    row_.setZero();
+    add_point_row(s, c.body, p, pl.normal_W, 1.0);
+    contact_implicit_[i][0] = !explicit_is_safe(pl.stiffness, pl.damping, w_of_row(), h);
+    if (pl.friction > 0) {
+      row_.setZero();
+      add_point_row(s, c.body, p, tangent_of(pl.normal_W), 1.0);
+      contact_implicit_[i][1] = !explicit_is_safe(pl.stiffness, pl.damping, w_of_row(), h);
+    }
+    count_contacts_implicit_ += (contact_implicit_[i][0] || contact_implicit_[i][1]) ? 1 : 0;
+  }
+  any_implicit_ = count_dofs_implicit_ + count_lines_implicit_ + count_contacts_implicit_ > 0;
+}
+
+void ImplicitStep::inverse_mass(btMultiBody& mb) {
+  for (int i = 0; i < n_; ++i) {
+    unit_[6 + i] = 1.0;
+    mb.calcAccelerationDeltasMultiDof(unit_.data(), out_.data(), scratch_r_, scratch_v_);
+    unit_[6 + i] = 0.0;
+    for (int r = 0; r < n_; ++r) minv_(r, i) = out_[6 + r];
+  }
+  // Symmetric in exact arithmetic; make it so in floating point.
+  A_ = 0.5 * (minv_ + minv_.transpose());
+  minv_ = A_;
+}
+
+void ImplicitStep::prepare_pivots(const SimState& s) {
+  for (int j = 0; j < model_.joint_count(); ++j)
+    pivot_W_[j] = s.bodies[model_.joint_child(j)].pose.to_world(model_.anchor_in_child(j));
+}
+
+void ImplicitStep::add_point_row(const SimState& s, int b, const Vec2& p_W, const Vec2& u, double sign) {
+  // A joint's shear and axial move its child's subtree along the parent's y
+  // and z; its theta turns the subtree about the child's anchor.
+  for (int j = parent_joint_[b]; j >= 0; j = parent_joint_[model_.joint_parent(j)]) {
+    const double th_parent = s.bodies[model_.joint_parent(j)].pose.theta;
+    for (Dof d : kAllDofs) {
+      const int q = dof_index_[j][static_cast<int>(d)];
+      if (q < 0) continue;
+      Vec2 dp;
+      if (d == Dof::shear) dp = rotate(th_parent, Vec2(1.0, 0.0));
+      else if (d == Dof::axial) dp = rotate(th_parent, Vec2(0.0, 1.0));
+      else dp = omega_cross(1.0, p_W - pivot_W_[j]);
+      row_(q) += sign * u.dot(dp);
+    }
+  }
+}
+
+void ImplicitStep::add_rank_one(double k, double c) {
+  if (k != 0.0) K_.noalias() += k * row_ * row_.transpose();
+  if (c != 0.0) C_.noalias() += c * row_ * row_.transpose();
+}
+
+void ImplicitStep::advance_velocities(btMultiBody& mb, const SimState& s, const LoadSet& loads, double h) {
+  const btScalar* vel = mb.getVelocityVector();
+  for (int i = 0; i < n_; ++i) v0_(i) = vel[6 + i];
+  // 1. The explicit step: v_e = v + h qdd(q, v, every applied load).
+  mb.computeAccelerationsArticulatedBodyAlgorithmMultiDof(h, scratch_r_, scratch_v_, scratch_m_, false, false, false);
+  if (!any_implicit_) return;  // nothing stiff: exactly the explicit mode's step
+  vel = mb.getVelocityVector();
+  for (int i = 0; i < n_; ++i) dve_(i) = vel[6 + i] - v0_(i);
+  // 2. M^-1 at q (from the pass just made).
+  inverse_mass(mb);
+  // 3. K and C of the implicit elements, at s.
+  K_.setZero();
+  C_.setZero();
+  for (const DofLoad& d : loads.dofs) {
+    const int i = static_cast<int>(d.dof);
+    const int q = dof_index_[d.joint][i];
+    if (q < 0 || !dof_implicit_[d.joint][i]) continue;
+    K_(q, q) += d.eval.stiffness;
+    C_(q, q) += d.eval.damping;
+  }
+  prepare_pivots(s);
+  for (const LineLoad& l : loads.lines) {
+    // The tension-only law depends on (L, Ld) only while it pulls; clamped at
+    // zero (shortening fast) or slack it is locally constant.
+    if (!line_implicit_[l.index] || !(l.eval.force < 0) || !(l.length > 0)) continue;
+    const Vec2 u = (l.pb_W - l.pa_W) / l.length;
+    row_.setZero();
+    add_point_row(s, l.body_b, l.pb_W, u, 1.0);
+    add_point_row(s, l.body_a, l.pa_W, u, -1.0);
+    add_rank_one(l.eval.stiffness, l.eval.damping);
+  }
+  // Contacts: the core pushes one PointLoad per contact with positive depth,
+  // in the model's order, before the halter's; the same expressions decide it here.
+  std::size_t next = 0;
+  for (std::size_t i = 0; i < model_.contacts().size(); ++i) {
+    const auto& c = model_.contacts()[i];
+    const Scene::Plane& pl = contact_plane_[i];
+    const Vec2 p = s.bodies[c.body].pose.to_world(c.point);
+    const Vec2 n = pl.normal_W, t = tangent_of(n);
+    const double depth = -n.dot(p - pl.point_W);
+    if (!(depth > 0)) continue;
+    if (next >= loads.points.size() || loads.points[next].body != c.body)
+      throw std::logic_error("bullet: the core's contact loads are not in the order the implicit step expects");
+    const Vec2 f = loads.points[next++].f_W;
+    const double N = f.dot(n);
+    if (!(N > 0)) continue;  // touching but separating faster than k d / c: no force, locally constant
+    if (contact_implicit_[i][0]) {
+      row_.setZero();
+      add_point_row(s, c.body, p, n, 1.0);
+      add_rank_one(pl.stiffness, pl.damping);
+    }
+    // Friction: the anchor spring (k, c of the plane) while within mu N; at
+    // the limit the force is mu N, applied explicitly.
+    if (pl.friction > 0 && contact_implicit_[i][1] && std::abs(f.dot(t)) < pl.friction * N * (1 - 1e-9)) {
+      row_.setZero();
+      add_point_row(s, c.body, p, t, 1.0);
+      add_rank_one(pl.stiffness, pl.damping);
+    }
+  }
+  // 4. (I + M^-1 (h C + h^2 K)) dv = dv_e - h^2 M^-1 K v.
+  A_.noalias() = minv_ * (h * C_ + (h * h) * K_);
+  A_.diagonal().array() += 1.0;
+  rhs_.noalias() = dve_ - (h * h) * (minv_ * (K_ * v0_));
+  lu_.compute(A_);
+  const Eigen::VectorXd dv = lu_.solve(rhs_);
+  for (int i = 0; i < n_; ++i) delta_[6 + i] = dv(i) - dve_(i);
+  mb.applyDeltaVeeMultiDof(delta_.data(), 1.0);
+}
+
+std::string ImplicitStep::summary() const {
+  std::ostringstream o;
+  o << "linearly implicit (backward) Euler in joint space: " << count_dofs_implicit_ << " of " << count_dofs_
+    << " DOF laws, " << count_lines_implicit_ << " of " << line_implicit_.size() << " ligaments, "
+    << count_contacts_implicit_ << " of " << contact_implicit_.size()
+    << " contacts implicit (tangent stiffness and damping from the core at the start of each step, M^-1 from Bullet); "
+       "the rest explicit (each stable alone with margin 8), gravity, bias forces and the halter explicit";
+  return o.str();
+}
+
+}  // namespace traction::bullet

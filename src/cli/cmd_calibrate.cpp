@@ -1,0 +1,137 @@
+// traction calibrate: fit named model parameters to measured data (bounded
+// least squares, NLopt). Thin: parses arguments, calls traction::calibrate and
+// the report writer.
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+
+#include "atomic_file.hpp"
+#include "calibration_report.hpp"
+#include "model_options.hpp"
+#include "registry.hpp"
+#include "traction/calibration.hpp"
+#include "traction/model_io.hpp"
+
+namespace traction::cli {
+
+namespace {
+
+struct CalibrateOptions {
+  std::string model = "model2", data = "segment_changes.csv", engine = "ode", protocol = "ch45", out = "results/calibration";
+  std::string free = "rotational_scale,ligament_scale", algorithm = "bobyqa", write_model, model_name;
+  std::vector<std::string> bounds, starts, devices;
+  std::vector<double> angles;
+  double force = 148;
+  int jobs = 2, max_evals = 60;
+  bool include_totals = false;
+};
+
+std::vector<std::string> split_list(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ','))
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+int run(const CalibrateOptions& o, const std::string& command_line) {
+  const auto t0 = std::chrono::steady_clock::now();
+  CalibrationProblem pb;
+  Diagnostics d;
+  pb.base = read_model_file(resolve_model_path(o.model), d);
+  d.throw_if_errors("cannot read model '" + o.model + "'");
+  for (const auto& n : split_list(o.free)) pb.free.push_back(free_parameter(pb.base, n));
+  auto find = [&](const std::string& name, const char* opt) -> FreeParameter& {
+    for (auto& p : pb.free)
+      if (p.name == name) return p;
+    throw std::invalid_argument(std::string(opt) + ": '" + name + "' is not a free parameter (--free)");
+  };
+  for (const auto& b : o.bounds) {
+    const auto eq = b.find('='), colon = b.find(':', eq == std::string::npos ? 0 : eq);
+    if (eq == std::string::npos || colon == std::string::npos)
+      throw std::invalid_argument("--bounds expects NAME=LO:HI, got '" + b + "'");
+    FreeParameter& p = find(b.substr(0, eq), "--bounds");
+    p.lower = std::stod(b.substr(eq + 1, colon - eq - 1));
+    p.upper = std::stod(b.substr(colon + 1));
+  }
+  for (const auto& s : o.starts) {
+    const auto [n, v] = split_assignment(s, "--start");
+    find(n, "--start").initial = v;
+  }
+  const MeasuredData data = read_measured_csv(resolve_data_path(o.data));
+  for (const auto& p : fit_points(data, o.include_totals)) {
+    bool dev_ok = o.devices.empty(), angle_ok = o.angles.empty();
+    for (const auto& dv : o.devices) dev_ok = dev_ok || dv == p.device;
+    for (double a : o.angles) angle_ok = angle_ok || std::abs(a - p.angle_deg) < 1e-9;
+    if (dev_ok && angle_ok) pb.points.push_back(p);
+  }
+  pb.predict.engine = o.engine;
+  pb.predict.protocol = protocol_by_name(o.protocol);
+  pb.predict.force = o.force;
+  pb.predict.jobs = o.jobs;
+  CalibrationOptions copt;
+  copt.algorithm = o.algorithm;
+  copt.max_evaluations = o.max_evals;
+  copt.progress = [](int k, const std::vector<double>& v, double f) {
+    std::fprintf(stderr, "evaluation %3d:", k);
+    for (double x : v) std::fprintf(stderr, " %.5g", x);
+    std::fprintf(stderr, "  objective %.6g\n", f);
+  };
+  const CalibrationResult r = calibrate(pb, copt);
+  report::CalibrationRunInfo info{o.model, data.file, o.engine, o.protocol, o.force, command_line,
+                                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()};
+  const std::string report = report::write_calibration_report(o.out, pb, r, info);
+  const std::string name = o.model_name.empty() ? o.model + "-calibrated" : o.model_name;
+  const std::string xml = report::calibrated_model_xml(name, pb, r, info);
+  report::write_file_atomic(o.out + "/" + name + ".xml", xml);
+  if (!o.write_model.empty()) report::write_file_atomic(o.write_model, xml);
+
+  std::printf("calibrated %s on %s against %s (%zu values), NLopt %s: %d evaluations, %s\n", o.model.c_str(),
+              o.engine.c_str(), data.file.c_str(), pb.points.size(), r.algorithm.c_str(), r.evaluations,
+              r.stop_reason.c_str());
+  for (std::size_t i = 0; i < r.names.size(); ++i)
+    std::printf("  %-24s %.5g +- %.2g  (start %.5g, bounds [%g, %g])%s\n", r.names[i].c_str(), r.values[i],
+                r.std_errors[i], r.initial[i], r.lower[i], r.upper[i], r.at_bound[i] ? "  AT A BOUND" : "");
+  std::printf("  RMSE overall %.3f -> %.3f mm", r.rmse_before.overall * 1e3, r.rmse_after.overall * 1e3);
+  for (const auto& [g, v] : r.rmse_before.by_group)
+    if (g.find('/') == std::string::npos)
+      std::printf("; %s %.3f -> %.3f", g.c_str(), v * 1e3, r.rmse_after.by_group.at(g) * 1e3);
+  std::printf("\nwrote %s, %s/%s.xml%s%s\n", report.c_str(), o.out.c_str(), name.c_str(),
+              o.write_model.empty() ? "" : ", ", o.write_model.c_str());
+  return 0;
+}
+
+void add_calibrate_command(CLI::App& app, const CommandContext& ctx) {
+  auto o = std::make_shared<CalibrateOptions>();
+  CLI::App* c = app.add_subcommand("calibrate", "fit named model parameters to measured data (bounded least squares)");
+  c->add_option("--model", o->model, "base model (name or file)")->capture_default_str();
+  c->add_option("--free", o->free,
+                "comma-separated free parameters: rotational_scale, ligament_scale (relative, 1 = the file), "
+                "scale:GROUP, or a --set name (absolute, SI)")
+      ->capture_default_str();
+  c->add_option("--bounds", o->bounds, "bounds of a free parameter, NAME=LO:HI; repeatable");
+  c->add_option("--start", o->starts, "start value of a free parameter, NAME=VALUE; repeatable");
+  c->add_option("--data", o->data, "measured data CSV (experiment layout)")->capture_default_str();
+  c->add_option("--devices", o->devices, "use only these devices' rows");
+  c->add_option("--angles", o->angles, "use only these angles' rows, deg");
+  c->add_flag("--include-totals", o->include_totals, "fit the C2-C7 totals too (they are sums of the segments)");
+  c->add_option("--engine", o->engine, "physics engine")->capture_default_str();
+  c->add_option("--protocol", o->protocol, "trial protocol")->capture_default_str();
+  c->add_option("--force", o->force, "traction force, N")->capture_default_str();
+  c->add_option("--jobs", o->jobs, "worker threads per evaluation")->capture_default_str();
+  c->add_option("--algorithm", o->algorithm, "NLopt algorithm: bobyqa, neldermead, sbplx, cobyla")->capture_default_str();
+  c->add_option("--max-evals", o->max_evals, "maximum objective evaluations")->capture_default_str();
+  c->add_option("--out", o->out, "report directory")->capture_default_str();
+  c->add_option("--name", o->model_name, "name of the fitted model (default: MODEL-calibrated)");
+  c->add_option("--write-model", o->write_model, "also write the fitted model file here (e.g. models/NAME.xml)");
+  int* rc = ctx.rc;
+  const std::string cmd = ctx.command_line;
+  c->callback([o, rc, cmd] { *rc = run(*o, cmd); });
+}
+
+CommandRegistrar calibrate_registrar("calibrate", &add_calibrate_command);
+
+}  // namespace
+}  // namespace traction::cli

@@ -1,0 +1,38 @@
+// traction study experiment: Model 1, Model 1 modified and Model 2 against
+// Tables 7/8 (seed Figs. 67–69).
+#include <cstdio>
+#include <memory>
+
+#include "model_options.hpp"
+#include "registry.hpp"
+#include "study_experiment.hpp"
+
+namespace traction::cli {
+
+namespace {
+
+void add_experiment_study(CLI::App& study, const CommandContext& ctx) {
+  auto o = std::make_shared<report::ExperimentStudyOptions>();
+  o->command_line = ctx.command_line;
+  CLI::App* c = study.add_subcommand("experiment", "Model 1, Model 1 modified and Model 2 against Tables 7/8 (Figs. 67-69)");
+  c->add_option("--models", o->models, "models to compare")->capture_default_str();
+  c->add_option("--engine", o->engine, "physics engine")->capture_default_str();
+  c->add_option("--protocol", o->protocol, "protocol")->capture_default_str();
+  c->add_option("--angles", o->angles_deg, "traction angles, deg")->capture_default_str();
+  c->add_option("--force", o->force, "traction force, N")->capture_default_str();
+  c->add_option("--data", o->data, "measured data CSV")->capture_default_str();
+  c->add_option("--out", o->out, "report directory")->capture_default_str();
+  c->add_option("--jobs", o->jobs, "worker threads (results do not depend on it)")->capture_default_str();
+  int* rc = ctx.rc;
+  c->callback([o, rc] {
+    ProgressLine line("study experiment");
+    const std::string report = report::run_experiment_study(*o, [&](double f, const std::string&) { line(f, -1.0); });
+    std::printf("wrote %s\n", report.c_str());
+    *rc = 0;
+  });
+}
+
+StudyRegistrar experiment_registrar("experiment", &add_experiment_study);
+
+}  // namespace
+}  // namespace traction::cli

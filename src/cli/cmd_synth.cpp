@@ -1,0 +1,66 @@
+// traction synth: "measured" data from a model with effects, in the experiment CSV layout.
+#include <cstdio>
+
+#include "model_options.hpp"
+#include "registry.hpp"
+#include "atomic_file.hpp"
+#include "traction/discrepancy.hpp"
+
+namespace traction::cli {
+namespace {
+
+struct SynthCli {
+  std::string model = "model1-ch5", out, engine = "ode", protocol = "ch45";
+  std::vector<std::string> effects;
+  std::vector<double> angles{10, 20, 30, 40};
+  double noise = 0.0;
+  std::uint64_t seed = 1;
+  int jobs = 2;
+};
+
+void add_synth_command(CLI::App& app, const CommandContext& ctx) {
+  auto o = std::make_shared<SynthCli>();
+  CLI::App* c = app.add_subcommand("synth", "write synthetic measured data (experiment CSV layout) from a model with effects");
+  c->add_option("--model", o->model, "model")->capture_default_str();
+  c->add_option("--effect", o->effects, "EFFECT=VALUE[,VALUE...] (repeatable; see `traction effects`)");
+  c->add_option("--noise-mm", o->noise, "Gaussian noise SD per segment value, mm")->required();
+  c->add_option("--seed", o->seed, "random seed")->required();
+  c->add_option("--out", o->out, "CSV file to write")->required();
+  c->add_option("--engine", o->engine, "physics engine")->capture_default_str();
+  c->add_option("--protocol", o->protocol, "ch45, ch3 or quick")->capture_default_str();
+  c->add_option("--angles", o->angles, "traction angles, deg")->capture_default_str();
+  c->add_option("--jobs", o->jobs, "worker threads")->capture_default_str();
+  int* rc = ctx.rc;
+  c->callback([o, rc] {
+    SynthOptions s;
+    s.model = o->model;
+    s.noise_mm = o->noise;
+    s.seed = o->seed;
+    s.angles_deg = o->angles;
+    s.predict.engine = o->engine;
+    s.predict.protocol = discovery_protocol(o->protocol);
+    s.predict.jobs = o->jobs;
+    for (const auto& e : o->effects) {
+      const auto eq = e.find('=');
+      if (eq == std::string::npos) throw CLI::ValidationError("--effect", "expected NAME=VALUE, got '" + e + "'");
+      std::vector<double> v;
+      std::string rest = e.substr(eq + 1);
+      for (std::size_t p = 0; p <= rest.size();) {
+        const auto q = rest.find(',', p);
+        v.push_back(std::stod(rest.substr(p, q - p)));
+        if (q == std::string::npos) break;
+        p = q + 1;
+      }
+      s.effects.emplace_back(e.substr(0, eq), v);
+    }
+    const MeasuredData d = synthesize(s);
+    report::write_file_atomic(o->out, measured_csv(d));
+    std::printf("wrote %s (%zu values)\n", o->out.c_str(), d.values.size());
+    *rc = 0;
+  });
+}
+
+CommandRegistrar reg("synth", &add_synth_command);
+
+}  // namespace
+}  // namespace traction::cli

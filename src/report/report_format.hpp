@@ -1,0 +1,43 @@
+// Small formatting helpers shared by the report writers (mm, degrees, signs).
+#pragma once
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "traction/sensors.hpp"
+
+namespace traction::report {
+
+constexpr double kMm = 1000.0;
+inline const char* const kDevices[] = {"inclined", "sitting"};
+inline const char* const kSides[] = {"anterior", "posterior"};
+
+/// Side 0 = anterior, 1 = posterior.
+inline double side_of(const SidePair& p, int side) { return side == 0 ? p.anterior : p.posterior; }
+
+/// Signed, for changes: "+0.42"; "–" for a missing value.
+inline std::string fmt(double v, int prec = 2) {
+  if (!std::isfinite(v)) return "–";
+  char b[32];
+  std::snprintf(b, sizeof b, "%+.*f", prec, v);
+  return b;
+}
+
+/// Shortest form: "0.3", "148".
+inline std::string plain(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
+
+/// Unsigned, for times and RMSEs.
+inline std::string fixed(double v, int prec) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.*f", prec, v);
+  return b;
+}
+
+inline std::string angle_label(double a) { return std::to_string(int(std::lround(a))) + "°"; }
+inline bool same(double a, double b) { return std::abs(a - b) < 1e-9; }
+
+}  // namespace traction::report
