@@ -16,10 +16,10 @@ namespace traction {
 struct BackendOptions {
   double dt = 1.0 / 360.0;  ///< the trial's step, s
   int substeps = 0;         ///< 0 = the backend derives it from the model
-  /// Integration scheme, interpreted by the backend; "" = its default (or, for
-  /// Bullet, the environment variable TRACTION_BULLET_INTEGRATOR). Bullet:
-  /// "implicit" (default: linearly implicit Euler, 1 step per dt) or
-  /// "explicit" (symplectic Euler with derived substeps). ODE ignores it.
+  /// Integration scheme, for backends that offer more than one: "implicit"
+  /// (linearly implicit Euler), "explicit" (symplectic Euler with substeps
+  /// derived from the model), or "" for the backend's default. A backend with
+  /// one scheme ignores it. docs/engines.md says what each backend offers.
   std::string integrator;
 };
 

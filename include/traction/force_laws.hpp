@@ -34,7 +34,7 @@ class ForceLaw {
   /// Short kind name: "linear", "bilinear", "curve", "rom-limit", "sum".
   virtual std::string kind() const = 0;
   /// One line with the parameters and their units (for `traction describe`).
-  /// `linear_unit` is "m" for translations, "rad" for rotations.
+  /// `rotational` selects the rotational units (Nm/deg) over the translational (N/mm).
   virtual std::string describe(bool rotational) const = 0;
   /// The law with all stiffnesses multiplied by `k_scale` and dampings by `c_scale`.
   virtual std::shared_ptr<const ForceLaw> scaled(double k_scale, double c_scale) const = 0;

@@ -27,7 +27,6 @@ struct LoadProfile {
   /// Force fraction of the target at time t (0..1).
   double fraction(double t) const;
   double duration() const;
-  /// Start of the measurement window's end: the trial ends at duration().
 };
 
 struct Protocol {

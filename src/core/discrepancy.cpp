@@ -68,12 +68,6 @@ Term free_term(const FreeParameter& f) {
 
 using Terms = std::vector<const Term*>;
 
-int total_size(const Terms& ts) {
-  int n = 0;
-  for (auto* t : ts) n += t->size();
-  return n;
-}
-
 class Evaluator {
  public:
   Evaluator(const ModelSpec& base, const std::vector<FitPoint>& pts, const DiscoveryOptions& o)

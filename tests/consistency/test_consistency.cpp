@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <ostream>
 
 #include "traction/engine_comparison.hpp"
 #include "traction/model_io.hpp"
@@ -17,6 +18,8 @@ struct Config {
   std::string model, device;
   double angle_deg;
 };
+
+void PrintTo(const Config& c, std::ostream* os) { *os << c.model << " " << c.device << " " << c.angle_deg << " deg"; }
 
 std::string name_of(const ::testing::TestParamInfo<Config>& p) {
   std::string n = p.param.model + "_" + p.param.device + "_" + std::to_string(int(p.param.angle_deg));
