@@ -7,6 +7,7 @@
 
 #include "atomic_file.hpp"
 #include "report_format.hpp"
+#include "study_batch.hpp"
 #include "svg_heatmap.hpp"
 #include "svg_plot.hpp"
 #include "trial_output.hpp"
@@ -67,14 +68,7 @@ Ch3SweepResult compute_ch3_sweep(const Ch3SweepOptions& o, const StudyProgress& 
         res.cells.push_back(c);
       }
   }
-  BatchOptions batch;
-  batch.jobs = o.jobs;
-  batch.progress = [&](int done, int total) {
-    if (progress) progress(double(done) / total, std::to_string(done) + "/" + std::to_string(total) + " trials");
-  };
-  const auto t0 = std::chrono::steady_clock::now();
-  auto results = run_trials_or_throw(trials, batch);
-  res.total_wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  auto results = run_study_trials(trials, o.jobs, progress, &res.total_wall_time_s);
   for (std::size_t i = 0; i < results.size(); ++i) {
     auto& c = res.cells[i];
     c.changes = results[i].changes;

@@ -9,6 +9,7 @@
 // the trials and returns the numbers; write_ch3_sweep_report writes the report
 // directory; run_ch3_sweep_study does both.
 #pragma once
+#include "study_batch.hpp"
 #include <functional>
 #include <optional>
 #include <string>
@@ -65,7 +66,7 @@ struct Ch3SweepResult {
   const Ch3SweepCell* find(const std::string& device, double angle_deg, double force) const;
 };
 
-using StudyProgress = std::function<void(double fraction, const std::string& label)>;
+
 
 /// Runs the trials (run_trials with o.jobs threads; progress after each trial)
 /// and, if o.write_trials, writes each trial's outputs under o.out/trials/.

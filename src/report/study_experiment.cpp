@@ -6,6 +6,7 @@
 
 #include "atomic_file.hpp"
 #include "report_format.hpp"
+#include "study_batch.hpp"
 #include "svg_plot.hpp"
 #include "trial_output.hpp"
 #include "traction/batch.hpp"
@@ -58,12 +59,7 @@ ExperimentResults run_experiment_trials(const ExperimentStudyOptions& o,
       }
     }
   }
-  BatchOptions batch;
-  batch.jobs = o.jobs;
-  batch.progress = [&](int done, int total) {
-    if (progress) progress(double(done) / total, std::to_string(done) + "/" + std::to_string(total) + " trials");
-  };
-  auto results = run_trials_or_throw(trials, batch);
+  auto results = run_study_trials(trials, o.jobs, progress);
   for (std::size_t i = 0; i < results.size(); ++i) res.cells[i].r = std::move(results[i]);
   for (const auto& name : o.models) {
     auto& y = res.predicted[name];

@@ -9,6 +9,7 @@
 // i.e. with the default percentages max over angles of
 // |change(30%) − change(100%)| of the posterior C2–C7 separation, mm.
 #pragma once
+#include "study_batch.hpp"
 #include <functional>
 #include <optional>
 #include <string>
@@ -69,7 +70,7 @@ struct HipStiffnessResult {
   const HipSensitivity* sensitivity_of(const std::string& device) const;
 };
 
-using StudyProgress = std::function<void(double fraction, const std::string& label)>;
+
 
 /// Runs the trials; throws std::runtime_error naming the first failed trial.
 /// Needs at least two hip percentages.

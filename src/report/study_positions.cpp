@@ -6,6 +6,7 @@
 
 #include "atomic_file.hpp"
 #include "report_format.hpp"
+#include "study_batch.hpp"
 #include "svg_plot.hpp"
 #include "trial_output.hpp"
 #include "traction/batch.hpp"
@@ -44,12 +45,7 @@ std::string run_positions_study(const PositionsStudyOptions& o,
       where.emplace_back(dev, a);
     }
   }
-  BatchOptions batch;
-  batch.jobs = o.jobs;
-  batch.progress = [&](int done, int total) {
-    if (progress) progress(double(done) / total, std::to_string(done) + "/" + std::to_string(total) + " trials");
-  };
-  auto results = run_trials_or_throw(trials, batch);
+  auto results = run_study_trials(trials, o.jobs, progress);
   std::vector<Cell> cells;
   for (std::size_t i = 0; i < results.size(); ++i) {
     write_trial_outputs(o.out + "/trials/" + where[i].first + "_" + std::to_string(int(where[i].second)), *model,

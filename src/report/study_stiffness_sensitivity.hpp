@@ -11,6 +11,7 @@
 // grew; the "effect" of a group that ranks them is the larger of its two
 // |v − v0| of posterior C2–C7 (mm), taken over the angles.
 #pragma once
+#include "study_batch.hpp"
 #include <functional>
 #include <optional>
 #include <string>
@@ -88,7 +89,7 @@ struct StiffnessSensitivityResult {
   }
 };
 
-using StudyProgress = std::function<void(double fraction, const std::string& label)>;
+
 
 /// Runs the trials; throws std::runtime_error naming the first failed trial,
 /// std::invalid_argument for an unknown group or a factor <= 0.
