@@ -2,6 +2,7 @@
 // study's progress callback and the total wall time.
 #pragma once
 #include <chrono>
+#include <cstdio>
 #include <functional>
 #include <string>
 #include <vector>
@@ -27,6 +28,20 @@ inline std::vector<TrialResult> run_study_trials(const std::vector<TrialSpec>& t
   auto results = run_trials_or_throw(trials, batch);
   if (wall_s) *wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return results;
+}
+
+/// The closing "How this was made" section of a study's report.md: the exact
+/// command, where the numbers are (`files`), and the wall time of the batch.
+inline std::string how_made_section(const std::string& command_line, const std::string& files, bool trials_written,
+                                    double total_wall_s, const std::vector<double>& trial_wall_s) {
+  double sum = 0;
+  for (double w : trial_wall_s) sum += w;
+  char b[160];
+  std::snprintf(b, sizeof b, ". Wall time: %.1f s for %zu trials, %.2f s per trial on average.\n", total_wall_s,
+                trial_wall_s.size(), trial_wall_s.empty() ? 0.0 : sum / trial_wall_s.size());
+  return "## How this was made\n\n```\n" + (command_line.empty() ? std::string("(library call)") : command_line) +
+         "\n```\n\nAll numbers are in " + files +
+         (trials_written ? "; each trial's summary, time series and pictures are under `trials/`" : "") + b;
 }
 
 }  // namespace traction::report

@@ -343,13 +343,9 @@ std::string write_hip_stiffness_report(const HipStiffnessOptions& o, const HipSt
   md << "\n## Figures\n\nEach line plot has one line per hip stiffness against the traction angle; the farther the "
         "lines lie apart, the more the device depends on how stiffly the subject holds the hip.\n\n";
   for (const auto& [f, cap] : figs) md << "![" << f << "](" << f << ")\n\n*" << cap << "*\n\n";
-  md << "## How this was made\n\n```\n" << (o.command_line.empty() ? "(library call)" : o.command_line)
-     << "\n```\n\nAll numbers are in `results.csv` and `results.json`";
-  if (o.write_trials) md << "; each trial's summary, time series and pictures are under `trials/`";
-  double sum = 0;
-  for (const auto& c : r.cells) sum += c.wall_time_s;
-  md << ". Wall time: " << fixed(r.total_wall_time_s, 1) << " s for " << r.cells.size() << " trials, "
-     << fixed(r.cells.empty() ? 0 : sum / r.cells.size(), 2) << " s per trial on average.\n";
+  std::vector<double> trial_wall;
+  for (const auto& x : r.cells) trial_wall.push_back(x.wall_time_s);
+  md << how_made_section(o.command_line, "`results.csv` and `results.json`", o.write_trials, r.total_wall_time_s, trial_wall);
   write_file_atomic(o.out + "/report.md", md.str());
   return o.out + "/report.md";
 }

@@ -319,13 +319,9 @@ std::string write_stiffness_sensitivity_report(const StiffnessSensitivityOptions
         "numbering; the seed's own values are withheld from our copy, so there is nothing to compare against here.\n";
   md << "\n## Figures\n\n";
   for (const auto& [f, cap] : figs) md << "![" << f << "](" << f << ")\n\n*" << cap << "*\n\n";
-  md << "## How this was made\n\n```\n" << (o.command_line.empty() ? "(library call)" : o.command_line)
-     << "\n```\n\nAll numbers are in `results.csv` and `results.json`";
-  if (o.write_trials) md << "; each trial's summary, time series and pictures are under `trials/`";
-  double sum = 0;
-  for (const auto& row : r.rows) sum += row.wall_time_s;
-  md << ". Wall time: " << fixed(r.total_wall_time_s, 1) << " s for " << r.rows.size() << " trials, "
-     << fixed(r.rows.empty() ? 0 : sum / r.rows.size(), 2) << " s per trial on average.\n";
+  std::vector<double> trial_wall;
+  for (const auto& x : r.rows) trial_wall.push_back(x.wall_time_s);
+  md << how_made_section(o.command_line, "`results.csv` and `results.json`", o.write_trials, r.total_wall_time_s, trial_wall);
   write_file_atomic(o.out + "/report.md", md.str());
   return o.out + "/report.md";
 }
