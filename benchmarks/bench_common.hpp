@@ -24,9 +24,9 @@ inline TrialSpec standard_trial(const std::string& engine, const std::string& de
   return t;
 }
 
-/// Time steps of a trial (settle + traction).
-inline double steps_of(const TrialSpec& t) {
-  return (t.protocol.settle_s + t.protocol.profile.duration()) / t.protocol.dt;
+/// Time steps a trial ran (its settle, which lasts until at rest, + traction).
+inline double steps_of(const TrialSpec& t, const TrialResult& r) {
+  return (r.settle_time_s + t.protocol.profile.duration()) / t.protocol.dt;
 }
 
 /// 0.5 s settle, 1 s ramp, 0.5 s hold (as tests/backends/test_batch.cpp).
@@ -34,6 +34,7 @@ inline Protocol short_protocol() {
   Protocol p = protocol_by_name("ch45");
   p.name = "short";
   p.settle_s = 0.5;
+  p.settle_max_s = p.settle_s;  // a fixed settle (short, for speed)
   p.baseline_window_s = 0.1;
   p.measure_window_s = 0.1;
   p.profile.ramp_s = 1.0;

@@ -1,4 +1,4 @@
-// One trial: Model 2, Chapter 4–5 protocol (10 s ramp, 5 s hold, 2 s settle),
+// One trial: Model 2, Chapter 4–5 protocol (settle until at rest, 10 s ramp, 5 s hold),
 // 148 N, 30°, per engine and device; and its cost against the time step.
 #include <benchmark/benchmark.h>
 
@@ -8,7 +8,7 @@ namespace traction::bench {
 namespace {
 
 void set_counters(benchmark::State& st, const TrialSpec& t, const TrialResult& r) {
-  const double steps = steps_of(t);
+  const double steps = steps_of(t, r);
   st.counters["steps"] = steps;
   st.counters["substeps"] = r.substeps;
   // Per iteration, divided by the wall time (UseRealTime).

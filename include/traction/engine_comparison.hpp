@@ -27,7 +27,8 @@ struct ConfigurationAgreement {
   std::string worst;                 ///< where: "C45 posterior"
   double series_max_rel = 0.0;       ///< largest time-series difference over the peak of the series
   bool within_tolerance = false;     ///< every segment and side within tolerance
-  bool at_rest = false;              ///< every engine's trial ended at rest
+  bool at_rest = false;              ///< every engine's trial settled at rest (the protocol's rest_speed over
+                                     ///< the baseline window) and ended at rest (tol.rest_speed)
   bool ok() const { return within_tolerance && at_rest; }
 };
 

@@ -32,7 +32,13 @@ struct LoadProfile {
 struct Protocol {
   std::string name = "ch45";
   double dt = 1.0 / 360.0;       ///< s [seed §2.2.2]
+  /// Settling (spec §7: "until it is at rest"): at least settle_s, then on
+  /// until no body has moved faster than rest_speed over the whole baseline
+  /// window, and at most settle_max_s (then the result carries a warning).
+  /// settle_max_s <= settle_s gives a fixed settle of settle_s.
   double settle_s = 2.0;         ///< s [chosen]
+  double settle_max_s = 10.0;    ///< s [chosen]
+  double rest_speed = 1e-5;      ///< m/s (0.01 mm/s) [chosen]
   double baseline_window_s = 0.5;
   double measure_window_s = 1.0; ///< averaged over the last window of the trial
   LoadProfile profile;
@@ -78,6 +84,10 @@ struct TrialResult {
   Movement movement;
   double max_body_speed_end = 0.0;  ///< largest body (CoM) speed over the last second, m/s
   std::string fastest_body_end;     ///< the body that had it
+  double settle_time_s = 0.0;       ///< how long settling ran (protocol settle_s..settle_max_s), s
+  double max_body_speed_settle = 0.0;  ///< largest body speed over the baseline window, m/s
+  std::string fastest_body_settle;  ///< the body that had it
+  bool settled = false;             ///< settling ended at rest (max_body_speed_settle <= rest_speed)
   double wall_time_s = 0.0;
   std::vector<SeriesRow> series;
   std::vector<Pose2> poses_baseline, poses_traction;  ///< for drawing the spine

@@ -33,8 +33,8 @@ int compare(const CompareOptions& o) {
   int failures = 0, n = 0;
   const int total = int(o.models.size() * o.devices.size() * o.angles.size() * o.forces.size());
   if (!o.json)
-    std::printf("%-34s %10s %8s %-18s %9s  %-23s %-23s %s\n", "configuration", "max diff", "rel", "where", "series",
-                "end speed mm/s", "wall s", "ok");
+    std::printf("%-34s %10s %8s %-18s %9s  %-23s %-23s %-23s %s\n", "configuration", "max diff", "rel", "where",
+                "series", "settled s", "end speed mm/s", "wall s", "ok");
   for (const auto& model_name : o.models) {
     ModelOptions mo;
     mo.model = model_name;
@@ -52,10 +52,14 @@ int compare(const CompareOptions& o) {
           ProgressLine progress("compare-engines " + std::to_string(++n) + "/" + std::to_string(total));
           const auto c = compare_engines(t, engines, tol, [&](double fr, double ts) { progress(fr, ts); });
           failures += c.ok() ? 0 : 1;
-          std::string speeds, walls;
+          std::string settles, speeds, walls;
           nlohmann::ordered_json runs = nlohmann::ordered_json::array();
           for (const auto& r : c.runs) {
             char b[64];
+            // '!' marks a settle that reached settle_max_s without coming to rest.
+            std::snprintf(b, sizeof b, "%s%s %.2f%s", settles.empty() ? "" : ", ", r.engine.c_str(),
+                          r.result.settle_time_s, r.result.settled ? "" : "!");
+            settles += b;
             std::snprintf(b, sizeof b, "%s%s %.3g", speeds.empty() ? "" : ", ", r.engine.c_str(),
                           r.result.max_body_speed_end * 1e3);
             speeds += b;
@@ -73,8 +77,9 @@ int compare(const CompareOptions& o) {
                            {"at_rest", c.at_rest},
                            {"runs", runs}});
           } else {
-            std::printf("%-34s %7.2f um %8.4f %-18s %9.4f  %-23s %-23s %s\n", c.label.c_str(), c.max_diff_m * 1e6,
-                        c.max_rel, c.worst.c_str(), c.series_max_rel, speeds.c_str(), walls.c_str(),
+            std::printf("%-34s %7.2f um %8.4f %-18s %9.4f  %-23s %-23s %-23s %s\n", c.label.c_str(),
+                        c.max_diff_m * 1e6, c.max_rel, c.worst.c_str(), c.series_max_rel, settles.c_str(),
+                        speeds.c_str(), walls.c_str(),
                         c.ok() ? "yes" : (c.within_tolerance ? "NOT AT REST" : "NO"));
             std::fflush(stdout);
           }

@@ -45,6 +45,8 @@ int run(const RunOptions& o) {
       std::printf("%-6s %12.4f %12.4f\n", r.changes.names[i].c_str(), r.changes.segments[i].anterior * 1e3,
                   r.changes.segments[i].posterior * 1e3);
     std::printf("%-6s %12.4f %12.4f\n", "C2-C7", r.changes.c2c7.anterior * 1e3, r.changes.c2c7.posterior * 1e3);
+    std::printf("settled %.2f s (%s, fastest %.3g mm/s in the baseline window)\n", r.settle_time_s,
+                r.settled ? "at rest" : "NOT at rest", r.max_body_speed_settle * 1e3);
     std::printf("trunk lean %.2f deg, head moved %.2f mm, left backrest: %s, end speed %.3g mm/s, wall %.2f s\n",
                 rad2deg(r.movement.trunk_lean), r.movement.head_displacement * 1e3,
                 r.movement.left_backrest ? "yes" : "no", r.max_body_speed_end * 1e3, r.wall_time_s);

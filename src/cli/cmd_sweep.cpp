@@ -74,6 +74,8 @@ Protocol protocol_from(const json& v) {
     const double d = x.get<double>();
     if (k == "dt_s") p.dt = d;
     else if (k == "settle_s") p.settle_s = d;
+    else if (k == "settle_max_s") p.settle_max_s = d;
+    else if (k == "rest_speed_m_s") p.rest_speed = d;
     else if (k == "baseline_window_s") p.baseline_window_s = d;
     else if (k == "measure_window_s") p.measure_window_s = d;
     else if (k == "ramp_s") p.profile.ramp_s = d;
@@ -81,7 +83,8 @@ Protocol protocol_from(const json& v) {
     else if (k == "on_s") p.profile.on_s = d;
     else if (k == "period_s") p.profile.period_s = d;
     else if (k == "cycles") p.profile.cycles = static_cast<int>(d);
-    else bad("unknown protocol field '" + k + "' (known: base, name, dt_s, settle_s, baseline_window_s, "
+    else bad("unknown protocol field '" + k + "' (known: base, name, dt_s, settle_s, settle_max_s, rest_speed_m_s, "
+             "baseline_window_s, "
              "measure_window_s, ramp_s, hold_s, on_s, period_s, cycles)");
   }
   if (!(p.dt > 0)) bad("protocol '" + p.name + "': dt_s must be > 0");

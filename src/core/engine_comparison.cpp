@@ -55,7 +55,7 @@ ConfigurationAgreement compare_engines(const TrialSpec& trial, const std::vector
   c.at_rest = true;
   const auto ref = quantities(c.runs[0].result);
   for (const auto& run : c.runs) {
-    c.at_rest = c.at_rest && run.result.max_body_speed_end <= tol.rest_speed;
+    c.at_rest = c.at_rest && run.result.settled && run.result.max_body_speed_end <= tol.rest_speed;
     const auto q = quantities(run.result);
     for (std::size_t i = 0; i < q.size(); ++i) {
       const double d = std::abs(q[i].second - ref[i].second);

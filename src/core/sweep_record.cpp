@@ -164,6 +164,10 @@ std::string format_sweep_record(const SweepRecord& rec) {
     w.boolean("movement.left_backrest", r.movement.left_backrest);
     w.num("end_state.max_body_speed_mm_s", r.max_body_speed_end * kMm);
     w.str("end_state.fastest_body", r.fastest_body_end);
+    w.num("settle.time_s", r.settle_time_s);
+    w.num("settle.max_body_speed_mm_s", r.max_body_speed_settle * kMm);
+    w.str("settle.fastest_body", r.fastest_body_settle);
+    w.boolean("settle.at_rest", r.settled);
     w.strings("warnings", r.warnings);
   }
   const std::string body = w.s;
@@ -247,15 +251,19 @@ bool parse_sweep_record(const std::string& content, SweepRecord& out, std::strin
            num("movement.c2_rotation_deg", x.movement.c2_rotation) &&
            num("movement.trunk_lean_deg", x.movement.trunk_lean) &&
            num("end_state.max_body_speed_mm_s", x.max_body_speed_end, kMm) &&
-           str("end_state.fastest_body", x.fastest_body_end);
+           str("end_state.fastest_body", x.fastest_body_end) && num("settle.time_s", x.settle_time_s) &&
+           num("settle.max_body_speed_mm_s", x.max_body_speed_settle, kMm) &&
+           str("settle.fastest_body", x.fastest_body_settle);
     x.movement.c2_rotation = deg2rad(x.movement.c2_rotation);
     x.movement.trunk_lean = deg2rad(x.movement.trunk_lean);
     const auto lb = f.find("movement.left_backrest");
     const auto wn = f.find("warnings");
+    const auto sr = f.find("settle.at_rest");
     if (!good || lb == f.end() || lb->second.kind != Value::boolean || wn == f.end() ||
-        wn->second.kind != Value::strings)
+        wn->second.kind != Value::strings || sr == f.end() || sr->second.kind != Value::boolean)
       return fail(why, "missing result fields");
     x.movement.left_backrest = lb->second.b;
+    x.settled = sr->second.b;
     x.warnings = wn->second.list;
     x.engine = r.input("engine");
     x.model = r.input("model");

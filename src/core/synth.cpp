@@ -13,6 +13,7 @@ Protocol quick_protocol() {
   Protocol p = protocol_by_name("ch45");
   p.name = "quick";
   p.settle_s = 1.0;
+  p.settle_max_s = p.settle_s;  // a fixed settle (short, for speed)
   p.baseline_window_s = 0.25;
   p.measure_window_s = 0.25;
   p.profile.ramp_s = 2.0;

@@ -139,25 +139,54 @@ TrialResult run_trial(const TrialSpec& spec, const ProgressFn& progress) {
   r.substeps = sim->substeps();
 
   const double dt = spec.protocol.dt;
-  const int n_settle = static_cast<int>(std::lround(spec.protocol.settle_s / dt));
+  const int n_settle_min = static_cast<int>(std::lround(spec.protocol.settle_s / dt));
+  const int n_settle_max = std::max(n_settle_min, static_cast<int>(std::lround(spec.protocol.settle_max_s / dt)));
   const int n_base = std::max(1, static_cast<int>(std::lround(spec.protocol.baseline_window_s / dt)));
   const int n_trial = static_cast<int>(std::lround(spec.protocol.profile.duration() / dt));
   const int n_meas = std::max(1, static_cast<int>(std::lround(spec.protocol.measure_window_s / dt)));
   const int n_rest = std::max(1, static_cast<int>(std::lround(1.0 / dt)));
-  const int n_total = n_settle + n_trial;
   const int hip = m.joint_index("hip");
+  // Progress counts the minimum settle; a longer one holds the fraction below
+  // the traction's share until it ends.
+  const int n_total = n_settle_min + n_trial;
   int report_every = std::max(1, n_total / 100);
 
-  // Settle under gravity, baseline over the end of it.
-  Averager base;
+  // Settle under gravity until at rest (at least n_settle_min steps, at most
+  // n_settle_max); the baseline is the mean over the last n_base steps, kept
+  // in a ring, and "at rest" means no body was faster than rest_speed in them.
   forces.set_traction_force(0.0);
-  for (int k = 0; k < n_settle; ++k) {
+  std::vector<std::vector<SidePair>> ring(n_base);
+  std::vector<std::pair<int, double>> ring_speed(n_base);
+  int k = 0, last_fast = -1;
+  for (;;) {
     sim->step(forces);
     check_state(m, r.scene, sim->state());
-    if (k >= n_settle - n_base) base.add(disc_heights(m, sim->state()));
-    if (progress && k % report_every == 0) progress(double(k) / n_total, sim->state().t);
+    ring[k % n_base] = disc_heights(m, sim->state());
+    ring_speed[k % n_base] = fastest(m, sim->state());
+    if (ring_speed[k % n_base].second > spec.protocol.rest_speed) last_fast = k;
+    if (progress && k % report_every == 0) progress(std::min(double(k) / n_total, double(n_settle_min) / n_total), sim->state().t);
+    ++k;
+    if (k >= n_settle_max || (k >= n_settle_min && k - 1 - last_fast >= n_base)) break;
   }
-  if (base.n == 0) base.add(disc_heights(m, sim->state()));
+  Averager base;
+  const int n_window = std::min(k, n_base);
+  for (int i = k - n_window; i < k; ++i) {
+    base.add(ring[i % n_base]);
+    const auto& [b, v] = ring_speed[i % n_base];
+    if (b >= 0 && v > r.max_body_speed_settle) {
+      r.max_body_speed_settle = v;
+      r.fastest_body_settle = m.body(b).name;
+    }
+  }
+  r.settle_time_s = k * dt;
+  r.settled = r.max_body_speed_settle <= spec.protocol.rest_speed;
+  if (!r.settled && n_settle_max > n_settle_min) {
+    std::ostringstream w;
+    w << "not at rest after settling for " << r.settle_time_s << " s (settle_max_s): body '" << r.fastest_body_settle
+      << "' moved at " << r.max_body_speed_settle * 1e3 << " mm/s in the baseline window (rest_speed "
+      << spec.protocol.rest_speed * 1e3 << " mm/s)";
+    r.warnings.push_back(w.str());
+  }
   r.baseline = base.mean();
   const SimState s_base = sim->state();
   r.poses_baseline = poses_of(s_base);
@@ -169,7 +198,7 @@ TrialResult run_trial(const TrialSpec& spec, const ProgressFn& progress) {
   std::vector<int> back_contacts;
   for (std::size_t i = 0; i < m.contacts().size(); ++i)
     if (m.contacts()[i].plane == "backrest") back_contacts.push_back(static_cast<int>(i));
-  for (int k = 0; k < n_trial; ++k) {
+  for (k = 0; k < n_trial; ++k) {
     const double t = (k + 1) * dt;  // force reached at the end of the step (seed: target at step 3600)
     forces.set_traction_force(spec.force * spec.protocol.profile.fraction(t));
     sim->step(forces);
@@ -194,7 +223,7 @@ TrialResult run_trial(const TrialSpec& spec, const ProgressFn& progress) {
       row.hip_angle = hip >= 0 ? joint_coords(m, hip, s).q[2] : 0.0;
       r.series.push_back(std::move(row));
     }
-    if (progress && (n_settle + k) % report_every == 0) progress(double(n_settle + k) / n_total, s.t);
+    if (progress && (n_settle_min + k) % report_every == 0) progress(double(n_settle_min + k) / n_total, s.t);
   }
   const SimState& s_end = sim->state();
   r.poses_traction = poses_of(s_end);

@@ -37,6 +37,10 @@ nlohmann::ordered_json summary_json(const TrialResult& r) {
                    {"trunk_lean_deg", rad2deg(r.movement.trunk_lean)},
                    {"left_backrest", r.movement.left_backrest}};
   j["end_state"] = {{"max_body_speed_mm_s", r.max_body_speed_end * kMm}, {"fastest_body", r.fastest_body_end}};
+  j["settle"] = {{"time_s", r.settle_time_s},
+                 {"max_body_speed_mm_s", r.max_body_speed_settle * kMm},
+                 {"fastest_body", r.fastest_body_settle},
+                 {"at_rest", r.settled}};
   j["warnings"] = r.warnings;
   j["wall_time_s"] = r.wall_time_s;
   return j;

@@ -15,6 +15,7 @@ namespace {
 Protocol short_protocol() {
   Protocol p = protocol_by_name("ch45");
   p.settle_s = 0.2;
+  p.settle_max_s = p.settle_s;  // a fixed settle (short, for speed)
   p.baseline_window_s = 0.05;
   p.measure_window_s = 0.05;
   p.profile.ramp_s = 0.3;

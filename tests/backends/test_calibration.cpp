@@ -18,6 +18,7 @@ Protocol short_protocol() {
   Protocol p = protocol_by_name("ch45");
   p.name = "short";
   p.settle_s = 0.5;
+  p.settle_max_s = p.settle_s;  // a fixed settle (short, for speed)
   p.baseline_window_s = 0.1;
   p.measure_window_s = 0.1;
   p.profile.ramp_s = 1.0;

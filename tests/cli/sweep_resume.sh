@@ -14,7 +14,7 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 engines=()
 for e in bullet ode; do
   cat > "$W/probe.json" <<J
-{"engines": ["$e"], "protocols": [{"base": "ch45", "name": "probe", "settle_s": 0.02, "baseline_window_s": 0.01,
+{"engines": ["$e"], "protocols": [{"base": "ch45", "name": "probe", "settle_s": 0.02, "settle_max_s": 0.02, "baseline_window_s": 0.01,
  "measure_window_s": 0.01, "ramp_s": 0.02, "hold_s": 0.02}]}
 J
   "$T" sweep "$W/probe.json" --out "$W/probe_$e" -q > /dev/null 2>&1 && engines+=("\"$e\"")
@@ -31,7 +31,7 @@ cat > "$W/grid.json" <<J
   "angles_deg": [10, 25, 40],
   "forces_N": [148],
   "engines": [$list],
-  "protocols": [{"base": "ch45", "name": "short", "settle_s": 0.5, "baseline_window_s": 0.1,
+  "protocols": [{"base": "ch45", "name": "short", "settle_s": 0.5, "settle_max_s": 0.5, "baseline_window_s": 0.1,
                  "measure_window_s": 0.1, "ramp_s": 1.0, "hold_s": 0.5}]
 }
 J

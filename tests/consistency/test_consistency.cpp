@@ -1,7 +1,9 @@
 // Cross-engine consistency (issue 4): Model 1 and Model 2, both devices,
 // 10/20/30/40° at 148 N, on every built engine. Every segment and side must
 // agree within 5 µm or 1% of its magnitude, whichever is larger, and every
-// trial must end at rest (no body faster than 1 mm/s over its last second).
+// trial must have settled at rest before traction (no body faster than
+// 0.01 mm/s over the baseline window: the protocol's rest_speed) and end at
+// rest (no body faster than 1 mm/s over its last second).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -36,18 +38,6 @@ std::vector<Config> configs() {
   return v;
 }
 
-/// Configurations known to miss the tolerance, with the reason. They are run and
-/// reported like the others; the test asserts that they still miss, so that a
-/// fix (or a change of cause) is noticed and the entry removed. Never add one
-/// to make the suite pass: add it with its measured numbers and an open issue.
-bool known_disagreement(const Config& c) {
-  // model2 inclined 40°: anterior C2–C7 ends 6.6 µm apart (1.9 % of 0.34 mm;
-  // tolerance 5 µm). Not friction: with mu = 0 the gap is 10 µm. Both engines
-  // are converged in their step (Bullet 1..685 substeps, ODE 1..16), so the
-  // engines realise something differently; open, see docs/engines.md.
-  return c.model == "model2" && c.device == "inclined" && c.angle_deg == 40.0;
-}
-
 class Consistency : public ::testing::TestWithParam<Config> {};
 
 TEST_P(Consistency, EnginesAgreeAtTheEndOfTheTrial) {
@@ -68,11 +58,12 @@ TEST_P(Consistency, EnginesAgreeAtTheEndOfTheTrial) {
   for (const auto& r : a.runs)
     std::printf(" %s %.4f mm/s (%.2f s)", r.engine.c_str(), r.result.max_body_speed_end * 1e3, r.result.wall_time_s);
   std::printf("\n");
-  for (const auto& r : a.runs)
+  for (const auto& r : a.runs) {
+    // Both ends of the change at rest: the baseline (settling) and the hold.
+    EXPECT_TRUE(r.result.settled) << r.engine << " baseline not at rest: " << r.result.fastest_body_settle << " at "
+                                  << r.result.max_body_speed_settle * 1e3 << " mm/s after " << r.result.settle_time_s
+                                  << " s";
     EXPECT_LE(r.result.max_body_speed_end, tol.rest_speed) << r.engine << " did not come to rest";
-  if (known_disagreement(c)) {
-    EXPECT_FALSE(a.within_tolerance) << "a known disagreement now agrees: remove it from known_disagreement()";
-    return;
   }
   EXPECT_TRUE(a.within_tolerance) << "largest difference " << a.max_diff_m * 1e6 << " um at " << a.worst;
 }

@@ -121,7 +121,7 @@ class ImplicitStep {
   bool any_implicit_ = false;
   int count_dofs_ = 0, count_dofs_implicit_ = 0, count_lines_implicit_ = 0, count_contacts_implicit_ = 0;
   // Scratch, sized once.
-  Eigen::MatrixXd minv_, K_, C_, A_;
+  Eigen::MatrixXd minv_, M_, K_, C_, A_;
   Eigen::VectorXd v0_, dve_, rhs_, row_;
   std::vector<btScalar> unit_, out_, delta_;
   std::vector<Vec2> pivot_W_;                  ///< per joint, the child's anchor, world
@@ -130,8 +130,12 @@ class ImplicitStep {
   btAlignedObjectArray<btMatrix3x3> scratch_m_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
 
-  /// M^-1 at the configuration of the last articulated-body pass.
+  /// M^-1 at the configuration of the last articulated-body pass (Bullet's,
+  /// one column per DOF: used once, to classify the elements).
   void inverse_mass(btMultiBody& mb);
+  /// M_ = sum over bodies of m Jv^T Jv + Ixx Jw^T Jw at s, from the core's
+  /// kinematics in the multibody's coordinates (needs prepare_pivots(s)).
+  void mass_matrix(const SimState& s);
   /// row_ = d(u . p)/dq for world point p on body b (sign +1) or its negative.
   void add_point_row(const SimState& s, int b, const Vec2& p_W, const Vec2& u, double sign);
   void prepare_pivots(const SimState& s);

@@ -11,10 +11,15 @@
 // (which are the core's joint coordinates). Backward Euler on the
 // linearisation at the start of the step,
 //   M (v' - v) = h [f - K h v' - C (v' - v)]   (f = every load at (q, v), bias included)
-// gives (I + M^-1 (h C + h^2 K)) dv = dv_e - h^2 M^-1 K v. At rest (v = v' = 0)
-// this is f(q) = 0: the laws' own equilibrium, whatever K and C are; as h -> 0
-// it is the laws' dynamics. Positions then follow with v' (Bullet's own
-// stepPositionsMultiDof), as in the explicit mode.
+// gives (M + h C + h^2 K) dv = M dv_e - h^2 K v, with dv_e = h M^-1 (f + bias)
+// Bullet's explicit velocity change. At rest (v = v' = 0) this is f(q) = 0:
+// the laws' own equilibrium, whatever K and C are; as h -> 0 it is the laws'
+// dynamics. M is formed from the core's kinematics (sum of m Jv^T Jv +
+// Ixx Jw^T Jw over the bodies: the rigid bodies Bullet's ABA integrates, so
+// the same M to round-off, checked against Bullet's M^-1 when the step is
+// set up); that is 13 small Jacobians per step instead of one Bullet pass per
+// DOF for M^-1, which took 46% of a Model 2 trial. Positions then follow with
+// v' (Bullet's own stepPositionsMultiDof), as in the explicit mode.
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -83,6 +88,7 @@ ImplicitStep::ImplicitStep(const Model& m, const Scene& sc, const LinkMap& map, 
     contact_plane_.push_back(sc.planes[plane]);
   }
   minv_.setZero(n_, n_);
+  M_.setZero(n_, n_);
   K_.setZero(n_, n_);
   C_.setZero(n_, n_);
   A_.setZero(n_, n_);
@@ -102,6 +108,16 @@ ImplicitStep::ImplicitStep(const Model& m, const Scene& sc, const LinkMap& map, 
   mb.computeAccelerationsArticulatedBodyAlgorithmMultiDof(0.0, scratch_r_, scratch_v_, scratch_m_, false, false, false);
   inverse_mass(mb);
   prepare_pivots(s);
+  // The core's M must be the inverse of Bullet's M^-1: a model element the
+  // Jacobians below do not describe would make the implicit step wrong.
+  mass_matrix(s);
+  const double err = (M_ * minv_ - Eigen::MatrixXd::Identity(n_, n_)).cwiseAbs().maxCoeff();
+  if (!(err < 1e-8)) {
+    std::ostringstream e;
+    e << "bullet: the core's mass matrix is not the inverse of Bullet's M^-1 (max |M M^-1 - I| = " << err
+      << "); the implicit step cannot be used for this model (TRACTION_BULLET_INTEGRATOR=explicit avoids it)";
+    throw std::logic_error(e.str());
+  }
   auto w_of_row = [&] { return row_.dot(minv_ * row_); };
 
   dof_implicit_.assign(m.joint_count(), {false, false, false});
@@ -160,6 +176,27 @@ void ImplicitStep::inverse_mass(btMultiBody& mb) {
   minv_ = A_;
 }
 
+void ImplicitStep::mass_matrix(const SimState& s) {
+  M_.setZero();
+  for (int b = 0; b < model_.body_count(); ++b) {
+    if (parent_joint_[b] < 0) continue;  // the fixed base
+    const auto& B = model_.body(b);
+    const Vec2 c = s.bodies[b].pose.p;  // the body frame is at the CoM
+    for (const Vec2& u : {Vec2(1.0, 0.0), Vec2(0.0, 1.0)}) {
+      row_.setZero();
+      add_point_row(s, b, c, u, 1.0);
+      M_.noalias() += B.mass * row_ * row_.transpose();
+    }
+    // The body turns by the sum of the theta rates on its path to the base.
+    row_.setZero();
+    for (int j = parent_joint_[b]; j >= 0; j = parent_joint_[model_.joint_parent(j)]) {
+      const int q = dof_index_[j][static_cast<int>(Dof::theta)];
+      if (q >= 0) row_(q) += 1.0;
+    }
+    M_.noalias() += B.inertia.x() * row_ * row_.transpose();
+  }
+}
+
 void ImplicitStep::prepare_pivots(const SimState& s) {
   for (int j = 0; j < model_.joint_count(); ++j)
     pivot_W_[j] = s.bodies[model_.joint_child(j)].pose.to_world(model_.anchor_in_child(j));
@@ -195,8 +232,9 @@ void ImplicitStep::advance_velocities(btMultiBody& mb, const SimState& s, const 
   if (!any_implicit_) return;  // nothing stiff: exactly the explicit mode's step
   vel = mb.getVelocityVector();
   for (int i = 0; i < n_; ++i) dve_(i) = vel[6 + i] - v0_(i);
-  // 2. M^-1 at q (from the pass just made).
-  inverse_mass(mb);
+  // 2. M at q.
+  prepare_pivots(s);
+  mass_matrix(s);
   // 3. K and C of the implicit elements, at s.
   K_.setZero();
   C_.setZero();
@@ -207,7 +245,6 @@ void ImplicitStep::advance_velocities(btMultiBody& mb, const SimState& s, const 
     K_(q, q) += d.eval.stiffness;
     C_(q, q) += d.eval.damping;
   }
-  prepare_pivots(s);
   for (const LineLoad& l : loads.lines) {
     // The tension-only law depends on (L, Ld) only while it pulls; clamped at
     // zero (shortening fast) or slack it is locally constant.
@@ -246,10 +283,10 @@ void ImplicitStep::advance_velocities(btMultiBody& mb, const SimState& s, const 
       add_rank_one(pl.stiffness, pl.damping);
     }
   }
-  // 4. (I + M^-1 (h C + h^2 K)) dv = dv_e - h^2 M^-1 K v.
-  A_.noalias() = minv_ * (h * C_ + (h * h) * K_);
-  A_.diagonal().array() += 1.0;
-  rhs_.noalias() = dve_ - (h * h) * (minv_ * (K_ * v0_));
+  // 4. (M + h C + h^2 K) dv = M dv_e - h^2 K v.
+  A_ = M_ + h * C_ + (h * h) * K_;
+  rhs_.noalias() = M_ * dve_;
+  rhs_.noalias() -= (h * h) * (K_ * v0_);
   lu_.compute(A_);
   const Eigen::VectorXd dv = lu_.solve(rhs_);
   for (int i = 0; i < n_; ++i) delta_[6 + i] = dv(i) - dve_(i);
