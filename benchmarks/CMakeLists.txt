@@ -6,6 +6,6 @@ target_link_libraries(traction_bench PRIVATE traction::core traction::backends t
 set_target_properties(traction_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/benchmarks)
 
 # The discrepancy workflow's hidden-effect grid (docs/discovery.md): a plain program.
-add_executable(traction_discovery_grid discovery_grid.cpp)
+add_executable(traction_discovery_grid discovery_grid.cpp discovery_grid_size.cpp discovery_grid_report.cpp)
 target_link_libraries(traction_discovery_grid PRIVATE traction::core traction::backends traction::report)
 set_target_properties(traction_discovery_grid PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/benchmarks)

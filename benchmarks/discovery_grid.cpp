@@ -1,13 +1,21 @@
-// The hidden-effect benchmark of the discrepancy workflow (not run by ctest):
-// effects x noncentrality lambda x noise resamples, plus null runs, on the ODE
-// engine; writes a confusion matrix and the recovery / false-name rates.
+// The hidden-effect benchmark of the discrepancy workflow (not run by ctest;
+// shared/spec/discrepancy-workflow.md, "Tests on hidden effects"): effects x
+// noncentrality lambda x noise resamples, plus as many null runs; writes the
+// confusion matrix, the rates, the effect sizes and the cosines between the
+// effects' changes at those sizes.
 //
-//   traction_discovery_grid [--reps N] [--lambdas 20,40] [--noise-mm SD]
-//        [--protocol quick|ch45] [--angles 10,40] [--effects a,b,...] [--out DIR]
+//   traction_discovery_grid [--reps N] [--null-reps N] [--lambdas 20,40] [--noise-mm SD]
+//        [--protocol quick|ch45] [--angles 10,20,30,40] [--effects a,b,...]
+//        [--engine bullet|ode] [--jobs 2] [--bootstrap 200] [--signature-lambda 10]
+//        [--out DIR] [--sizes-only]
+//        [--curve EFFECT]   (lambda and direction along one effect's range, then exit)
 //
-// Effect size: the value v with lambda = |(I - H) dy(v)|^2 / sigma^2 (H: the
-// base's free parameters; none here), found from the signature and corrected
-// once by a real simulation at v.
+// Effect size: the value v with lambda = |(I - H) dy(v)|^2 / sigma^2 within 5%
+// of the target (H = 0: no base parameter is freed), by a root-find on the real
+// simulated lambda (discovery_grid_size.hpp). Runs are ordered by resample
+// (every cell once, then again), and the outputs are rewritten after each
+// resample, so an interrupted benchmark leaves balanced partial results.
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -17,132 +25,195 @@
 #include <vector>
 
 #include "atomic_file.hpp"
+#include "discovery_grid_report.hpp"
+#include "discovery_grid_size.hpp"
 #include "traction/backend.hpp"
 #include "traction/discrepancy.hpp"
 
 using namespace traction;
+using namespace traction::bench;
 
 namespace {
+
 std::vector<std::string> split(const std::string& s) {
   std::vector<std::string> out;
   std::stringstream ss(s);
   for (std::string x; std::getline(ss, x, ',');) out.push_back(x);
   return out;
 }
+
+/// A run's noise seed from its cell and resample (independent of which other
+/// cells are in the grid): FNV-1a of the cell name, mixed with the resample.
+std::uint64_t run_seed(const std::string& cell, int rep) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : cell) h = (h ^ c) * 1099511628211ull;
+  return h ^ (0x9E3779B97F4A7C15ull * std::uint64_t(rep + 1));
+}
+
+struct Cell {
+  std::string truth;  // "none" for the null runs
+  EffectSize size;
+  std::string key() const { return truth == "none" ? truth : truth + "@" + std::to_string(int(size.lambda_target)); }
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  int reps = 5;
-  double noise = 0.1;
-  std::string protocol = "quick", out = "results/discovery_grid", base_name = "model1-ch5";
-  std::vector<double> lambdas{20, 40}, angles{10, 40};
+  int reps = 10, null_reps = -1, jobs = 2, bootstrap = 200;  // null_reps < 0: as reps
+  double noise = 0.1, signature_lambda = DiscoveryOptions{}.signature_lambda;
+  bool sizes_only = false;
+  std::string curve;  // --curve EFFECT: print lambda and directions along the effect's range, then exit
+  std::string protocol = "quick", out = "results/discovery_grid", base_name = "model1-ch5", engine = "bullet";
+  std::vector<double> lambdas{20, 40}, angles{10, 20, 30, 40};
   std::vector<std::string> effects = effect_registry().names();
-  for (int i = 1; i + 1 < argc; i += 2) {
-    const std::string a = argv[i], v = argv[i + 1];
+  std::string command = "traction_discovery_grid";
+  for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--sizes-only") {
+      sizes_only = true;
+      continue;
+    }
+    if (i + 1 >= argc) {
+      std::fprintf(stderr, "option %s needs a value\n", a.c_str());
+      return 2;
+    }
+    const std::string v = argv[++i];
     if (a == "--reps") reps = std::atoi(v.c_str());
+    else if (a == "--null-reps") null_reps = std::atoi(v.c_str());
+    else if (a == "--signature-lambda") signature_lambda = std::atof(v.c_str());
     else if (a == "--noise-mm") noise = std::atof(v.c_str());
     else if (a == "--protocol") protocol = v;
     else if (a == "--out") out = v;
     else if (a == "--base") base_name = v;
+    else if (a == "--engine") engine = v;
+    else if (a == "--jobs") jobs = std::atoi(v.c_str());
+    else if (a == "--bootstrap") bootstrap = std::atoi(v.c_str());
     else if (a == "--effects") effects = split(v);
+    else if (a == "--curve") curve = v;
     else if (a == "--lambdas") { lambdas.clear(); for (auto& x : split(v)) lambdas.push_back(std::atof(x.c_str())); }
     else if (a == "--angles") { angles.clear(); for (auto& x : split(v)) angles.push_back(std::atof(x.c_str())); }
     else { std::fprintf(stderr, "unknown option %s\n", a.c_str()); return 2; }
   }
+  const auto t0 = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   register_builtin_backends();
   PredictOptions po;
-  po.engine = "ode";
+  po.engine = engine;
   po.protocol = discovery_protocol(protocol);
-  po.jobs = 2;
+  po.jobs = jobs;
   const ModelSpec base = load_model_spec(base_name);
-  auto cache = std::make_shared<EvaluationCache>();
   SynthOptions so;
   so.angles_deg = angles;
   so.predict = po;
   const auto pts0 = fit_points(synthesize(base, so));
-  const auto y0 = predict(base, pts0, po);
-  const double sigma = noise * 1e-3;
-  auto lambda_of = [&](const ModelSpec& s) {
-    const auto y = predict(s, pts0, po);
-    double l = 0;
-    for (std::size_t i = 0; i < y.size(); ++i) l += std::pow((y[i] - y0[i]) / sigma, 2);
-    return l;
+  int grid_sims = 0;
+  const GridPredictor grid = [&](const ModelSpec& s) {
+    ++grid_sims;
+    return predict(s, pts0, po);
   };
+  const auto y0 = grid(base);
+  const double sigma = noise * 1e-3;
+  if (!curve.empty()) {
+    const auto e = effect_registry().get(curve);
+    std::printf("%s", effect_curve(base, *e, y0, sigma, grid).c_str());
+    return 0;
+  }
+
+  // Effect sizes.
+  std::vector<EffectSize> sizes;
+  std::vector<Cell> cells{{"none", {}}};
+  for (const auto& en : effects) {
+    const auto e = effect_registry().get(en);
+    for (double lt : lambdas) {
+      EffectSize z = calibrate_effect_size(base, *e, y0, sigma, lt, grid);
+      std::fprintf(stderr, "size %-22s lambda %3.0f: value %.5g, lambda %.2f%s (bound %.4g: lambda %.1f; %d sims)\n",
+                   en.c_str(), lt, z.value, z.lambda_actual, z.reachable ? "" : " UNREACHABLE", z.bound,
+                   z.lambda_at_bound, z.evaluations);
+      sizes.push_back(z);
+      if (z.reachable) cells.push_back({en, z});
+    }
+  }
+  // |cos| between the effects' changes dy at the calibrated sizes, per lambda
+  // (at the bound where the target is unreachable).
+  std::vector<std::vector<std::vector<double>>> cosines;
+  for (std::size_t l = 0; l < lambdas.size(); ++l) {
+    std::vector<std::vector<double>> dys;
+    for (std::size_t i = 0; i < effects.size(); ++i) {
+      std::vector<double> d = sizes[i * lambdas.size() + l].y;
+      for (std::size_t k = 0; k < d.size(); ++k) d[k] -= y0[k];
+      dys.push_back(d);
+    }
+    cosines.emplace_back(effects.size(), std::vector<double>(effects.size(), 1.0));
+    for (std::size_t i = 0; i < effects.size(); ++i)
+      for (std::size_t j = 0; j < effects.size(); ++j) cosines[l][i][j] = abs_cosine(dys[i], dys[j]);
+  }
+
+  GridSettings g;
+  g.base = base_name, g.engine = engine, g.protocol = protocol, g.command = command;
+  g.angles = angles, g.lambdas = lambdas, g.noise_mm = noise, g.reps = reps, g.bootstrap = bootstrap;
+  g.null_reps = null_reps < 0 ? reps : null_reps;
+  g.signature_lambda = signature_lambda;
+  g.points = int(pts0.size());
+  std::vector<RunOutcome> runs;
+  auto write = [&] {
+    g.wall_s = elapsed();
+    g.evaluations = grid_sims;
+    const std::string md = confusion_markdown(g, sizes, effects, cosines, runs);
+    report::write_file_atomic(out + "/confusion.md", md);
+    report::write_file_atomic(out + "/confusion.csv", confusion_csv(runs));
+    report::write_file_atomic(out + "/runs.csv", runs_csv(runs));
+    report::write_file_atomic(out + "/sizes.csv", sizes_csv(sizes));
+    return md;
+  };
+  if (sizes_only) {
+    std::printf("%s", write().c_str());
+    return 0;
+  }
+
   DiscoveryOptions dopt;
   dopt.predict = po;
   dopt.noise_mm = noise;
-  dopt.bootstrap = 50;
+  dopt.bootstrap = bootstrap;
+  dopt.signature_lambda = signature_lambda;
+  dopt.profile_evaluations = 0;  // the interval is not scored here (Wald interval instead): 4 simulations saved per name
   dopt.max_effects = 2;
-  dopt.cache = cache;
-  std::map<std::string, std::map<std::string, int>> confusion;  // truth -> named
-  std::map<std::string, int> runs;
-  std::ostringstream log;
-  log << "truth,lambda_target,lambda_actual,value,rep,named,value_fit\n";
-  std::uint64_t seed = 1000;
-  auto run = [&](const std::string& truth, const ModelSpec& s, double lt, double la, double v, const std::string& key) {
-    for (int k = 0; k < reps; ++k) {
+  dopt.cache = std::make_shared<EvaluationCache>();
+  if (null_reps < 0) null_reps = reps;
+  const std::size_t total = std::size_t(reps) * (cells.size() - 1) + std::size_t(null_reps);
+  for (int k = 0; k < std::max(reps, null_reps); ++k) {
+    for (const Cell& c : cells) {
+      if (k >= (c.truth == "none" ? null_reps : reps)) continue;
       SynthOptions o = so;
       o.noise_mm = noise;
-      o.seed = seed++;
-      const auto r = discover(base, fit_points(synthesize(s, o)), dopt);
-      std::string named = r.named.empty() ? (r.ambiguous.empty() ? "none" : "ambiguous") : r.named[0].effect;
-      confusion[key][named]++;
-      runs[key]++;
-      log << truth << "," << lt << "," << la << "," << v << "," << k << "," << named << ","
-          << (r.named.empty() ? NAN : r.named[0].values[0]) << "\n";
-      std::fprintf(stderr, "%s lambda %.0f rep %d -> %s\n", truth.c_str(), lt, k, named.c_str());
+      o.seed = run_seed(c.key(), k);
+      const std::vector<double> truth_y = c.truth == "none" ? y0 : c.size.y;
+      o.predictor = [&](const ModelSpec&, const std::vector<FitPoint>&) { return truth_y; };
+      const auto pts = fit_points(synthesize(base, o));
+      DiscoveryOptions d = dopt;
+      d.seed = o.seed;
+      const DiscoveryResult r = discover(base, pts, d);
+      grid_sims += r.evaluations;  // simulations not found in the shared cache
+      RunOutcome ro = outcome_of(r, c.truth);
+      if (c.truth != "none") {
+        double noise_chi2 = 0;  // data - truth = the noise
+        for (std::size_t i = 0; i < pts.size(); ++i) noise_chi2 += std::pow((pts[i].measured - truth_y[i]) / sigma, 2);
+        ro.gain_at_truth = r.chi2_before - noise_chi2;
+        ro.fit_shortfall = ro.gain_at_truth - ro.truth_gain;
+      }
+      ro.lambda_target = c.size.lambda_target, ro.lambda_actual = c.size.lambda_actual, ro.value = c.size.value;
+      ro.rep = k, ro.seed = o.seed;
+      runs.push_back(ro);
+      const double t = elapsed();
+      std::fprintf(stderr, "[%zu/%zu] %s rep %d -> %s%s (best %s, runner-up %s, dAICc %.1f; %d sims, %.0f s) "
+                   "elapsed %.1f min, ETA %.1f min\n",
+                   runs.size(), total, c.key().c_str(), k, ro.first.c_str(),
+                   ro.first == "ambiguous" ? (ro.truth_in_ambiguity_set ? " (truth in set)" : " (truth not in set)") : "",
+                   ro.best.c_str(), ro.runner_up.c_str(), ro.delta_aicc, r.evaluations, r.wall_time_s, t / 60,
+                   t / runs.size() * (total - runs.size()) / 60);
     }
-  };
-  run("none", base, 0, 0, 0, "none");
-  for (const auto& en : effects) {
-    const auto e = effect_registry().get(en);
-    const auto p = e->parameters()[0];
-    ModelSpec sp = base;
-    apply_effect(sp, *e, {p.neutral + p.step});
-    const double l1 = lambda_of(sp);  // lambda per step^2
-    for (double lt : lambdas) {
-      double v = p.neutral + p.step * std::sqrt(lt / std::max(l1, 1e-12));
-      v = std::clamp(v, p.lower, p.upper);
-      ModelSpec s = base;
-      apply_effect(s, *e, {v});
-      double la = lambda_of(s);
-      v = std::clamp(p.neutral + (v - p.neutral) * std::sqrt(lt / std::max(la, 1e-12)), p.lower, p.upper);  // one secant correction
-      s = base;
-      apply_effect(s, *e, {v});
-      la = lambda_of(s);
-      run(en, s, lt, la, v, en + "@" + std::to_string(int(lt)));
-    }
+    write();
   }
-  std::ostringstream md, csv;
-  md << "# Discovery benchmark: confusion matrix\n\nBase `" << base_name << "`, protocol `" << protocol << "`, angles";
-  for (double a : angles) md << " " << a;
-  md << ", noise " << noise << " mm, " << reps << " resamples per cell.\n\n| truth @ λ | runs | correct | named (count) |\n|---|---|---|---|\n";
-  csv << "truth,runs,named,count\n";
-  double null_false = 0;
-  std::map<int, std::pair<int, int>> by_lambda;
-  for (const auto& [key, row] : confusion) {
-    const std::string truth = key.substr(0, key.find('@'));
-    const int correct = row.count(truth) ? row.at(truth) : 0;
-    md << "| " << key << " | " << runs[key] << " | " << correct << " | ";
-    for (const auto& [n, c] : row) md << n << " " << c << "; ", csv << key << "," << runs[key] << "," << n << "," << c << "\n";
-    md << " |\n";
-    if (key == "none") {
-      for (const auto& [n, c] : row)
-        if (n != "none" && n != "ambiguous") null_false += c;
-    } else {
-      const int l = std::atoi(key.substr(key.find('@') + 1).c_str());
-      by_lambda[l].first += correct;
-      by_lambda[l].second += runs[key];
-    }
-  }
-  md << "\n";
-  for (const auto& [l, v] : by_lambda)
-    md << "- λ = " << l << ": correct name in " << v.first << " / " << v.second << " = "
-       << (100.0 * v.first / std::max(1, v.second)) << "%\n";
-  md << "- no effect: false name in " << null_false << " / " << runs["none"] << "\n";
-  report::write_file_atomic(out + "/confusion.md", md.str());
-  report::write_file_atomic(out + "/confusion.csv", csv.str());
-  report::write_file_atomic(out + "/runs.csv", log.str());
-  std::printf("%s", md.str().c_str());
+  std::printf("%s", write().c_str());
   return 0;
 }

@@ -64,6 +64,11 @@ struct DiscoveryOptions {
   int fit_evaluations = 5;           ///< real evaluations per refined fit
   int profile_evaluations = 2;       ///< per interval end
   int recalibration_evaluations = 16;
+  /// Signature steps are adapted (round 1, at the base) so that the step's change
+  /// of the outputs has noncentrality |Δy|²/σ² within a factor 2 of this value
+  /// [chosen: about the smallest change the naming test detects; the Holm-corrected
+  /// 5% point of ½χ²₀+½χ²₁ over 9 candidates is 6.4]; 0: the effects' declared steps.
+  double signature_lambda = 10.0;
   int bootstrap = 200;               ///< parametric (linearised) bootstrap resamples
   double bootstrap_min = 0.6;
   std::uint64_t seed = 1;

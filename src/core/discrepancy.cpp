@@ -14,241 +14,13 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "discrepancy_fit.hpp"
+
 namespace traction {
 
+using namespace discovery;
+
 namespace {
-
-using Vec = Eigen::VectorXd;
-using Mat = Eigen::MatrixXd;
-
-/// A block of parameters that changes a spec: a base free parameter (1 value)
-/// or an effect (its parameters).
-struct Term {
-  std::string label;
-  EffectPtr effect;     // null for a base parameter
-  FreeParameter free;
-  std::vector<std::string> names;
-  std::vector<double> lo, hi, neutral, step;
-  bool on_bound_null = false;
-  int size() const { return int(names.size()); }
-  void apply(ModelSpec& s, const double* v) const {
-    if (effect) apply_effect(s, *effect, std::vector<double>(v, v + size()));
-    else free.apply(s, v[0]);
-  }
-};
-
-Term effect_term(const EffectPtr& e) {
-  Term t;
-  t.label = e->name();
-  t.effect = e;
-  for (const auto& p : e->parameters()) {
-    t.names.push_back(e->name() + "." + p.name);
-    t.lo.push_back(p.lower);
-    t.hi.push_back(p.upper);
-    t.neutral.push_back(p.neutral);
-    t.step.push_back(p.step);
-    t.on_bound_null = t.on_bound_null || p.neutral_on_bound();
-  }
-  return t;
-}
-
-Term free_term(const FreeParameter& f) {
-  Term t;
-  t.label = f.name;
-  t.free = f;
-  t.names = {f.name};
-  t.lo = {f.lower};
-  t.hi = {f.upper};
-  t.neutral = {f.initial};
-  double st = f.step != 0 ? f.step : 0.05 * (f.upper - f.lower);
-  if (f.initial + st > f.upper) st = -st;
-  t.step = {st};
-  return t;
-}
-
-using Terms = std::vector<const Term*>;
-
-class Evaluator {
- public:
-  Evaluator(const ModelSpec& base, const std::vector<FitPoint>& pts, const DiscoveryOptions& o)
-      : base_(base), pts_(pts), o_(o), y_(pts.size()), sigma_(pts.size()) {
-    std::ostringstream k;
-    k << base.name << "|" << o.predict.engine << "|" << o.predict.protocol.name << "|" << o.predict.force << "|"
-      << bool(o.predictor) << "|";
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-      y_[i] = pts[i].measured;
-      sigma_[i] = pts[i].sigma;
-      k << pts[i].device << pts[i].side << pts[i].segment << pts[i].angle_deg << ";";
-    }
-    prefix_ = k.str();
-  }
-  Vec mu(const Terms& ts, const Vec& x) {
-    std::ostringstream key;
-    key.precision(17);
-    ModelSpec s = base_;
-    int k = 0;
-    for (auto* t : ts) {
-      key << t->label << "=";
-      for (int i = 0; i < t->size(); ++i) key << x[k + i] << ",";
-      key << ";";
-      t->apply(s, x.data() + k);
-      k += t->size();
-    }
-    {
-      std::lock_guard lock(mu_);
-      if (auto it = cache_.find(key.str()); it != cache_.end()) return it->second;
-    }
-    if (o_.cache) {
-      std::lock_guard lock(o_.cache->mu);
-      if (auto it = o_.cache->values.find(prefix_ + key.str()); it != o_.cache->values.end()) {
-        Vec v = Eigen::Map<const Vec>(it->second.data(), Eigen::Index(it->second.size()));
-        std::lock_guard l2(mu_);
-        cache_[key.str()] = v;
-        return v;
-      }
-    }
-    const std::vector<double> p = o_.predictor ? o_.predictor(s, pts_) : predict(s, pts_, o_.predict);
-    Vec v = Eigen::Map<const Vec>(p.data(), Eigen::Index(p.size()));
-    if (o_.cache) {
-      std::lock_guard lock(o_.cache->mu);
-      o_.cache->values[prefix_ + key.str()] = p;
-    }
-    std::lock_guard lock(mu_);
-    ++count_;
-    cache_[key.str()] = v;
-    return v;
-  }
-  ModelSpec spec(const Terms& ts, const Vec& x) const {
-    ModelSpec s = base_;
-    int k = 0;
-    for (auto* t : ts) {
-      t->apply(s, x.data() + k);
-      k += t->size();
-    }
-    return s;
-  }
-  Vec r(const Terms& ts, const Vec& x) { return ((y_ - mu(ts, x)).array() / sigma_.array()).matrix(); }
-  Vec to_mu(const Vec& r) const { return y_ - (r.array() * sigma_.array()).matrix(); }
-  const Vec& y() const { return y_; }
-  const Vec& sigma() const { return sigma_; }
-  int count() const { return count_; }
-
- private:
-  const ModelSpec& base_;
-  const std::vector<FitPoint>& pts_;
-  const DiscoveryOptions& o_;
-  Vec y_, sigma_;
-  std::mutex mu_;
-  std::map<std::string, Vec> cache_;
-  std::string prefix_;
-  int count_ = 0;
-};
-
-Vec concat_vec(const Terms& ts, auto field) {
-  std::vector<double> v;
-  for (auto* t : ts)
-    for (double a : (t->*field)) v.push_back(a);
-  return Eigen::Map<Vec>(v.data(), Eigen::Index(v.size()));
-}
-
-/// min |r - J d|^2 subject to lo <= x + d <= hi (small active-set solver).
-Vec bounded_ls(const Mat& J, const Vec& r, const Vec& x, const Vec& lo, const Vec& hi) {
-  const int p = int(J.cols());
-  if (p == 0) return Vec();
-  std::vector<int> state(p, 0);
-  Vec d = Vec::Zero(p);
-  const double ridge = 1e-10 * std::max(1e-30, (J.transpose() * J).diagonal().maxCoeff());
-  for (int it = 0; it < 4 * p + 4; ++it) {
-    Vec fixed = Vec::Zero(p);
-    std::vector<int> F;
-    for (int j = 0; j < p; ++j) {
-      if (state[j] < 0) fixed[j] = lo[j] - x[j];
-      else if (state[j] > 0) fixed[j] = hi[j] - x[j];
-      else F.push_back(j);
-    }
-    d = fixed;
-    if (!F.empty()) {
-      Mat JF(J.rows(), F.size());
-      for (std::size_t a = 0; a < F.size(); ++a) JF.col(a) = J.col(F[a]);
-      const Vec rr = r - J * fixed;
-      Mat A = JF.transpose() * JF;
-      A.diagonal().array() += ridge;
-      const Vec dF = A.ldlt().solve(JF.transpose() * rr);
-      for (std::size_t a = 0; a < F.size(); ++a) d[F[a]] = dF[a];
-    }
-    bool changed = false;
-    for (int j : F) {
-      if (x[j] + d[j] < lo[j] - 1e-15) state[j] = -1, changed = true;
-      else if (x[j] + d[j] > hi[j] + 1e-15) state[j] = 1, changed = true;
-    }
-    if (changed) continue;
-    const Vec g = J.transpose() * (r - J * d);
-    for (int j = 0; j < p; ++j)
-      if ((state[j] < 0 && g[j] > 1e-12) || (state[j] > 0 && g[j] < -1e-12)) state[j] = 0, changed = true;
-    if (!changed) break;
-  }
-  for (int j = 0; j < p; ++j) d[j] = std::clamp(x[j] + d[j], lo[j], hi[j]) - x[j];
-  return d;
-}
-
-struct Fit {
-  Vec x, r;
-  Mat J;
-  double chi2 = 0;
-  int evals = 0;
-  bool refined = false;
-};
-
-/// Gauss–Newton from the signature Jacobian, refined by real evaluations with
-/// Broyden updates and a trust factor (no derivative evaluations).
-Fit fit_terms(Evaluator& ev, const Terms& ts, Fit f, const Vec& lo, const Vec& hi, const Vec& scale, int max_evals) {
-  f.chi2 = f.r.squaredNorm();
-  double tau = 1.0;
-  for (int e = 0; e < max_evals; ++e) {
-    Vec d = bounded_ls(f.J, f.r, f.x, lo, hi) * tau;
-    const Vec dn = (d.array() / scale.array()).matrix();
-    if (dn.norm() < 1e-4) break;
-    const Vec xn = f.x + d;
-    Vec rn;
-    try {
-      rn = ev.r(ts, xn);
-    } catch (const std::exception&) {  // an invalid or diverging model: a rejected step
-      ++f.evals;
-      tau *= 0.35;
-      continue;
-    }
-    ++f.evals;
-    f.refined = true;
-    // Broyden in normalised coordinates: r(x + d) ~ r(x) - J d.
-    Mat Jn = f.J * scale.asDiagonal();
-    Jn += ((f.r - rn) - Jn * dn) * dn.transpose() / dn.squaredNorm();
-    f.J = Jn * scale.cwiseInverse().asDiagonal();
-    const double c2 = rn.squaredNorm();
-    if (c2 < f.chi2) {
-      const double gain = f.chi2 - c2;
-      f.x = xn, f.r = rn, f.chi2 = c2;
-      tau = std::min(1.0, 2 * tau);
-      if (gain < 1e-4 * (1.0 + c2)) break;
-    } else {
-      tau *= 0.35;
-    }
-  }
-  return f;
-}
-
-/// Finite-difference columns of J (d r / d x is minus these: J = d(mu/sigma)/dx).
-Mat jacobian(Evaluator& ev, const Terms& ts, const Vec& x, const Vec& r0, const Vec& step, const Vec& lo,
-             const Vec& hi) {
-  Mat J(r0.size(), x.size());
-  for (int j = 0; j < x.size(); ++j) {
-    Vec xp = x;
-    double h = step[j];
-    if (xp[j] + h > hi[j] || xp[j] + h < lo[j]) h = -h;
-    xp[j] += h;
-    J.col(j) = (r0 - ev.r(ts, xp)) / h;
-  }
-  return J;
-}
 
 struct Decision {
   int named = -1;
@@ -444,7 +216,10 @@ DiscoveryResult discover(const ModelSpec& base_in, const std::vector<FitPoint>& 
     const int q = int(x.size());
     const double chi2_cur = r.squaredNorm();
     const double consistent = chi2_quantile(0.95, std::max(1, n - q));
-    if (chi2_cur <= consistent) {
+    // Step 6's stop rule applies after an effect has been added: round 1 always
+    // screens (the omnibus χ² has far less power than the targeted LRT: at
+    // λ = 20 on 80 values it stays below its 95% point about half the time).
+    if (!included.empty() && chi2_cur <= consistent) {
       R.stop_reason = "the fit is consistent with the noise (χ² " + fmt(chi2_cur, 1) + " <= " + fmt(consistent, 1) +
                       ", the 95% point on " + std::to_string(n - q) + " df)";
       break;
@@ -496,18 +271,27 @@ DiscoveryResult discover(const ModelSpec& base_in, const std::vector<FitPoint>& 
       c.lo.resize(q + t.size()), c.hi.resize(q + t.size()), c.scale.resize(q + t.size());
       c.lo << lo_c, Eigen::Map<const Vec>(t.lo.data(), t.size());
       c.hi << hi_c, Eigen::Map<const Vec>(t.hi.data(), t.size());
-      c.scale << st_c.cwiseAbs(), Eigen::Map<const Vec>(t.step.data(), t.size()).cwiseAbs();
       c.S.resize(n, t.size());
       try {
         for (int j = 0; j < t.size(); ++j) {
-          Vec xp = xc;
-          xp[q + j] += t.step[j];
-          c.S.col(j) = (r - ev.r(c.terms, xp)) / t.step[j];
+          if (round == 1) {
+            // The step is adapted to the noise once, at the (recalibrated) base,
+            // and kept for the later rounds (discrepancy_fit.hpp).
+            const SignatureColumn sc = adapted_signature(ev, c.terms, xc, r, q + j, t.step[j], t.lo[j], t.hi[j],
+                                                         o.signature_lambda);
+            t.step[j] = sc.step;
+            c.S.col(j) = sc.column;
+          } else {
+            Vec xp = xc;
+            xp[q + j] += t.step[j];
+            c.S.col(j) = (r - ev.r(c.terms, xp)) / t.step[j];
+          }
         }
       } catch (const std::exception& ex) {
         if (round == 1) not_applicable.push_back(t.label + ": its signature simulation failed (" + ex.what() + ")");
         continue;
       }
+      c.scale << st_c.cwiseAbs(), Eigen::Map<const Vec>(t.step.data(), t.size()).cwiseAbs();
       c.St = c.S;
       for (int j = 0; j < t.size(); ++j) c.St.col(j) = project(c.S.col(j));
       c.fit.x = xc;
@@ -549,22 +333,43 @@ DiscoveryResult discover(const ModelSpec& base_in, const std::vector<FitPoint>& 
         const double cs = sa.dot(sb) / (sa.norm() * sb.norm());
         if (std::abs(cs) > o.cosine_flag) rd.indistinguishable.push_back({cands[a].term->label, cands[b].term->label, cs});
       }
-    // Step 4: refine the most promising fits with real evaluations.
+    // Step 4: refine the most promising fits with real evaluations, until the
+    // refine_top best by the current estimate (real where refined, linearised
+    // otherwise) are all real fits: the decision then compares real fits only,
+    // whichever way a linearisation erred.
     std::vector<int> order(cands.size());
     std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return cands[a].fit.chi2 < cands[b].fit.chi2; });
-    for (int i = 0; i < int(order.size()) && i < o.refine_top; ++i) {
-      auto& c = cands[order[i]];
-      if (!(c.fit.chi2 < chi2_cur - 1e-9)) continue;
-      log("  fitting " + c.term->label);
-      // Start from the linearised optimum: evaluate it for real, then iterate.
+    std::vector<bool> tried(cands.size(), false);
+    auto by_chi2 = [&] {
+      std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return cands[a].fit.chi2 < cands[b].fit.chi2; });
+    };
+    for (by_chi2();; by_chi2()) {
+      int next = -1;
+      for (int i = 0; i < int(order.size()) && i < o.refine_top; ++i)
+        if (!tried[order[i]]) {
+          next = order[i];
+          break;
+        }
+      if (next < 0) break;
+      tried[next] = true;
+      auto& c = cands[next];
+      const Vec d_lin = c.fit.x - (Vec(q + c.term->size()) << x, Eigen::Map<const Vec>(c.term->neutral.data(),
+                                                                                         c.term->size())).finished();
       Fit f;
       f.x = Vec(q + c.term->size());
       f.x << x, Eigen::Map<const Vec>(c.term->neutral.data(), c.term->size());
       f.r = r;
+      f.chi2 = chi2_cur;
       f.J = Mat(n, q + c.term->size());
       f.J << Jc, c.S;
-      c.fit = fit_terms(ev, c.terms, f, c.lo, c.hi, c.scale, o.fit_evaluations);
+      if (!(c.fit.chi2 < chi2_cur - 1e-9)) {  // no linearised gain: the neutral value is the fit (exact)
+        c.fit = f;
+        continue;
+      }
+      log("  fitting " + c.term->label);
+      c.fit = c.term->size() == 1
+                  ? fit_one_parameter(ev, c.terms, f, c.lo, c.hi, c.scale, d_lin[q], o.fit_evaluations, c.term->step[0])
+                  : fit_terms(ev, c.terms, f, c.lo, c.hi, c.scale, o.fit_evaluations);
     }
     // Step 5: the naming test.
     std::vector<double> chi2s;

@@ -140,6 +140,66 @@ TEST(DiscoveryLogic, ShuffledLabelsNameNothing) {
   EXPECT_TRUE(discover(base, pts, fake_opts()).named.empty());
 }
 
+namespace {
+// As fake_predict, but the shear term grows with the cube of the compliance (a
+// strongly nonlinear response, like unlocking shear on the engines: the change
+// grows like c^2 to c^5 near c = 0; docs/discovery.md).
+std::vector<double> fake_cubic_shear(const ModelSpec& s, const std::vector<FitPoint>& pts) {
+  ModelSpec lin = s;
+  double c = 0;  // mm/N
+  for (auto& j : lin.joints)
+    if (j.group == "spine" && j.dof(Dof::shear).mode == DofMode::spring)
+      if (auto* l = dynamic_cast<const LinearLaw*>(j.dof(Dof::shear).law.get())) {
+        c = 1.0 / l->k * 1e3;
+        j.dof(Dof::shear).mode = DofMode::locked;  // fake_predict then sees no shear
+      }
+  std::vector<double> y = fake_predict(lin, pts);
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const double a = pts[i].angle_deg / 40.0, seg = (pts[i].segment[1] - '0') / 6.0;
+    y[i] += 1e-3 * 0.1 * std::pow(c / 0.02, 3) * seg * (1 - a);
+  }
+  return y;
+}
+}  // namespace
+
+TEST(DiscoveryLogic, FitsAStronglyNonlinearEffect) {
+  // Shear at c = 0.02 mm/N: the declared signature step (0.005) sees 1/64 of
+  // the change, so a linearised fit from it lands near the bound; the
+  // one-parameter amplitude root-find recovers the value.
+  ModelSpec base = load_model_spec("model1-ch5");
+  ModelSpec truth = base;
+  apply_effect(truth, *effect_registry().get("shear_freedom"), {0.02});
+  SynthOptions so;
+  so.predictor = fake_cubic_shear;
+  DiscoveryOptions o = fake_opts();
+  o.predictor = fake_cubic_shear;
+  for (double lambda : {10.0, 0.0}) {  // adapted and declared signature steps
+    o.signature_lambda = lambda;
+    const auto r = discover(base, fit_points(synthesize(truth, so)), o);
+    ASSERT_FALSE(r.named.empty()) << "signature_lambda " << lambda << ": " << r.stop_reason;
+    EXPECT_EQ(r.named[0].effect, "shear_freedom");
+    EXPECT_NEAR(r.named[0].values[0], 0.02, 0.001) << "signature_lambda " << lambda;
+  }
+}
+
+TEST(DiscoveryLogic, ScreensEvenWhenTheOmnibusChi2LooksConsistent) {
+  // A hidden effect with lambda ~ 25 on 80 values, no noise: chi2 = 25 is far
+  // below the 95% point of chi2_80 (101.9), yet the targeted LRT names it.
+  ModelSpec base = load_model_spec("model1-ch5");
+  ModelSpec truth = base;
+  apply_effect(truth, *effect_registry().get("posterior_ligaments"), {0.6});
+  const auto pts = grid(truth, 0.0, 1);
+  const auto y0 = fake_predict(base, pts);
+  double l = 0;
+  for (std::size_t i = 0; i < pts.size(); ++i) l += std::pow((pts[i].measured - y0[i]) / 1e-4, 2);
+  DiscoveryOptions o = fake_opts();
+  o.noise_mm = 0.1 * std::sqrt(l / 25.0);  // lambda = 25 at this sigma
+  ASSERT_LT(25.0, chi2_quantile(0.95, int(pts.size())));
+  const auto r = discover(base, pts, o);
+  ASSERT_FALSE(r.named.empty()) << r.stop_reason;
+  EXPECT_EQ(r.named[0].effect, "posterior_ligaments");
+}
+
 TEST(Synth, DeterministicGivenTheSeed) {
   ModelSpec base = load_model_spec("model1-ch5");
   SynthOptions o;
