@@ -313,6 +313,96 @@ TEST_P(ClosedForm, HingePendulumSmallOscillationPeriod) {
   EXPECT_NEAR(r.coords(0)[Dof::axial], 0.0, 1e-12);
 }
 
+// ---- double pendulum --------------------------------------------------------
+
+/// A compound double pendulum's absolute angles (phi1 = theta1, phi2 =
+/// theta1 + theta2) after `seconds`, by RK4 on Lagrange's equations
+///   M11 phi1'' + M12 phi2'' + M12' phi2'^2 = Q1
+///   M12 phi1'' + M22 phi2'' - M12' phi1'^2 = Q2
+/// with M11 = I1 + m1 |r1|^2 + m2 |d|^2, M22 = I2 + m2 |r2|^2,
+/// M12 = m2 d . R(phi2 - phi1) r2, M12' its derivative by (phi2 - phi1),
+/// Q the gravity torques; r1 = CoM1 - hinge1, d = hinge2 - hinge1,
+/// r2 = CoM2 - hinge2 in the reference pose. Returns {phi1, phi2, energy drift}.
+std::array<double, 3> double_pendulum(double m1, double I1, Vec2 r1, Vec2 d, double m2, double I2, Vec2 r2, Vec2 g,
+                                      double phi1, double phi2, double seconds) {
+  using S = std::array<double, 4>;  // phi1, phi2, w1, w2
+  auto deriv = [&](const S& x) {
+    const double D = x[1] - x[0];
+    const double M11 = I1 + m1 * r1.squaredNorm() + m2 * d.squaredNorm(), M22 = I2 + m2 * r2.squaredNorm();
+    const double M12 = m2 * d.dot(rotate(D, r2)), M12p = m2 * d.dot(rotate(D + kPi / 2, r2));
+    const double Q1 = m1 * g.dot(rotate(x[0] + kPi / 2, r1)) + m2 * g.dot(rotate(x[0] + kPi / 2, d));
+    const double Q2 = m2 * g.dot(rotate(x[1] + kPi / 2, r2));
+    const double b1 = Q1 - M12p * x[3] * x[3], b2 = Q2 + M12p * x[2] * x[2];
+    const double det = M11 * M22 - M12 * M12;
+    return S{x[2], x[3], (M22 * b1 - M12 * b2) / det, (M11 * b2 - M12 * b1) / det};
+  };
+  auto energy = [&](const S& x) {
+    const Vec2 v1 = x[2] * rotate(x[0] + kPi / 2, r1);
+    const Vec2 v2 = x[2] * rotate(x[0] + kPi / 2, d) + x[3] * rotate(x[1] + kPi / 2, r2);
+    const Vec2 p1 = rotate(x[0], r1), p2 = rotate(x[0], d) + rotate(x[1], r2);
+    return 0.5 * (m1 * v1.squaredNorm() + I1 * x[2] * x[2] + m2 * v2.squaredNorm() + I2 * x[3] * x[3]) -
+           m1 * g.dot(p1) - m2 * g.dot(p2);
+  };
+  S x{phi1, phi2, 0.0, 0.0};
+  const double E0 = energy(x);
+  const int n = 200000;
+  const double h = seconds / n;
+  for (int i = 0; i < n; ++i) {
+    const S k1 = deriv(x);
+    S t;
+    for (int j = 0; j < 4; ++j) t[j] = x[j] + 0.5 * h * k1[j];
+    const S k2 = deriv(t);
+    for (int j = 0; j < 4; ++j) t[j] = x[j] + 0.5 * h * k2[j];
+    const S k3 = deriv(t);
+    for (int j = 0; j < 4; ++j) t[j] = x[j] + h * k3[j];
+    const S k4 = deriv(t);
+    for (int j = 0; j < 4; ++j) x[j] += h / 6 * (k1[j] + 2 * k2[j] + 2 * k3[j] + k4[j]);
+  }
+  return {x[0], x[1], energy(x) - E0};
+}
+
+TEST_P(ClosedForm, DoublePendulumConvergesToItsEquationsOfMotion) {
+  // Two compound links on frictionless hinges, CoMs off the link lines, let
+  // go from 1 rad / -0.5 rad: large swings, so the velocity-product
+  // (centripetal, Coriolis) terms matter. The engine's angles must converge
+  // to the RK4 solution as h -> 0: at h and h/2 the first-order error halves,
+  // and at h/2 it is within twice the h-to-h/2 change (a modelling
+  // difference would not shrink with h).
+  const double m1 = 1.2, I1 = 0.010, m2 = 0.8, I2 = 0.006;
+  const Vec2 hinge1(0.0, 1.0), com1(0.05, 0.88), hinge2(0.02, 0.75), com2(0.03, 0.60);
+  ModelPtr model = make_model("double-pendulum", {body("upper", m1, I1, com1), body("lower", m2, I2, com2)},
+                              {joint("j1", "ground", "upper", hinge1, {}, {}, {DofMode::free}),
+                               joint("j2", "upper", "lower", hinge2, {}, {}, {DofMode::free})},
+                              "lower");
+  Scene sc = place(*model, bare_device(), 0.0);
+  displace(sc, *model, {{0.0, 0.0, 1.0}, {0.0, 0.0, -0.5}});
+  const double T = 0.4;
+  const auto ref = double_pendulum(m1, I1, com1 - hinge1, hinge2 - hinge1, m2, I2, com2 - hinge2, sc.gravity_W, 1.0,
+                                   0.5, T);
+  ASSERT_LT(std::abs(ref[2]), 1e-9) << "the reference itself conserves energy";
+  auto run = [&](double dt) {
+    BackendOptions opt;
+    opt.dt = dt;
+    opt.substeps = 1;
+    EngineRun r(GetParam(), model, sc, opt);
+    r.advance(T);
+    const double p1 = r.coords(0)[Dof::theta];
+    return std::array<double, 2>{p1, p1 + r.coords(1)[Dof::theta]};
+  };
+  const auto a = run(1e-3), b = run(5e-4);
+  // Error = |d phi1| + |d phi2| (one angle's error can pass through zero).
+  double ea = 0, eb = 0, change = 0;
+  for (int i = 0; i < 2; ++i) {
+    ea += std::abs(a[i] - ref[i]);
+    eb += std::abs(b[i] - ref[i]);
+    change += std::abs(a[i] - b[i]);
+    std::printf("[ %s ] phi%d: ref %.9f, h %.9f, h/2 %.9f\n", GetParam().c_str(), i + 1, ref[i], a[i], b[i]);
+  }
+  std::printf("[ %s ] error h %.3e, h/2 %.3e\n", GetParam().c_str(), ea, eb);
+  EXPECT_LT(eb, 0.75 * ea) << "the angles do not converge to the equations of motion";
+  EXPECT_LT(eb, 2 * change) << "the error at h/2 is not what the step explains";
+}
+
 // ---- energy -----------------------------------------------------------------
 
 /// Kinetic + gravitational + elastic energy of the run's state, J.

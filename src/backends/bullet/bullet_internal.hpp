@@ -96,7 +96,8 @@ class ImplicitStep {
   /// Classifies every element at step h from the multibody in its current
   /// configuration (it runs one articulated-body pass with dt = 0, which
   /// changes nothing but Bullet's caches). An element is explicit when
-  /// symplectic Euler is stable for it alone with margin 8 (as ODE decides):
+  /// symplectic Euler is stable for it alone with margin 8 (as ODE decides;
+  /// contacts with margin 2, as ODE's substep rule for them):
   /// 8 h c w < 2 and 8 (h^2 k w + 2 h c w) < 4, with k, c its stiffest values
   /// over the span a trial can reach and w = J M^-1 J^T its inverse effective
   /// mass in joint space; otherwise it is implicit.

@@ -46,11 +46,19 @@ std::pair<double, double> stiffest(const ForceLaw& law, bool rotational) {
   return {k, c};
 }
 
-/// Symplectic Euler is stable for this element alone with margin 8 (the rule
+/// Symplectic Euler is stable for this element alone with the margin (8: the rule
 /// ODE's adapter uses to choose explicit elements).
-bool explicit_is_safe(double k, double c, double w, double h) {
-  return 8 * h * c * w < 2 && 8 * (h * h * k * w + 2 * h * c * w) < 4;
+bool explicit_is_safe(double k, double c, double w, double h, double margin = 8) {
+  return margin * h * c * w < 2 && margin * (h * h * k * w + 2 * h * c * w) < 4;
 }
+
+/// Contacts are taken explicitly whenever symplectic Euler is stable for
+/// them with margin 2 (the rule ODE's adapter sets its substeps by), not 8:
+/// implicit Euler's numerical damping of a contact's impact changes where
+/// friction then holds the body. Measured on model 2, inclined 40°, C2-C7
+/// anterior: contacts implicit -0.3302 mm at 1 step against -0.3135 mm at 16
+/// substeps (and explicit at 685); explicit at margin 2: -0.3133 mm at 1 step.
+constexpr double kContactMargin = 2.0;
 
 Vec2 tangent_of(const Vec2& n) { return rotate(kPi / 2, n); }
 
@@ -153,11 +161,11 @@ ImplicitStep::ImplicitStep(const Model& m, const Scene& sc, const LinkMap& map, 
     const Vec2 p = s.bodies[c.body].pose.to_world(c.point);
     row_.setZero();
     add_point_row(s, c.body, p, pl.normal_W, 1.0);
-    contact_implicit_[i][0] = !explicit_is_safe(pl.stiffness, pl.damping, w_of_row(), h);
+    contact_implicit_[i][0] = !explicit_is_safe(pl.stiffness, pl.damping, w_of_row(), h, kContactMargin);
     if (pl.friction > 0) {
       row_.setZero();
       add_point_row(s, c.body, p, tangent_of(pl.normal_W), 1.0);
-      contact_implicit_[i][1] = !explicit_is_safe(pl.stiffness, pl.damping, w_of_row(), h);
+      contact_implicit_[i][1] = !explicit_is_safe(pl.stiffness, pl.damping, w_of_row(), h, kContactMargin);
     }
     count_contacts_implicit_ += (contact_implicit_[i][0] || contact_implicit_[i][1]) ? 1 : 0;
   }
@@ -299,7 +307,7 @@ std::string ImplicitStep::summary() const {
     << " DOF laws, " << count_lines_implicit_ << " of " << line_implicit_.size() << " ligaments, "
     << count_contacts_implicit_ << " of " << contact_implicit_.size()
     << " contacts implicit (tangent stiffness and damping from the core at the start of each step, M^-1 from Bullet); "
-       "the rest explicit (each stable alone with margin 8), gravity, bias forces and the halter explicit";
+       "the rest explicit (each stable alone with margin 8, contacts 2), gravity, bias forces and the halter explicit";
   return o.str();
 }
 

@@ -206,14 +206,6 @@ void OdeMultibody::read_state(SimState& s) const {
   }
 }
 
-namespace {
-void set_body_state(dBodyID b, const BodyState& s) {
-  set_body_pose(b, s.pose);
-  dBodySetLinearVel(b, 0.0, s.v.x(), s.v.y());
-  dBodySetAngularVel(b, s.omega, 0.0, 0.0);
-}
-}  // namespace
-
 void OdeMultibody::project(SimState& s) const {
   for (int j : model_.joint_order()) {
     const JointSpec& spec = model_.joint(j);
@@ -241,18 +233,6 @@ void OdeMultibody::project(SimState& s) const {
     C.omega = P.omega + qd[2];
     C.pose.p = a.pose.p - rotate(C.pose.theta, model_.anchor_in_child(j));
     C.v = a.v + omega_cross(C.omega, C.pose.p - a.pose.p);
-    if (bodies_[child]) set_body_state(bodies_[child], C);
-
-    const JointChain& chain = chains_[j];
-    Vec2 slide(0, 0), rate(0, 0);
-    for (std::size_t i = 0; i < chain.intermediates.size(); ++i) {
-      const int d = static_cast<int>(chain.links[i].dof);
-      if (d < 2) {
-        slide[d] = q[d];
-        rate[d] = qd[d];
-      }
-      set_body_state(chain.intermediates[i], carried(slide, rate));
-    }
   }
 }
 

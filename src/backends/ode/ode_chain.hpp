@@ -68,12 +68,16 @@ class OdeMultibody {
   /// Angles are unwrapped against the values already in s.
   void read_state(SimState& s) const;
 
-  /// Projects s onto the joints' constraints: the free coordinates and rates
-  /// are the core's joint_coords of s, the locked ones are held at their
-  /// initial values, and every body (intermediates included) is placed by
-  /// forward kinematics from the base, in s and in ODE. Removes the drift that
-  /// ODE's velocity-level constraints leave (O(h^2 omega^2 r) per step, a few
-  /// nm; engine-notes). The base's state in s must be its fixed pose.
+  /// Projects s (read from ODE's bodies) onto the joints' constraints: the
+  /// free coordinates and rates are the core's joint_coords of s, the locked
+  /// ones are held at their initial values, and every body is placed by
+  /// forward kinematics from the base. Only s changes: ODE's bodies keep the
+  /// small joint error its velocity-level constraints leave (O(h^2 omega^2 r)
+  /// per step, a few nm; engine-notes), because that error is what ODE's ERP
+  /// turns into the centripetal part of the constraint forces. Writing the
+  /// projection back into ODE removed it: a double pendulum then left its
+  /// equations of motion by 0.6 rad in 0.4 s, whatever the step
+  /// (test_closed_form.cpp). The base's state in s must be its fixed pose.
   void project(SimState& s) const;
 
  private:
