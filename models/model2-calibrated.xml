@@ -11,7 +11,7 @@
      hold down the axial opening that the seed's tension stiffness (63.5-69 N/mm) gives under 148 N, which
      the two scales cannot otherwise remove (docs/validation.md). model2 keeps the seed's scales.
      Re-checked after the settle phase became "until at rest" (protocol settle_s 2 s .. settle_max_s 10 s,
-     rest 0.01 mm/s; it was a fixed 2 s): these values give RMSE 0.472 mm (inclined 0.507, sitting 0.436) on ODE;
+     rest 0.01 mm/s; it was a fixed 2 s): these values give RMSE 0.472 mm (inclined 0.506, sitting 0.436) on ODE (also after the ODE projection fix);
      a fresh 40-evaluation fit under the new protocol reached 0.1398 / 7.53 at 0.475 mm, so they are kept.
      Command: traction calibrate --model model2 --free rotational_scale,ligament_scale --data segment_changes.csv --engine ode --jobs 2 --max-evals 40 --out results/calibration --write-model models/model2-calibrated.xml --name model2-calibrated -->
 <traction version="1" name="model2-calibrated">
