@@ -10,6 +10,13 @@
 //        [--out DIR] [--sizes-only]
 //        [--curve EFFECT]   (lambda and direction along one effect's range, then exit)
 //
+// Defaults: base model1-ch5, Bullet, the "quick" protocol, the full angle grid
+// 10/20/30/40 x both devices (80 segment values, as the real data), noise
+// 0.1 mm per segment value (the low end of the design's 0.1-0.45 mm for the
+// seed's data), 10 resamples; the interval is not scored, so the workflow's
+// profile evaluations are off (Wald interval). Effects that cannot reach a
+// lambda within their bounds at this noise are reported and not run.
+//
 // Effect size: the value v with lambda = |(I - H) dy(v)|^2 / sigma^2 within 5%
 // of the target (H = 0: no base parameter is freed), by a root-find on the real
 // simulated lambda (discovery_grid_size.hpp). Runs are ordered by resample

@@ -7,10 +7,12 @@
 // a backward check.
 //
 // Cost model: one "evaluation" = one simulation of the data grid (one trial per
-// device × angle, run in parallel by traction::predict). Signatures cost one
-// evaluation per parameter; fits are Gauss–Newton steps from the signature
-// Jacobian refined with Broyden (secant) updates by a few real evaluations; the
-// bootstrap is linearised around each candidate's fit (no simulation).
+// device × angle, run in parallel by traction::predict). Signatures cost one to
+// four evaluations per parameter (the step is adapted to the noise in round 1);
+// fits are linearised from the signatures, then the best few refined with a few
+// real evaluations (one parameter: a root-find of the effect's amplitude;
+// several: Gauss–Newton with Broyden secant updates); the bootstrap is
+// linearised around each candidate's fit (no simulation).
 // Evaluations are memoised by parameter values.
 #pragma once
 #include <cstdint>

@@ -353,8 +353,7 @@ DiscoveryResult discover(const ModelSpec& base_in, const std::vector<FitPoint>& 
       if (next < 0) break;
       tried[next] = true;
       auto& c = cands[next];
-      const Vec d_lin = c.fit.x - (Vec(q + c.term->size()) << x, Eigen::Map<const Vec>(c.term->neutral.data(),
-                                                                                         c.term->size())).finished();
+      const double d_lin = c.fit.x[q] - c.term->neutral[0];  // the linearised fit's move of the first parameter
       Fit f;
       f.x = Vec(q + c.term->size());
       f.x << x, Eigen::Map<const Vec>(c.term->neutral.data(), c.term->size());
@@ -368,7 +367,7 @@ DiscoveryResult discover(const ModelSpec& base_in, const std::vector<FitPoint>& 
       }
       log("  fitting " + c.term->label);
       c.fit = c.term->size() == 1
-                  ? fit_one_parameter(ev, c.terms, f, c.lo, c.hi, c.scale, d_lin[q], o.fit_evaluations, c.term->step[0])
+                  ? fit_one_parameter(ev, c.terms, f, c.lo, c.hi, c.scale, d_lin, o.fit_evaluations, c.term->step[0])
                   : fit_terms(ev, c.terms, f, c.lo, c.hi, c.scale, o.fit_evaluations);
     }
     // Step 5: the naming test.
