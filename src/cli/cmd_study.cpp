@@ -7,6 +7,7 @@
 
 #include "model_options.hpp"
 #include "registry.hpp"
+#include "study_options.hpp"
 #include "study_positions.hpp"
 
 namespace traction::cli {
@@ -17,15 +18,7 @@ void add_positions_study(CLI::App& study, const CommandContext& ctx) {
   auto o = std::make_shared<report::PositionsStudyOptions>();
   o->command_line = ctx.command_line;
   CLI::App* pos = study.add_subcommand("positions", "inclined vs sitting at 10–40° and 148 N (the main job)");
-  pos->add_option("--model", o->model, "model")->capture_default_str();
-  pos->add_option("--engine", o->engine, "physics engine")->capture_default_str();
-  pos->add_option("--protocol", o->protocol, "protocol")->capture_default_str();
-  pos->add_option("--angles", o->angles_deg, "traction angles, deg")->capture_default_str();
-  pos->add_option("--force", o->force, "traction force, N")->capture_default_str();
-  pos->add_option("--data", o->data, "measured data CSV")->capture_default_str();
-  pos->add_option("--out", o->out, "report directory")->capture_default_str();
-  pos->add_option("--jobs", o->jobs, "worker threads (0: one per core; results do not depend on it)")
-      ->capture_default_str();
+  add_study_options(pos, *o);
   int* rc = ctx.rc;
   pos->callback([o, rc] {
     ProgressLine line("study positions");

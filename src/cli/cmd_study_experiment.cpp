@@ -5,6 +5,7 @@
 
 #include "model_options.hpp"
 #include "registry.hpp"
+#include "study_options.hpp"
 #include "study_experiment.hpp"
 
 namespace traction::cli {
@@ -16,13 +17,7 @@ void add_experiment_study(CLI::App& study, const CommandContext& ctx) {
   o->command_line = ctx.command_line;
   CLI::App* c = study.add_subcommand("experiment", "Model 1, Model 1 modified and Model 2 against Tables 7/8 (Figs. 67-69)");
   c->add_option("--models", o->models, "models to compare")->capture_default_str();
-  c->add_option("--engine", o->engine, "physics engine")->capture_default_str();
-  c->add_option("--protocol", o->protocol, "protocol")->capture_default_str();
-  c->add_option("--angles", o->angles_deg, "traction angles, deg")->capture_default_str();
-  c->add_option("--force", o->force, "traction force, N")->capture_default_str();
-  c->add_option("--data", o->data, "measured data CSV")->capture_default_str();
-  c->add_option("--out", o->out, "report directory")->capture_default_str();
-  c->add_option("--jobs", o->jobs, "worker threads (results do not depend on it)")->capture_default_str();
+  add_study_options(c, *o);
   int* rc = ctx.rc;
   c->callback([o, rc] {
     ProgressLine line("study experiment");

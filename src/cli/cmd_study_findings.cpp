@@ -5,6 +5,7 @@
 
 #include "model_options.hpp"
 #include "registry.hpp"
+#include "study_options.hpp"
 #include "study_findings.hpp"
 
 namespace traction::cli {
@@ -19,16 +20,11 @@ void add_findings_study(CLI::App& study, const CommandContext& ctx) {
   c->add_option("--model1", o->model1, "Model 1 for check 1 (Chapter 3)")->capture_default_str();
   c->add_option("--model1-ch45", o->model1_ch45, "Model 1 for checks 2 and 6")->capture_default_str();
   c->add_option("--model2", o->model2, "Model 2")->capture_default_str();
-  c->add_option("--engine", o->engine, "physics engine")->capture_default_str();
-  c->add_option("--angles", o->angles_deg, "traction angles, deg")->capture_default_str();
-  c->add_option("--force", o->force, "traction force, N")->capture_default_str();
+  add_study_options(c, *o);
   c->add_option("--ch3-angles", o->ch3_angles_deg, "check 1: angles, deg")->capture_default_str();
   c->add_option("--ch3-forces", o->ch3_forces, "check 1: forces, N")->capture_default_str();
   c->add_option("--hip-angles", o->hip_angles_deg, "check 7: angles, deg")->capture_default_str();
   c->add_option("--sensitivity-angles", o->sensitivity_angles_deg, "check 8: angles, deg")->capture_default_str();
-  c->add_option("--data", o->data, "measured data CSV")->capture_default_str();
-  c->add_option("--out", o->out, "report directory")->capture_default_str();
-  c->add_option("--jobs", o->jobs, "worker threads (results do not depend on it)")->capture_default_str();
   c->add_flag("--json", *json, "print the findings as JSON on stdout");
   int* rc = ctx.rc;
   c->callback([o, json, rc] {

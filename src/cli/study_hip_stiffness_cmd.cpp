@@ -5,6 +5,7 @@
 
 #include "model_options.hpp"
 #include "registry.hpp"
+#include "study_options.hpp"
 #include "study_hip_stiffness.hpp"
 
 namespace traction::cli {
@@ -16,15 +17,8 @@ void add_hip_stiffness_study(CLI::App& study, const CommandContext& ctx) {
   o->command_line = ctx.command_line;
   CLI::App* s = study.add_subcommand(
       "hip-stiffness", "hip stiffness 30/50/100% of 10 Nm/rad, both devices, 10–40° at 148 N (seed Figs. 70/71; check 7)");
-  s->add_option("--model", o->model, "model")->capture_default_str();
-  s->add_option("--engine", o->engine, "physics engine")->capture_default_str();
-  s->add_option("--protocol", o->protocol, "protocol")->capture_default_str();
-  s->add_option("--angles", o->angles_deg, "traction angles, deg")->capture_default_str();
-  s->add_option("--force", o->force, "traction force, N")->capture_default_str();
+  add_study_options(s, *o);
   s->add_option("--hip-percent", o->hip_percent, "hip stiffness, % of the model's (at least two)")
-      ->capture_default_str();
-  s->add_option("--out", o->out, "report directory")->capture_default_str();
-  s->add_option("--jobs", o->jobs, "worker threads (0: one per core; results do not depend on it)")
       ->capture_default_str();
   auto no_trials = std::make_shared<bool>(false);
   s->add_flag("--no-trial-outputs", *no_trials, "do not write each trial's outputs under OUT/trials/");

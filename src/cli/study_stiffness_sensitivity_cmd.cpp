@@ -5,6 +5,7 @@
 
 #include "model_options.hpp"
 #include "registry.hpp"
+#include "study_options.hpp"
 #include "study_stiffness_sensitivity.hpp"
 
 namespace traction::cli {
@@ -17,16 +18,9 @@ void add_stiffness_sensitivity_study(CLI::App& study, const CommandContext& ctx)
   CLI::App* s = study.add_subcommand(
       "stiffness-sensitivity",
       "rotational/axial/shear/all-disc stiffness at ±30%, both devices, 148 N (seed Tables 16/17; check 8)");
-  s->add_option("--model", o->model, "model")->capture_default_str();
-  s->add_option("--engine", o->engine, "physics engine")->capture_default_str();
-  s->add_option("--protocol", o->protocol, "protocol")->capture_default_str();
-  s->add_option("--angles", o->angles_deg, "traction angles, deg")->capture_default_str();
-  s->add_option("--force", o->force, "traction force, N")->capture_default_str();
+  add_study_options(s, *o);
   s->add_option("--groups", o->groups, "parameter groups (see --scale)")->capture_default_str();
   s->add_option("--factors", o->factors, "scale factors")->capture_default_str();
-  s->add_option("--out", o->out, "report directory")->capture_default_str();
-  s->add_option("--jobs", o->jobs, "worker threads (0: one per core; results do not depend on it)")
-      ->capture_default_str();
   auto no_trials = std::make_shared<bool>(false);
   s->add_flag("--no-trial-outputs", *no_trials, "do not write each trial's outputs under OUT/trials/");
   int* rc = ctx.rc;
