@@ -7,10 +7,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "traction/backend.hpp"
+#include "traction/device.hpp"
+#include "traction/loads.hpp"
 #include "traction/model_io.hpp"
+#include "traction/sensors.hpp"
 #include "traction/trial.hpp"
 
 using namespace traction;
@@ -83,6 +87,33 @@ TEST_P(Settling, AFixedSettleRunsExactlyItsLengthWithoutAWarning) {
   EXPECT_NEAR(r.settle_time_s, 0.5, 1e-9);
   EXPECT_FALSE(r.settled);  // recorded honestly ...
   EXPECT_FALSE(has_warning(r, "not at rest"));  // ... but a fixed settle was asked for
+}
+
+TEST_P(Settling, TheBaselineIsTheMeanOverTheLastWindowOfSettling) {
+  // The same steps by hand: place, create, step with no pull, average the
+  // disc heights of the last baseline_window_s of the settle that ran.
+  TrialSpec t = inclined_40(0.5, 10.0);
+  t.engine = GetParam();
+  const TrialResult r = run_trial(t);
+  const double dt = t.protocol.dt;
+  const int n_settle = static_cast<int>(std::lround(r.settle_time_s / dt));
+  const int n_base = static_cast<int>(std::lround(t.protocol.baseline_window_s / dt));
+  ForceModel forces(t.model, r.scene);
+  BackendOptions opt;
+  opt.dt = dt;
+  auto sim = make_backend(t.engine)->create(t.model, r.scene, forces, opt);
+  forces.set_traction_force(0.0);
+  std::vector<SidePair> sum(r.baseline.size());
+  for (int k = 0; k < n_settle; ++k) {
+    sim->step(forces);
+    if (k < n_settle - n_base) continue;
+    const auto h = disc_heights(*t.model, sim->state());
+    for (std::size_t i = 0; i < sum.size(); ++i) sum[i] += h[i];
+  }
+  for (std::size_t i = 0; i < sum.size(); ++i) {
+    EXPECT_NEAR(r.baseline[i].anterior, sum[i].anterior / n_base, 1e-15) << i;
+    EXPECT_NEAR(r.baseline[i].posterior, sum[i].posterior / n_base, 1e-15) << i;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Engines, Settling, ::testing::ValuesIn(engines()),
