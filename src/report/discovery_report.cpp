@@ -311,9 +311,10 @@ std::string write_discovery_report(const DiscoveryResult& r, const DiscoveryRepo
   md << "\n## Figures\n\n";
   for (const auto& fg : figs) md << "![" << fg << "](" << fg << ")\n\n";
   md << "Files: `summary.json`, `candidates.csv`, `residuals.csv`.\n\n"
-     << "Method (docs/discovery.md): score statistics from one-sided finite-difference signatures projected off the "
-        "free parameters; fits by Gauss–Newton from the signature Jacobian refined by Broyden (secant) steps with "
-        "real simulations (the top candidates; the others linearised); naming by the boundary-corrected LRT "
+     << "Method (docs/discovery.md): score statistics from one-sided finite-difference signatures (steps adapted "
+        "to the noise) projected off the free parameters; linearised fits, the top candidates refitted with real "
+        "simulations (one parameter: a root-find of the effect's amplitude; several: Gauss–Newton with Broyden "
+        "secant steps), the others linearised; naming by the boundary-corrected LRT "
         "(½χ²₀+½χ²₁) with Holm's correction and ΔAICc ≥ 2, on a quasi-likelihood scale φ = max(1, χ²/df) of the best "
         "fit; linearised parametric bootstrap; profile-likelihood intervals from real simulations.\n";
   const std::string path = out + "/report.md";
