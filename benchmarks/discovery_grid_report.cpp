@@ -1,6 +1,8 @@
 // Outcomes and the confusion-matrix report of the hidden-effect benchmark.
 #include "discovery_grid_report.hpp"
 
+#include "report_format.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -11,11 +13,7 @@ namespace traction::bench {
 
 namespace {
 
-std::string num(double v, int prec = 2) {
-  char b[48];
-  std::snprintf(b, sizeof b, "%.*f", prec, v);
-  return b;
-}
+std::string num(double v, int prec = 2) { return report::fixed(v, prec); }
 
 /// Wilson score interval (95%) of k successes in n, in percent.
 std::string wilson(int k, int n) {

@@ -18,11 +18,7 @@ namespace traction::report {
 
 namespace {
 
-std::string f2(double v, int prec = 2) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%+.*f", prec, v);
-  return b;
-}
+std::string f2(double v, int prec = 2) { return fmt(v, prec); }
 
 std::string list(const std::vector<double>& v, int prec = 2) {
   std::string s;
