@@ -4,7 +4,7 @@ include(GoogleTest)
 # Unit tests of the engine-free core.
 file(GLOB TRACTION_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(traction_unit_tests ${TRACTION_UNIT_TESTS})
-target_link_libraries(traction_unit_tests PRIVATE traction::core GTest::gtest_main)
+target_link_libraries(traction_unit_tests PRIVATE traction::core traction::analysis GTest::gtest_main)
 target_compile_definitions(traction_unit_tests PRIVATE
   TRACTION_SOURCE_MODELS_DIR="${TRACTION_SOURCE_MODELS_DIR}"
   TRACTION_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}"
