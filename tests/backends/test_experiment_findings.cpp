@@ -12,6 +12,7 @@
 #include "study_experiment.hpp"
 #include "study_findings.hpp"
 #include "traction/backend.hpp"
+#include "study_test_protocol.hpp"
 
 using namespace traction;
 using namespace traction::report;
@@ -19,18 +20,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// 1 s settle, 2 s ramp, 1 s hold.
-Protocol short_protocol() {
-  Protocol p = protocol_by_name("ch45");
-  p.name = "short";
-  p.settle_s = 1.0;
-  p.settle_max_s = p.settle_s;  // a fixed settle (short, for speed)
-  p.baseline_window_s = 0.1;
-  p.measure_window_s = 0.2;
-  p.profile.ramp_s = 2.0;
-  p.profile.hold_s = 1.0;
-  return p;
-}
 
 std::string out_dir(const std::string& study) {
   const fs::path p = fs::path(::testing::TempDir()) / ("traction_" + study + "_small");
@@ -58,7 +47,7 @@ TEST(ExperimentStudy, SmallRunWritesTheReportAndShowsTheModelsDiffer) {
   o.models = {"model1-ch5", "model2-calibrated"};
   o.engine = "ode";
   o.use_override = true;
-  o.protocol_override = short_protocol();
+  o.protocol_override = test_support::short_study_protocol();
   o.angles_deg = {10, 40};
   o.out = out_dir("experiment");
   o.jobs = 2;
@@ -90,7 +79,7 @@ TEST(FindingsStudy, SmallRunReportsEveryCheckWithNumbers) {
   FindingsOptions o;
   o.engine = "ode";
   o.use_override = true;
-  o.protocol_override = short_protocol();
+  o.protocol_override = test_support::short_study_protocol();
   o.angles_deg = {10, 40};
   o.ch3_angles_deg = {10, 40};
   o.ch3_forces = {148};

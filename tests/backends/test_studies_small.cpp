@@ -17,6 +17,7 @@
 #include "study_hip_stiffness.hpp"
 #include "study_stiffness_sensitivity.hpp"
 #include "traction/backend.hpp"
+#include "study_test_protocol.hpp"
 
 using namespace traction;
 using namespace traction::report;
@@ -24,18 +25,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// 1 s settle, 2 s ramp, 1 s hold: long enough for the trunk to lean.
-Protocol short_protocol() {
-  Protocol p = protocol_by_name("ch45");
-  p.name = "short";
-  p.settle_s = 1.0;
-  p.settle_max_s = p.settle_s;  // a fixed settle (short, for speed)
-  p.baseline_window_s = 0.1;
-  p.measure_window_s = 0.2;
-  p.profile.ramp_s = 2.0;
-  p.profile.hold_s = 1.0;
-  return p;
-}
 
 std::string out_dir(const std::string& study, const std::string& engine) {
   const fs::path p = fs::path(::testing::TempDir()) / ("traction_studies_small_" + study + "_" + engine);
@@ -64,7 +53,7 @@ class StudiesSmall : public ::testing::TestWithParam<std::string> {};
 TEST_P(StudiesSmall, Ch3Sweep) {
   Ch3SweepOptions o;
   o.engine = GetParam();
-  o.protocol_override = short_protocol();
+  o.protocol_override = test_support::short_study_protocol();
   o.angles_deg = {10, 40};
   o.forces = {60, 200};
   o.jobs = 2;
@@ -94,7 +83,7 @@ TEST_P(StudiesSmall, Ch3Sweep) {
 TEST_P(StudiesSmall, HipStiffness) {
   HipStiffnessOptions o;
   o.engine = GetParam();
-  o.protocol_override = short_protocol();
+  o.protocol_override = test_support::short_study_protocol();
   o.angles_deg = {10, 40};
   o.hip_percent = {30, 100};
   o.jobs = 2;
@@ -121,7 +110,7 @@ TEST_P(StudiesSmall, HipStiffness) {
 TEST_P(StudiesSmall, StiffnessSensitivity) {
   StiffnessSensitivityOptions o;
   o.engine = GetParam();
-  o.protocol_override = short_protocol();
+  o.protocol_override = test_support::short_study_protocol();
   o.angles_deg = {30};
   o.jobs = 2;
   o.write_trials = false;
