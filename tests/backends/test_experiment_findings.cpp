@@ -20,7 +20,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-
 std::string out_dir(const std::string& study) {
   const fs::path p = fs::path(::testing::TempDir()) / ("traction_" + study + "_small");
   fs::remove_all(p);

@@ -25,7 +25,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-
 std::string out_dir(const std::string& study, const std::string& engine) {
   const fs::path p = fs::path(::testing::TempDir()) / ("traction_studies_small_" + study + "_" + engine);
   fs::remove_all(p);
