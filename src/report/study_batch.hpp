@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "traction/batch.hpp"
@@ -28,6 +29,21 @@ inline std::vector<TrialResult> run_study_trials(const std::vector<TrialSpec>& t
   auto results = run_trials_or_throw(trials, batch);
   if (wall_s) *wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return results;
+}
+
+/// A report's figures, each as a Markdown image followed by its caption.
+inline std::string figure_list(const std::vector<std::pair<std::string, std::string>>& files_and_captions) {
+  std::string md;
+  for (const auto& [f, cap] : files_and_captions) md += "![" + f + "](" + f + ")\n\n*" + cap + "*\n\n";
+  return md;
+}
+
+/// The wall time of each of a study's trials (any rows with wall_time_s).
+template <class Rows>
+std::vector<double> wall_times(const Rows& rows) {
+  std::vector<double> w;
+  for (const auto& x : rows) w.push_back(x.wall_time_s);
+  return w;
 }
 
 /// The closing "How this was made" section of a study's report.md: the exact

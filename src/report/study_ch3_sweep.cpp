@@ -131,11 +131,9 @@ std::string write_ch3_sweep_report(const Ch3SweepOptions& o, const Ch3SweepResul
     j["device"] = c.device;
     j["angle_deg"] = c.angle_deg;
     j["force_N"] = c.force;
-    j["c2c7"] = {{"anterior_mm", c.changes.c2c7.anterior * kMm}, {"posterior_mm", c.changes.c2c7.posterior * kMm}};
-    j["upper_c2c4"] = {{"anterior_mm", c.changes.upper.anterior * kMm},
-                       {"posterior_mm", c.changes.upper.posterior * kMm}};
-    j["lower_c4c7"] = {{"anterior_mm", c.changes.lower.anterior * kMm},
-                       {"posterior_mm", c.changes.lower.posterior * kMm}};
+    j["c2c7"] = sides_json(c.changes.c2c7);
+    j["upper_c2c4"] = sides_json(c.changes.upper);
+    j["lower_c4c7"] = sides_json(c.changes.lower);
     j["trunk_lean_deg"] = rad2deg(c.movement.trunk_lean);
     j["left_backrest"] = c.movement.left_backrest;
     j["wall_time_s"] = c.wall_time_s;
@@ -357,10 +355,8 @@ std::string write_ch3_sweep_report(const Ch3SweepOptions& o, const Ch3SweepResul
   md << "\n## Figures\n\nHow to read the heat maps: rows are traction angles (10° at the bottom), columns forces; each "
         "cell is coloured on one scale shared by its panels (blue closing, white zero, red opening) and carries its "
         "value in mm. The line families show the same numbers against force, one line per angle.\n\n";
-  for (const auto& [f, cap] : figs) md << "![" << f << "](" << f << ")\n\n*" << cap << "*\n\n";
-  std::vector<double> trial_wall;
-  for (const auto& x : r.cells) trial_wall.push_back(x.wall_time_s);
-  md << how_made_section(o.command_line, "`results.csv` (per segment and C2–C7), `check1.csv` and `results.json`", o.write_trials, r.total_wall_time_s, trial_wall);
+  md << figure_list(figs);
+  md << how_made_section(o.command_line, "`results.csv` (per segment and C2–C7), `check1.csv` and `results.json`", o.write_trials, r.total_wall_time_s, wall_times(r.cells));
   write_file_atomic(o.out + "/report.md", md.str());
   return o.out + "/report.md";
 }

@@ -168,9 +168,9 @@ std::string write_hip_stiffness_report(const HipStiffnessOptions& o, const HipSt
     j["device"] = c.device;
     j["hip_percent"] = c.hip_percent;
     j["angle_deg"] = c.angle_deg;
-    j["c2c7"] = {{"anterior_mm", c.changes.c2c7.anterior * kMm}, {"posterior_mm", c.changes.c2c7.posterior * kMm}};
-    j["upper_c2c4"] = {{"anterior_mm", c.changes.upper.anterior * kMm}, {"posterior_mm", c.changes.upper.posterior * kMm}};
-    j["lower_c4c7"] = {{"anterior_mm", c.changes.lower.anterior * kMm}, {"posterior_mm", c.changes.lower.posterior * kMm}};
+    j["c2c7"] = sides_json(c.changes.c2c7);
+    j["upper_c2c4"] = sides_json(c.changes.upper);
+    j["lower_c4c7"] = sides_json(c.changes.lower);
     j["trunk_lean_deg"] = rad2deg(c.movement.trunk_lean);
     j["left_backrest"] = c.movement.left_backrest;
     j["max_body_speed_end_mm_s"] = c.max_body_speed_end * kMm;
@@ -342,10 +342,8 @@ std::string write_hip_stiffness_report(const HipStiffnessOptions& o, const HipSt
   }
   md << "\n## Figures\n\nEach line plot has one line per hip stiffness against the traction angle; the farther the "
         "lines lie apart, the more the device depends on how stiffly the subject holds the hip.\n\n";
-  for (const auto& [f, cap] : figs) md << "![" << f << "](" << f << ")\n\n*" << cap << "*\n\n";
-  std::vector<double> trial_wall;
-  for (const auto& x : r.cells) trial_wall.push_back(x.wall_time_s);
-  md << how_made_section(o.command_line, "`results.csv` and `results.json`", o.write_trials, r.total_wall_time_s, trial_wall);
+  md << figure_list(figs);
+  md << how_made_section(o.command_line, "`results.csv` and `results.json`", o.write_trials, r.total_wall_time_s, wall_times(r.cells));
   write_file_atomic(o.out + "/report.md", md.str());
   return o.out + "/report.md";
 }

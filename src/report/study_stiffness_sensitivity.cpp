@@ -318,10 +318,8 @@ std::string write_stiffness_sensitivity_report(const StiffnessSensitivityOptions
   md << "\nIn brackets: the change in mm (scaled − unscaled). Tables 16 (inclined) and 17 (sitting) are the seed's "
         "numbering; the seed's own values are withheld from our copy, so there is nothing to compare against here.\n";
   md << "\n## Figures\n\n";
-  for (const auto& [f, cap] : figs) md << "![" << f << "](" << f << ")\n\n*" << cap << "*\n\n";
-  std::vector<double> trial_wall;
-  for (const auto& x : r.rows) trial_wall.push_back(x.wall_time_s);
-  md << how_made_section(o.command_line, "`results.csv` and `results.json`", o.write_trials, r.total_wall_time_s, trial_wall);
+  md << figure_list(figs);
+  md << how_made_section(o.command_line, "`results.csv` and `results.json`", o.write_trials, r.total_wall_time_s, wall_times(r.rows));
   write_file_atomic(o.out + "/report.md", md.str());
   return o.out + "/report.md";
 }

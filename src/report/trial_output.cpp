@@ -9,11 +9,9 @@
 
 namespace traction::report {
 
-namespace {
-nlohmann::ordered_json sides(const SidePair& p) {
+nlohmann::ordered_json sides_json(const SidePair& p) {
   return {{"anterior_mm", p.anterior * kMm}, {"posterior_mm", p.posterior * kMm}};
 }
-}  // namespace
 
 nlohmann::ordered_json summary_json(const TrialResult& r) {
   nlohmann::ordered_json j;
@@ -26,11 +24,11 @@ nlohmann::ordered_json summary_json(const TrialResult& r) {
   j["dt_s"] = r.dt;
   j["substeps"] = r.substeps;
   nlohmann::ordered_json seg;
-  for (std::size_t i = 0; i < r.changes.names.size(); ++i) seg[r.changes.names[i]] = sides(r.changes.segments[i]);
+  for (std::size_t i = 0; i < r.changes.names.size(); ++i) seg[r.changes.names[i]] = sides_json(r.changes.segments[i]);
   j["segments"] = seg;
-  j["c2c7"] = sides(r.changes.c2c7);
-  j["upper_c2c4"] = sides(r.changes.upper);
-  j["lower_c4c7"] = sides(r.changes.lower);
+  j["c2c7"] = sides_json(r.changes.c2c7);
+  j["upper_c2c4"] = sides_json(r.changes.upper);
+  j["lower_c4c7"] = sides_json(r.changes.lower);
   j["movement"] = {{"head_displacement_mm", r.movement.head_displacement * kMm},
                    {"c2_displacement_mm", r.movement.c2_displacement * kMm},
                    {"c2_rotation_deg", rad2deg(r.movement.c2_rotation)},

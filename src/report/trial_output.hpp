@@ -7,6 +7,8 @@
 
 namespace traction::report {
 
+/// {"anterior_mm": .., "posterior_mm": ..} of a side pair (m in, mm out).
+nlohmann::ordered_json sides_json(const SidePair& p);
 /// The summary of issue 3 in report units (mm, deg, N, s).
 nlohmann::ordered_json summary_json(const TrialResult& r);
 /// Time series: t_s, force_N, hip_deg, then <seg>_anterior_mm, <seg>_posterior_mm
