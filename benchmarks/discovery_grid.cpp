@@ -7,7 +7,7 @@
 //   traction_discovery_grid [--reps N] [--null-reps N] [--lambdas 20,40] [--noise-mm SD]
 //        [--protocol quick|ch45] [--angles 10,20,30,40] [--effects a,b,...]
 //        [--engine bullet|ode] [--jobs 2] [--bootstrap 200] [--signature-lambda 10]
-//        [--out DIR] [--sizes-only]
+//        [--ceiling-draws 20000] [--forces 148] [--out DIR] [--sizes-only]
 //        [--curve EFFECT]   (lambda and direction along one effect's range, then exit)
 //
 // Defaults: base model1-ch5, Bullet, the "quick" protocol, the full angle grid
@@ -16,6 +16,13 @@
 // seed's data), 10 resamples; the interval is not scored, so the workflow's
 // profile evaluations are off (Wald interval). Effects that cannot reach a
 // lambda within their bounds at this noise are reported and not run.
+//
+// --forces F1,F2,...: a data design with the grid measured at each pull force
+// (default: 148 N, the data's single force), to ask which data would tell the
+// effects apart; the workflow then fits the stacked grid.
+//
+// The report puts every rate beside the naming rule's ceiling on the grid
+// (traction::recovery_ceiling: exact linear fits, no simulation).
 //
 // Effect size: the value v with lambda = |(I - H) dy(v)|^2 / sigma^2 within 5%
 // of the target (H = 0: no base parameter is freed), by a root-find on the real
@@ -66,12 +73,12 @@ struct Cell {
 }  // namespace
 
 int main(int argc, char** argv) {
-  int reps = 10, null_reps = -1, jobs = 2, bootstrap = 200;  // null_reps < 0: as reps
+  int reps = 10, null_reps = -1, jobs = 2, bootstrap = 200, ceiling_draws = 20000;  // null_reps < 0: as reps
   double noise = 0.1, signature_lambda = DiscoveryOptions{}.signature_lambda;
   bool sizes_only = false;
   std::string curve;  // --curve EFFECT: print lambda and directions along the effect's range, then exit
   std::string protocol = "quick", out = "results/discovery_grid", base_name = "model1-ch5", engine = "bullet";
-  std::vector<double> lambdas{20, 40}, angles{10, 20, 30, 40};
+  std::vector<double> lambdas{20, 40}, angles{10, 20, 30, 40}, forces{PredictOptions{}.force};
   std::vector<std::string> effects = effect_registry().names();
   std::string command = "traction_discovery_grid";
   for (int i = 1; i < argc; ++i) command += std::string(" ") + argv[i];
@@ -96,12 +103,23 @@ int main(int argc, char** argv) {
     else if (a == "--engine") engine = v;
     else if (a == "--jobs") jobs = std::atoi(v.c_str());
     else if (a == "--bootstrap") bootstrap = std::atoi(v.c_str());
+    else if (a == "--ceiling-draws") ceiling_draws = std::atoi(v.c_str());
     else if (a == "--effects") effects = split(v);
     else if (a == "--curve") curve = v;
     else if (a == "--lambdas") { lambdas.clear(); for (auto& x : split(v)) lambdas.push_back(std::atof(x.c_str())); }
+    else if (a == "--forces") { forces.clear(); for (auto& x : split(v)) forces.push_back(std::atof(x.c_str())); }
     else if (a == "--angles") { angles.clear(); for (auto& x : split(v)) angles.push_back(std::atof(x.c_str())); }
     else { std::fprintf(stderr, "unknown option %s\n", a.c_str()); return 2; }
   }
+  if (forces.empty()) {
+    std::fprintf(stderr, "--forces needs at least one force (N)\n");
+    return 2;
+  }
+  for (double f : forces)
+    if (!(f > 0)) {
+      std::fprintf(stderr, "--forces: every pull force must be > 0 N, got %g\n", f);
+      return 2;
+    }
   const auto t0 = std::chrono::steady_clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
   register_builtin_backends();
@@ -115,9 +133,20 @@ int main(int argc, char** argv) {
   so.predict = po;
   const auto pts0 = fit_points(synthesize(base, so));
   int grid_sims = 0;
+  // The grid: every point at each pull force in turn (one force: the data's layout).
+  const GridPredictor stacked = [&](const ModelSpec& s) {
+    std::vector<double> y;
+    for (double f : forces) {
+      PredictOptions pf = po;
+      pf.force = f;
+      const auto yf = predict(s, pts0, pf);
+      y.insert(y.end(), yf.begin(), yf.end());
+    }
+    return y;
+  };
   const GridPredictor grid = [&](const ModelSpec& s) {
     ++grid_sims;
-    return predict(s, pts0, po);
+    return stacked(s);
   };
   const auto y0 = grid(base);
   const double sigma = noise * 1e-3;
@@ -156,17 +185,20 @@ int main(int argc, char** argv) {
       for (std::size_t j = 0; j < effects.size(); ++j) cosines[l][i][j] = abs_cosine(dys[i], dys[j]);
   }
 
+  // The naming rule's ceiling on this grid (no simulation).
+  const Ceilings ceil = recovery_ceilings(sizes, effects, lambdas.size(), y0, sigma, ceiling_draws, 20261213);
+
   GridSettings g;
   g.base = base_name, g.engine = engine, g.protocol = protocol, g.command = command;
-  g.angles = angles, g.lambdas = lambdas, g.noise_mm = noise, g.reps = reps, g.bootstrap = bootstrap;
+  g.angles = angles, g.forces = forces, g.lambdas = lambdas, g.noise_mm = noise, g.reps = reps, g.bootstrap = bootstrap;
   g.null_reps = null_reps < 0 ? reps : null_reps;
   g.signature_lambda = signature_lambda;
-  g.points = int(pts0.size());
+  g.points = int(pts0.size() * forces.size());
   std::vector<RunOutcome> runs;
   auto write = [&] {
     g.wall_s = elapsed();
     g.evaluations = grid_sims;
-    const std::string md = confusion_markdown(g, sizes, effects, cosines, runs);
+    const std::string md = confusion_markdown(g, sizes, effects, cosines, ceil, runs);
     report::write_file_atomic(out + "/confusion.md", md);
     report::write_file_atomic(out + "/confusion.csv", confusion_csv(runs));
     report::write_file_atomic(out + "/runs.csv", runs_csv(runs));
@@ -186,6 +218,9 @@ int main(int argc, char** argv) {
   dopt.profile_evaluations = 0;  // the interval is not scored here (Wald interval instead): 4 simulations saved per name
   dopt.max_effects = 2;
   dopt.cache = std::make_shared<EvaluationCache>();
+  if (forces.size() > 1) {  // the workflow simulates the stacked grid too (counted through r.evaluations)
+    dopt.predictor = [&](const ModelSpec& s, const std::vector<FitPoint>&) { return stacked(s); };
+  }
   if (null_reps < 0) null_reps = reps;
   const std::size_t total = std::size_t(reps) * (cells.size() - 1) + std::size_t(null_reps);
   for (int k = 0; k < std::max(reps, null_reps); ++k) {
@@ -196,7 +231,18 @@ int main(int argc, char** argv) {
       o.seed = run_seed(c.key(), k);
       const std::vector<double> truth_y = c.truth == "none" ? y0 : c.size.y;
       o.predictor = [&](const ModelSpec&, const std::vector<FitPoint>&) { return truth_y; };
-      const auto pts = fit_points(synthesize(base, o));
+      std::vector<FitPoint> pts;
+      if (forces.size() == 1) {
+        pts = fit_points(synthesize(base, o));
+      } else {  // the points once per force, each with its own noise
+        NormalStream ns(o.seed);
+        for (std::size_t f = 0; f < forces.size(); ++f)
+          for (const FitPoint& p0 : pts0) {
+            FitPoint p = p0;
+            p.measured = truth_y[pts.size()] + noise * 1e-3 * ns.next();
+            pts.push_back(p);
+          }
+      }
       DiscoveryOptions d = dopt;
       d.seed = o.seed;
       const DiscoveryResult r = discover(base, pts, d);

@@ -90,14 +90,30 @@ RunOutcome outcome_of(const DiscoveryResult& r, const std::string& truth) {
 
 std::string confusion_markdown(const GridSettings& g, const std::vector<EffectSize>& sizes,
                                const std::vector<std::string>& effects,
-                               const std::vector<std::vector<std::vector<double>>>& cosines,
+                               const std::vector<std::vector<std::vector<double>>>& cosines, const Ceilings& ceilings,
                                const std::vector<RunOutcome>& runs) {
+  // The ceiling of effect i at λ (NaN: not computed or unreachable).
+  auto ceiling = [&](const std::string& e, double l) {
+    for (std::size_t li = 0; li < g.lambdas.size() && li < ceilings.at.size(); ++li)
+      if (g.lambdas[li] == l)
+        for (std::size_t i = 0; i < effects.size() && i < ceilings.at[li].size(); ++i)
+          if (effects[i] == e && ceilings.at[li][i].draws > 0) return ceilings.at[li][i].rate(int(i));
+    return std::nan("");
+  };
   std::ostringstream md;
   md << "# Discovery benchmark: confusion matrix\n\n"
      << "Command: `" << g.command << "`\n\n"
      << "Base `" << g.base << "`, engine " << g.engine << ", protocol `" << g.protocol << "`, angles";
   for (double a : g.angles) md << " " << num(a, 0);
-  md << "° × both devices (" << g.points << " segment values), noise " << num(g.noise_mm, 3) << " mm, " << g.reps
+  md << "° × both devices";
+  if (g.forces.size() > 1) {
+    md << " × pull forces";
+    for (double f : g.forces) md << " " << num(f, 0);
+    md << " N";
+  } else if (!g.forces.empty()) {
+    md << " at " << num(g.forces[0], 0) << " N";
+  }
+  md << " (" << g.points << " segment values), noise " << num(g.noise_mm, 3) << " mm, " << g.reps
      << " noise resamples per cell (" << g.null_reps << " null runs), " << g.bootstrap << " (linearised) bootstrap resamples per named effect, signature steps adapted to λ ≈ "
      << num(g.signature_lambda, 0) << " (0: the declared steps), "
      << "no base parameter free (H = 0). " << g.evaluations << " grid simulations, wall time "
@@ -131,6 +147,36 @@ std::string confusion_markdown(const GridSettings& g, const std::vector<EffectSi
     }
   }
 
+  md << "\n## The naming rule's ceiling on this grid\n\nHow often the naming rule names the truth when every "
+        "candidate is fitted exactly and linearly along its change Δy above, its amplitude kept inside its bounds "
+        "(traction::recovery_ceiling: "
+     << ceilings.draws
+     << " draws of N(0, σ²) noise per cell, no simulation). No fitting procedure can do better under the rule, "
+        "except where an effect's nonlinearity separates it from its twin; the gap to 100% is the price of the "
+        "cosines above.\n\n| effect |";
+  for (double l : g.lambdas) md << " λ " << num(l, 0) << " |";
+  md << "\n|---|";
+  for (std::size_t l = 0; l < g.lambdas.size(); ++l) md << "---|";
+  md << "\n";
+  for (const auto& e : effects) {
+    md << "| " << e << " |";
+    for (double l : g.lambdas) {
+      const double c = ceiling(e, l);
+      md << " " << (std::isfinite(c) ? num(100.0 * c, 1) + "%" : "unreachable") << " |";
+    }
+    md << "\n";
+  }
+  md << "| mean over the reachable effects |";
+  for (double l : g.lambdas) {
+    double sum = 0;
+    int cnt = 0;
+    for (const auto& e : effects)
+      if (std::isfinite(ceiling(e, l))) sum += ceiling(e, l), ++cnt;
+    md << " " << (cnt ? num(100.0 * sum / cnt, 1) + "%" : "–") << " |";
+  }
+  md << "\n\nNo hidden effect: a false name in " << (ceilings.null.draws ? num(100.0 * ceilings.null.rate(-1), 1) : "–")
+     << "% of the draws.\n";
+
   std::map<std::string, Tally> cells;
   std::vector<std::string> order;
   for (const auto& r : runs) {
@@ -154,15 +200,21 @@ std::string confusion_markdown(const GridSettings& g, const std::vector<EffectSi
     md << " " << t.amb_in << " | " << t.amb_out << " | " << t.none << " | " << t.extra << " |\n";
   }
 
-  md << "\n## Rates\n\n| λ | runs | correct name | (95% CI) | truth in ambiguity set | wrong name | ambiguous "
-        "without truth | none |\n|---|---|---|---|---|---|---|---|\n";
+  md << "\n## Rates\n\n\"Ceiling\": the rule's ceiling above, averaged over the cells run.\n\n"
+        "| λ | runs | correct name | (95% CI) | ceiling | truth in ambiguity set | wrong name | ambiguous "
+        "without truth | none |\n|---|---|---|---|---|---|---|---|---|\n";
   std::map<double, Tally> by_lambda;
   Tally null;
   for (const auto& r : runs) (r.truth == "none" ? null : by_lambda[r.lambda_target]).add(r);
-  for (const auto& [l, t] : by_lambda)
+  for (const auto& [l, t] : by_lambda) {
+    double sum = 0;
+    int cnt = 0;
+    for (const auto& e : effects)
+      if (cells.count(e + " @ " + num(l, 0)) && std::isfinite(ceiling(e, l))) sum += ceiling(e, l), ++cnt;
     md << "| " << num(l, 0) << " | " << t.runs << " | " << t.correct << " (" << pct(t.correct, t.runs) << ") | "
-       << wilson(t.correct, t.runs) << " | " << t.amb_in << " | " << t.wrong << " | " << t.amb_out << " | " << t.none
-       << " |\n";
+       << wilson(t.correct, t.runs) << " | " << (cnt ? num(100.0 * sum / cnt, 0) + "%" : "–") << " | " << t.amb_in
+       << " | " << t.wrong << " | " << t.amb_out << " | " << t.none << " |\n";
+  }
   md << "\nRuns whose data the omnibus test calls consistent with the base (χ² below the 95% point of χ²_n; a "
         "stop rule that applied before round 1 would have screened nothing in them):";
   for (const auto& [l, t] : by_lambda) md << " λ " << num(l, 0) << ": " << t.omnibus << " / " << t.runs << ";";
@@ -179,7 +231,8 @@ std::string confusion_markdown(const GridSettings& g, const std::vector<EffectSi
   const int false_names = null.wrong;  // for a null run every name is wrong
   md << "\nNo hidden effect: false name in " << false_names << " / " << null.runs << " (" << pct(false_names, null.runs)
      << ", 95% CI " << wilson(false_names, null.runs) << "); ambiguous " << null.amb_out << ", none " << null.none
-     << ".\n\nPer effect (correct / runs at each λ):\n\n| effect |";
+     << "; the rule's ceiling: " << (ceilings.null.draws ? num(100.0 * ceilings.null.rate(-1), 1) + "%" : "–")
+     << ".\n\nPer effect (correct / runs at each λ, and the rule's ceiling):\n\n| effect |";
   for (const auto& [l, t] : by_lambda) md << " λ " << num(l, 0) << " |";
   md << " misses |\n|---|";
   for (std::size_t j = 0; j <= by_lambda.size(); ++j) md << "---|";
@@ -195,7 +248,9 @@ std::string confusion_markdown(const GridSettings& g, const std::vector<EffectSi
         continue;
       }
       const Tally& t = cells[k];
-      md << " " << t.correct << "/" << t.runs << " |";
+      const double c = ceiling(e, l);
+      md << " " << t.correct << "/" << t.runs << (std::isfinite(c) ? " (ceiling " + num(100.0 * c, 0) + "%)" : "")
+         << " |";
       std::string m;
       for (const auto& [n, c] : t.named)
         if (n != e) m += n + " " + std::to_string(c) + ", ";

@@ -45,7 +45,7 @@ RunOutcome outcome_of(const DiscoveryResult& r, const std::string& truth);
 /// Settings the report states.
 struct GridSettings {
   std::string base, engine, protocol, command;
-  std::vector<double> angles, lambdas;
+  std::vector<double> angles, forces, lambdas;
   double noise_mm = 0, signature_lambda = 0;
   int reps = 0, null_reps = 0, bootstrap = 0, points = 0;
   double wall_s = 0;
@@ -54,10 +54,11 @@ struct GridSettings {
 
 /// confusion.md: settings, the effect sizes, the cosines between the effects'
 /// changes at the calibrated sizes (cosines[l]: at lambdas[l]), the confusion
-/// matrix, per-cell and overall rates.
+/// matrix, per-cell and overall rates, each beside the naming rule's ceiling
+/// on this grid (`ceilings`, from recovery_ceilings()).
 std::string confusion_markdown(const GridSettings& g, const std::vector<EffectSize>& sizes,
                                const std::vector<std::string>& effects,
-                               const std::vector<std::vector<std::vector<double>>>& cosines,
+                               const std::vector<std::vector<std::vector<double>>>& cosines, const Ceilings& ceilings,
                                const std::vector<RunOutcome>& runs);
 /// confusion.csv: truth, lambda, outcome, count.
 std::string confusion_csv(const std::vector<RunOutcome>& runs);

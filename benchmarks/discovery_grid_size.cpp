@@ -136,6 +136,46 @@ std::string effect_curve(const ModelSpec& base, const Effect& e, const std::vect
   return out;
 }
 
+Ceilings recovery_ceilings(const std::vector<EffectSize>& sizes, const std::vector<std::string>& effects,
+                           std::size_t n_lambdas, const std::vector<double>& y0, double sigma, int draws,
+                           std::uint64_t seed, const NamingRule& rule) {
+  if (sizes.size() != effects.size() * n_lambdas)
+    throw std::invalid_argument("recovery_ceilings: " + std::to_string(sizes.size()) + " sizes for " +
+                                std::to_string(effects.size()) + " effects x " + std::to_string(n_lambdas) + " lambdas");
+  auto candidates = [&](std::size_t l) {
+    std::vector<CeilingCandidate> cs;
+    for (std::size_t i = 0; i < effects.size(); ++i) {
+      const EffectSize& z = sizes[i * n_lambdas + l];
+      const auto ps = effect_registry().get(effects[i])->parameters();
+      if (ps.size() != 1)
+        throw std::invalid_argument("recovery_ceilings: effect '" + effects[i] + "' has " + std::to_string(ps.size()) +
+                                    " parameters (one-parameter effects only)");
+      const EffectParameter& p = ps[0];
+      CeilingCandidate c;
+      c.name = effects[i];
+      for (std::size_t k = 0; k < y0.size(); ++k) c.change.push_back((z.y[k] - y0[k]) / sigma);
+      const double u = z.value - p.neutral;  // the change is at amplitude 1
+      const double a = (p.lower - p.neutral) / u, b = (p.upper - p.neutral) / u;
+      c.amplitude_min = std::min(a, b), c.amplitude_max = std::max(a, b);
+      c.on_bound_null = p.neutral_on_bound();
+      cs.push_back(c);
+    }
+    return cs;
+  };
+  Ceilings out;
+  out.draws = draws;
+  for (std::size_t l = 0; l < n_lambdas; ++l) {
+    const auto cs = candidates(l);
+    out.at.emplace_back();
+    for (std::size_t i = 0; i < effects.size(); ++i)
+      out.at.back().push_back(sizes[i * n_lambdas + l].reachable
+                                  ? recovery_ceiling(cs, int(i), cs[i].change, draws, seed + 7919 * (l * 97 + i), rule)
+                                  : RecoveryCeiling{});
+  }
+  if (n_lambdas > 0) out.null = recovery_ceiling(candidates(n_lambdas - 1), -1, {}, draws, seed, rule);
+  return out;
+}
+
 double abs_cosine(const std::vector<double>& a, const std::vector<double>& b) {
   double ab = 0, aa = 0, bb = 0;
   for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) ab += a[i] * b[i], aa += a[i] * a[i], bb += b[i] * b[i];

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "traction/effects.hpp"
+#include "traction/naming.hpp"
 
 namespace traction::bench {
 
@@ -51,6 +52,23 @@ std::vector<double> signature(const ModelSpec& base, const Effect& e, const std:
 /// direction). Shows where an effect is nonlinear or noisy.
 std::string effect_curve(const ModelSpec& base, const Effect& e, const std::vector<double>& y0, double sigma,
                          const GridPredictor& predict, int points = 12);
+
+/// The naming rule's recovery ceiling on the benchmark grid (traction/naming.hpp):
+/// at each λ every effect is a candidate along its change at its calibrated size
+/// (at the bound where λ is unreachable), its amplitude bounds linearised from
+/// the parameter's bounds. at[l][i]: the truth is effect i at lambdas[l] (empty
+/// for an unreachable size); null: no effect (candidates at the largest λ).
+struct Ceilings {
+  std::vector<std::vector<RecoveryCeiling>> at;
+  RecoveryCeiling null;
+  int draws = 0;
+};
+/// `sizes` as calibrate_effect_size() gives them, effect-major
+/// (sizes[i * n_lambdas + l]); `effects` their names in that order. Throws
+/// std::invalid_argument for an effect with more than one parameter.
+Ceilings recovery_ceilings(const std::vector<EffectSize>& sizes, const std::vector<std::string>& effects,
+                           std::size_t n_lambdas, const std::vector<double>& y0, double sigma, int draws,
+                           std::uint64_t seed, const NamingRule& rule = {});
 
 /// |cos| between two vectors (0 if either is zero).
 double abs_cosine(const std::vector<double>& a, const std::vector<double>& b);

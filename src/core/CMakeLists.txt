@@ -4,8 +4,8 @@
 # - traction::analysis: calibration, the candidate effects, the discrepancy
 #   workflow and synthetic data, on top of the core; adds NLopt (calibration's
 #   and the fits' optimiser).
-set(TRACTION_ANALYSIS_SOURCES calibration.cpp calibration_parameters.cpp discrepancy.cpp discrepancy_fit.cpp
-    discrepancy_stats.cpp effects.cpp synth.cpp)
+set(TRACTION_ANALYSIS_SOURCES calibration.cpp calibration_parameters.cpp discrepancy.cpp discrepancy_ceiling.cpp
+    discrepancy_fit.cpp discrepancy_naming.cpp discrepancy_stats.cpp effects.cpp synth.cpp)
 list(TRANSFORM TRACTION_ANALYSIS_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 file(GLOB TRACTION_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(REMOVE_ITEM TRACTION_CORE_SOURCES ${TRACTION_ANALYSIS_SOURCES})

@@ -15,6 +15,7 @@
 #include <stdexcept>
 
 #include "discrepancy_fit.hpp"
+#include "traction/naming.hpp"
 
 namespace traction {
 
@@ -22,45 +23,11 @@ using namespace discovery;
 
 namespace {
 
-struct Decision {
-  int named = -1;
-  std::vector<int> passing, ambiguous;
-  double phi = 1;
-  std::vector<double> p, p_holm, aicc, lrt;
-};
-
-Decision decide(double chi2_0, int q, const std::vector<double>& chi2, const std::vector<int>& k,
-                const std::vector<bool>& on_bound, int n, const DiscoveryOptions& o) {
-  Decision d;
-  const int m = int(chi2.size());
-  if (m == 0) return d;
-  int best = 0;
-  for (int c = 1; c < m; ++c)
-    if (chi2[c] < chi2[best]) best = c;
-  d.phi = std::max(1.0, chi2[best] / std::max(1, n - q - k[best]));
-  d.p.resize(m), d.aicc.resize(m), d.lrt.resize(m);
-  for (int c = 0; c < m; ++c) {
-    d.lrt[c] = std::max(0.0, chi2_0 - chi2[c]) / d.phi;
-    d.p[c] = lrt_p_value(d.lrt[c], k[c], on_bound[c]);
-    d.aicc[c] = aicc(chi2[c] / d.phi, q + k[c], n);
-  }
-  d.p_holm = holm_adjust(d.p);
-  std::vector<int> order(m);
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return d.aicc[a] < d.aicc[b]; });
-  for (int c : order)
-    if (d.p_holm[c] <= o.alpha) d.passing.push_back(c);
-  if (d.passing.empty()) return d;
-  const int c1 = d.passing.front();
-  const double runner = m > 1 ? (order[0] == c1 ? d.aicc[order[1]] : d.aicc[order[0]]) : 1e300;
-  if (order[0] == c1 && runner - d.aicc[c1] >= o.min_delta_aicc) {
-    d.named = c1;
-    return d;
-  }
-  for (int c : order)
-    if (d.aicc[c] - d.aicc[order[0]] < o.min_delta_aicc && (d.p_holm[c] <= o.alpha || c == order[0]))
-      d.ambiguous.push_back(c);
-  return d;
+NamingRule naming_rule(const DiscoveryOptions& o) {
+  NamingRule r;
+  r.alpha = o.alpha;
+  r.min_delta_aicc = o.min_delta_aicc;
+  return r;
 }
 
 std::string fmt(double v, int prec = 3) {
@@ -379,7 +346,7 @@ DiscoveryResult discover(const ModelSpec& base_in, const std::vector<FitPoint>& 
       ks.push_back(c.term->size());
       ob.push_back(c.term->on_bound_null);
     }
-    const Decision dec = decide(chi2_cur, q, chi2s, ks, ob, n, o);
+    const NamingDecision dec = naming_decision(chi2_cur, q, chi2s, ks, ob, n, naming_rule(o));
     rd.dispersion = dec.phi;
     double wsum = std::exp(-0.5 * (aicc(chi2_cur / dec.phi, q, n) - *std::min_element(dec.aicc.begin(), dec.aicc.end())));
     for (std::size_t i = 0; i < cands.size(); ++i) {
@@ -452,7 +419,7 @@ DiscoveryResult discover(const ModelSpec& base_in, const std::vector<FitPoint>& 
         const double c0 = refit(mu_0, Jc, x, lo_c, hi_c);
         std::vector<double> cs;
         for (auto& c : cands) cs.push_back(refit(ev.to_mu(c.fit.r), c.fit.J, c.fit.x, c.lo, c.hi));
-        hits += decide(c0, q, cs, ks, ob, n, o).named == dec.named;
+        hits += naming_decision(c0, q, cs, ks, ob, n, naming_rule(o)).named == dec.named;
       }
       ne.bootstrap_frequency = o.bootstrap > 0 ? double(hits) / o.bootstrap : 1.0;
     }

@@ -20,12 +20,7 @@ std::string num(double v, int prec = 4) {
   return b;
 }
 
-std::string mm(double v_m, int prec = 3) {
-  if (!std::isfinite(v_m)) return "–";
-  char b[40];
-  std::snprintf(b, sizeof b, "%.*f", prec, v_m * kMm);
-  return b;
-}
+std::string mm(double v_m, int prec = 3) { return fixed(v_m * kMm, prec); }
 
 /// "rotational_scale" -> group "rotational"; "scale:hip" -> "hip"; else "".
 std::string group_of(const std::string& name) {

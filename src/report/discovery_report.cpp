@@ -14,18 +14,8 @@ namespace traction::report {
 
 namespace {
 
-std::string f(double v, int prec = 3) {
-  if (!std::isfinite(v)) return "–";
-  char b[48];
-  std::snprintf(b, sizeof b, "%.*f", prec, v);
-  return b;
-}
-std::string fs(double v, int prec = 2) {
-  if (!std::isfinite(v)) return "–";
-  char b[48];
-  std::snprintf(b, sizeof b, "%+.*f", prec, v);
-  return b;
-}
+std::string f(double v, int prec = 3) { return fixed(v, prec); }
+std::string fs(double v, int prec = 2) { return fmt(v, prec); }
 std::string pval(double p) {
   char b[48];
   if (p < 1e-4) std::snprintf(b, sizeof b, "%.1e", p);

@@ -30,8 +30,9 @@ inline std::string plain(double v) {
   return b;
 }
 
-/// Unsigned, for times and RMSEs.
+/// Unsigned, for times and RMSEs; "–" for a missing value.
 inline std::string fixed(double v, int prec) {
+  if (!std::isfinite(v)) return "–";
   char b[32];
   std::snprintf(b, sizeof b, "%.*f", prec, v);
   return b;

@@ -118,11 +118,7 @@ std::string write_ch3_sweep_report(const Ch3SweepOptions& o, const Ch3SweepResul
     ccsv << k.angle_deg << "," << k.force << "," << k.inclined_posterior * kMm << "," << k.sitting_posterior * kMm
          << "," << k.difference() * kMm << "," << (k.pass() ? 1 : 0) << "\n";
   write_file_atomic(o.out + "/check1.csv", ccsv.str());
-  nlohmann::ordered_json js;
-  js["study"] = "ch3-sweep";
-  js["model"] = r.model;
-  js["engine"] = r.engine;
-  js["protocol"] = {{"name", r.protocol}, {"ramp_s", r.ramp_s}, {"hold_s", r.hold_s}};
+  nlohmann::ordered_json js = study_json("ch3-sweep", r.model, r.engine, r.protocol, r.ramp_s, r.hold_s);
   js["angles_deg"] = r.angles_deg;
   js["forces_N"] = r.forces;
   nlohmann::ordered_json cells = nlohmann::ordered_json::array();
@@ -131,9 +127,7 @@ std::string write_ch3_sweep_report(const Ch3SweepOptions& o, const Ch3SweepResul
     j["device"] = c.device;
     j["angle_deg"] = c.angle_deg;
     j["force_N"] = c.force;
-    j["c2c7"] = sides_json(c.changes.c2c7);
-    j["upper_c2c4"] = sides_json(c.changes.upper);
-    j["lower_c4c7"] = sides_json(c.changes.lower);
+    add_sums_json(j, c.changes);
     j["trunk_lean_deg"] = rad2deg(c.movement.trunk_lean);
     j["left_backrest"] = c.movement.left_backrest;
     j["wall_time_s"] = c.wall_time_s;

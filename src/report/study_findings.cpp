@@ -46,6 +46,19 @@ bool trend(const std::vector<double>& x, const std::vector<double>& y, int sign)
   return sign * slope(x, y) > 0 && sign * (y.back() - y.front()) > 0;
 }
 
+/// The settings a check's sub-study shares with the findings: model, engine,
+/// the test protocol override, jobs; and no per-trial output.
+template <class StudyOptions>
+StudyOptions substudy_options(const FindingsOptions& o, const std::string& model) {
+  StudyOptions so;
+  so.model = model;
+  so.engine = o.engine;
+  if (o.use_override) so.protocol_override = o.protocol_override;
+  so.jobs = o.jobs;
+  so.write_trials = false;
+  return so;
+}
+
 }  // namespace
 
 bool FindingsResult::all_pass() const {
@@ -103,14 +116,9 @@ FindingsResult run_findings_study(const FindingsOptions& o,
   {
     Finding f{1, "Model 1 (" + o.model1 + ", Chapter 3 protocol): inclined gives larger posterior C2-C7 separation "
                  "than sitting at every angle 10-40 deg and force 60-200 N [seed §3.3.3]", false, "", {}};
-    Ch3SweepOptions so;
-    so.model = o.model1;
-    so.engine = o.engine;
-    if (o.use_override) so.protocol_override = o.protocol_override;
+    auto so = substudy_options<Ch3SweepOptions>(o, o.model1);
     so.angles_deg = o.ch3_angles_deg;
     so.forces = o.ch3_forces;
-    so.jobs = o.jobs;
-    so.write_trials = false;
     auto st1 = stage("chapter 3 grid");
     const int total = int(2 * so.angles_deg.size() * so.forces.size());
     const Ch3SweepResult r = compute_ch3_sweep(so, [&](double fr, const std::string&) { st1(int(std::lround(fr * total)), total); });
@@ -228,14 +236,9 @@ FindingsResult run_findings_study(const FindingsOptions& o,
   {
     Finding f{7, "Model 2: sitting is more sensitive to hip stiffness (30/50/100% of the model's) than inclined "
                  "[seed §5.4.1]", false, "", {}};
-    HipStiffnessOptions ho;
-    ho.model = o.model2;
-    ho.engine = o.engine;
-    if (o.use_override) ho.protocol_override = o.protocol_override;
+    auto ho = substudy_options<HipStiffnessOptions>(o, o.model2);
     ho.angles_deg = o.hip_angles_deg;
     ho.force = o.force;
-    ho.jobs = o.jobs;
-    ho.write_trials = false;
     auto st7 = stage("hip stiffness");
     const int total = int(2 * ho.angles_deg.size() * ho.hip_percent.size());
     const HipStiffnessResult r =
@@ -257,14 +260,9 @@ FindingsResult run_findings_study(const FindingsOptions& o,
   {
     Finding f{8, "Model 2: of the +-30% stiffness groups (rotational, tension/compression, shear, all), "
                  "tension/compression changes posterior C2-C7 the most, in both devices [seed §5.4.2]", false, "", {}};
-    StiffnessSensitivityOptions so;
-    so.model = o.model2;
-    so.engine = o.engine;
-    if (o.use_override) so.protocol_override = o.protocol_override;
+    auto so = substudy_options<StiffnessSensitivityOptions>(o, o.model2);
     so.angles_deg = o.sensitivity_angles_deg;
     so.force = o.force;
-    so.jobs = o.jobs;
-    so.write_trials = false;
     auto st8 = stage("stiffness groups");
     const int total = int(2 * so.angles_deg.size() * (1 + so.groups.size() * so.factors.size()));
     const StiffnessSensitivityResult r = compute_stiffness_sensitivity(

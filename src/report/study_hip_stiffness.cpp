@@ -153,11 +153,7 @@ std::string write_hip_stiffness_report(const HipStiffnessOptions& o, const HipSt
       row("C47", side_of(c.changes.lower, side));
     }
   write_file_atomic(o.out + "/results.csv", csv.str());
-  nlohmann::ordered_json js;
-  js["study"] = "hip-stiffness";
-  js["model"] = r.model;
-  js["engine"] = r.engine;
-  js["protocol"] = {{"name", r.protocol}, {"ramp_s", r.ramp_s}, {"hold_s", r.hold_s}};
+  nlohmann::ordered_json js = study_json("hip-stiffness", r.model, r.engine, r.protocol, r.ramp_s, r.hold_s);
   js["force_N"] = r.force;
   js["hip_k_base_Nm_per_rad"] = r.hip_k_base;
   js["hip_percent"] = r.hip_percent;
@@ -168,9 +164,7 @@ std::string write_hip_stiffness_report(const HipStiffnessOptions& o, const HipSt
     j["device"] = c.device;
     j["hip_percent"] = c.hip_percent;
     j["angle_deg"] = c.angle_deg;
-    j["c2c7"] = sides_json(c.changes.c2c7);
-    j["upper_c2c4"] = sides_json(c.changes.upper);
-    j["lower_c4c7"] = sides_json(c.changes.lower);
+    add_sums_json(j, c.changes);
     j["trunk_lean_deg"] = rad2deg(c.movement.trunk_lean);
     j["left_backrest"] = c.movement.left_backrest;
     j["max_body_speed_end_mm_s"] = c.max_body_speed_end * kMm;

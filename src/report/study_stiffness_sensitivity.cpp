@@ -175,11 +175,7 @@ std::string write_stiffness_sensitivity_report(const StiffnessSensitivityOptions
           << row.factor << "," << SensitivityMeasures::key(i) << "," << row.value[i] * kMm << ","
           << row.change[i] * kMm << "," << row.percent[i] << "\n";
   write_file_atomic(o.out + "/results.csv", csv.str());
-  nlohmann::ordered_json js;
-  js["study"] = "stiffness-sensitivity";
-  js["model"] = r.model;
-  js["engine"] = r.engine;
-  js["protocol"] = {{"name", r.protocol}, {"ramp_s", r.ramp_s}, {"hold_s", r.hold_s}};
+  nlohmann::ordered_json js = study_json("stiffness-sensitivity", r.model, r.engine, r.protocol, r.ramp_s, r.hold_s);
   js["force_N"] = r.force;
   js["angles_deg"] = r.angles_deg;
   js["groups"] = r.groups;

@@ -13,6 +13,22 @@ nlohmann::ordered_json sides_json(const SidePair& p) {
   return {{"anterior_mm", p.anterior * kMm}, {"posterior_mm", p.posterior * kMm}};
 }
 
+void add_sums_json(nlohmann::ordered_json& j, const SeparationSummary& changes) {
+  j["c2c7"] = sides_json(changes.c2c7);
+  j["upper_c2c4"] = sides_json(changes.upper);
+  j["lower_c4c7"] = sides_json(changes.lower);
+}
+
+nlohmann::ordered_json study_json(const std::string& study, const std::string& model, const std::string& engine,
+                                  const std::string& protocol, double ramp_s, double hold_s) {
+  nlohmann::ordered_json js;
+  js["study"] = study;
+  js["model"] = model;
+  js["engine"] = engine;
+  js["protocol"] = {{"name", protocol}, {"ramp_s", ramp_s}, {"hold_s", hold_s}};
+  return js;
+}
+
 nlohmann::ordered_json summary_json(const TrialResult& r) {
   nlohmann::ordered_json j;
   j["engine"] = r.engine;
@@ -26,9 +42,7 @@ nlohmann::ordered_json summary_json(const TrialResult& r) {
   nlohmann::ordered_json seg;
   for (std::size_t i = 0; i < r.changes.names.size(); ++i) seg[r.changes.names[i]] = sides_json(r.changes.segments[i]);
   j["segments"] = seg;
-  j["c2c7"] = sides_json(r.changes.c2c7);
-  j["upper_c2c4"] = sides_json(r.changes.upper);
-  j["lower_c4c7"] = sides_json(r.changes.lower);
+  add_sums_json(j, r.changes);
   j["movement"] = {{"head_displacement_mm", r.movement.head_displacement * kMm},
                    {"c2_displacement_mm", r.movement.c2_displacement * kMm},
                    {"c2_rotation_deg", rad2deg(r.movement.c2_rotation)},
