@@ -33,7 +33,9 @@ RecoveryCeiling recovery_ceiling(const std::vector<CeilingCandidate>& candidates
   if (!truth_change.empty() && truth_change.size() != n)
     throw std::invalid_argument("recovery_ceiling: the truth's change has " + std::to_string(truth_change.size()) +
                                 " outputs, expected " + std::to_string(n));
-  if (truth >= int(candidates.size())) throw std::invalid_argument("recovery_ceiling: truth index out of range");
+  if (truth < -1 || truth >= int(candidates.size()))
+    throw std::invalid_argument("recovery_ceiling: truth index " + std::to_string(truth) + " out of range [-1, " +
+                                std::to_string(candidates.size() - 1) + "]");
   const int m = int(candidates.size());
   std::vector<double> norm2(std::size_t(m), 0.0);
   for (int c = 0; c < m; ++c)

@@ -6,6 +6,8 @@
 // one the core's law defines, solved here without any engine.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -301,6 +303,8 @@ TEST(OdeRealisation, LigamentIsAnImplicitDBallAndTheColumnReachesTheCoresEquilib
   // Every free DOF in equilibrium under the core's laws: residual below
   // 1e-6 N (N·m) against joint loads of ~100 N and ligament tensions of ~40 N.
   const auto res = static_residual(*m, *r.forces, r.sim->state(), g);
+  std::printf("[ ode ] two-vertebra column with ligaments: static residual %.2e, largest speed %.2e m/s\n",
+              max_abs(res), r.max_speed());
   EXPECT_LT(max_abs(res), 1e-6);
   EXPECT_LT(r.max_speed(), 1e-9);
 }
@@ -386,6 +390,8 @@ TEST(OdeRealisation, Model2UnderTractionSettlesToTheCoresEquilibrium) {
   const double speed = r.max_speed();
   EXPECT_LT(speed, 1e-5);
   const auto res = static_residual(*m, *r.forces, r.sim->state(), sc.gravity_W);
+  std::printf("[ ode ] model2 inclined 30 deg at 148 N: static residual %.2e, largest speed %.2e m/s\n%s\n",
+              max_abs(res), speed, r.sim->describe().c_str());
   EXPECT_LT(max_abs(res), std::max(1e-6, 1e4 * speed)) << "max speed " << speed << " m/s";
 }
 

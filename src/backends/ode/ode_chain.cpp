@@ -7,23 +7,55 @@
 namespace traction::ode_detail {
 
 double DofLink::position() const {
-  return is_hinge() ? dJointGetHingeAngle(joint) : dJointGetSliderPosition(joint);
+  switch (kind) {
+    case Kind::slider: return dJointGetSliderPosition(joint);
+    case Kind::hinge: return dJointGetHingeAngle(joint);
+    case Kind::pr_slide: return dJointGetPRPosition(joint);
+    case Kind::pr_turn: return dJointGetPRAngle(joint);
+  }
+  return 0.0;
 }
 
+namespace {
+
+/// Sets parameter `p` of the link's ODE joint (the PR's rotoide: p's group 2).
+void set_param(const DofLink& l, int p, double v) {
+  switch (l.kind) {
+    case DofLink::Kind::slider: dJointSetSliderParam(l.joint, p, v); break;
+    case DofLink::Kind::hinge: dJointSetHingeParam(l.joint, p, v); break;
+    case DofLink::Kind::pr_slide: dJointSetPRParam(l.joint, p, v); break;
+    case DofLink::Kind::pr_turn: dJointSetPRParam(l.joint, p + dParamGroup, v); break;
+  }
+}
+
+}  // namespace
+
 void DofLink::set_stops(double lo, double hi, double erp, double cfm) const {
-  auto set = is_hinge() ? dJointSetHingeParam : dJointSetSliderParam;
   // Widen first so that lo <= hi holds after every call.
-  set(joint, dParamLoStop, -dInfinity);
-  set(joint, dParamHiStop, hi);
-  set(joint, dParamLoStop, lo);
-  set(joint, dParamStopERP, erp);
-  set(joint, dParamStopCFM, cfm);
+  set_param(*this, dParamLoStop, -dInfinity);
+  set_param(*this, dParamHiStop, hi);
+  set_param(*this, dParamLoStop, lo);
+  set_param(*this, dParamStopERP, erp);
+  set_param(*this, dParamStopCFM, cfm);
 }
 
 void DofLink::clear_stops() const {
-  auto set = is_hinge() ? dJointSetHingeParam : dJointSetSliderParam;
-  set(joint, dParamLoStop, -dInfinity);
-  set(joint, dParamHiStop, dInfinity);
+  set_param(*this, dParamLoStop, -dInfinity);
+  set_param(*this, dParamHiStop, dInfinity);
+}
+
+double pr_limit_couple(const JointChain& chain) {
+  if (!chain.pr) return 0.0;
+  dVector3 axis, anchor;
+  dJointGetPRAxis1(chain.pr, axis);  // world, unit
+  dJointGetPRAnchor(chain.pr, anchor);
+  const Vec2 u(axis[1], axis[2]);
+  const dJointFeedback& fb = *chain.pr_feedback;
+  const Vec2 f = (fb.f1[1] * u.x() + fb.f1[2] * u.y()) * u;
+  const dReal* p1 = dBodyGetPosition(dJointGetBody(chain.pr, 0));
+  const dReal* p2 = dBodyGetPosition(dJointGetBody(chain.pr, 1));
+  const Vec2 r = Vec2(anchor[1], anchor[2]) - 0.5 * Vec2(p1[1] + p2[1], p1[2] + p2[2]);
+  return r.x() * f.y() - r.y() * f.x();
 }
 
 void set_body_pose(dBodyID b, const Pose2& pose) {
@@ -133,9 +165,34 @@ void OdeMultibody::create_chain(int j, const std::vector<Pose2>& zero_poses) {
     return;
   }
 
+  auto add_link = [&](Dof d, DofLink::Kind kind, dJointID joint) {
+    DofLink link;
+    link.dof = d;
+    link.kind = kind;
+    link.joint = joint;
+    chain.link_index[static_cast<int>(d)] = static_cast<int>(chain.links.size());
+    chain.links.push_back(link);
+  };
   dBodyID prev = parent_body;
   for (std::size_t i = 0; i < free.size(); ++i) {
     const Dof d = free[i];
+    // Axial then theta, both free, below a moving body: one PR joint, body1 on
+    // the parent side (its prismatic axis is fixed in body1), axes reversed so
+    // that ODE's position and angle are +axial and +theta.
+    if (d == Dof::axial && i + 1 < free.size() && free[i + 1] == Dof::theta && prev != nullptr) {
+      dJointID pr = dJointCreatePR(world_, nullptr);
+      dJointAttach(pr, prev, child_body);
+      dJointSetPRAnchor(pr, 0.0, anchor_W.x(), anchor_W.y());
+      const Vec2 u = slider_axis(Dof::axial, P.theta);
+      dJointSetPRAxis1(pr, 0.0, -u.x(), -u.y());
+      dJointSetPRAxis2(pr, -1.0, 0.0, 0.0);
+      add_link(Dof::axial, DofLink::Kind::pr_slide, pr);
+      add_link(Dof::theta, DofLink::Kind::pr_turn, pr);
+      chain.pr = pr;
+      chain.pr_feedback = std::make_unique<dJointFeedback>();
+      dJointSetFeedback(pr, chain.pr_feedback.get());
+      break;
+    }
     dBodyID body1 = child_body;
     if (i + 1 < free.size()) {
       body1 = make_body(world_, kIntermediateMass, kIntermediateInertia, kIntermediateInertia,
@@ -144,21 +201,19 @@ void OdeMultibody::create_chain(int j, const std::vector<Pose2>& zero_poses) {
       set_body_pose(body1, Pose2{anchor_W, P.theta});
       chain.intermediates.push_back(body1);
     }
-    DofLink link;
-    link.dof = d;
     if (d == Dof::theta) {
-      link.joint = dJointCreateHinge(world_, nullptr);
-      dJointAttach(link.joint, body1, prev);
-      dJointSetHingeAnchor(link.joint, 0.0, anchor_W.x(), anchor_W.y());
-      dJointSetHingeAxis(link.joint, 1.0, 0.0, 0.0);
+      dJointID hinge = dJointCreateHinge(world_, nullptr);
+      dJointAttach(hinge, body1, prev);
+      dJointSetHingeAnchor(hinge, 0.0, anchor_W.x(), anchor_W.y());
+      dJointSetHingeAxis(hinge, 1.0, 0.0, 0.0);
+      add_link(d, DofLink::Kind::hinge, hinge);
     } else {
-      link.joint = dJointCreateSlider(world_, nullptr);
-      dJointAttach(link.joint, body1, prev);
+      dJointID slider = dJointCreateSlider(world_, nullptr);
+      dJointAttach(slider, body1, prev);
       const Vec2 u = slider_axis(d, P.theta);
-      dJointSetSliderAxis(link.joint, 0.0, u.x(), u.y());
+      dJointSetSliderAxis(slider, 0.0, u.x(), u.y());
+      add_link(d, DofLink::Kind::slider, slider);
     }
-    chain.link_index[static_cast<int>(d)] = static_cast<int>(chain.links.size());
-    chain.links.push_back(link);
     prev = body1;
   }
 }
@@ -185,6 +240,17 @@ void OdeMultibody::move_to(const Scene& scene) {
       if (d == Dof::axial) slide.y() = jc[Dof::axial];
       const Vec2 p = P.to_world(model_.anchor_in_parent(j) + slide);
       set_body_pose(chain.intermediates[i], Pose2{p, P.theta});
+    }
+  }
+  // ODE's joint measures must be the core's coordinates (signs, axes, zeros).
+  for (const JointChain& chain : chains_) {
+    const JointCoords jc = joint_coords(model_, chain.joint, s);
+    for (const DofLink& link : chain.links) {
+      const double ode = link.position(), core = jc[link.dof];
+      if (std::abs(ode - core) > 1e-9)
+        throw std::logic_error("ODE backend: joint '" + model_.joint(chain.joint).name + "' " + dof_name(link.dof) +
+                               ": ODE measures " + std::to_string(ode) + ", the core " + std::to_string(core) +
+                               " at the initial poses");
     }
   }
 }

@@ -1,18 +1,32 @@
 // The model's bodies and joints as an ODE world (see docs/engines.md, "ODE").
 //
 // Every joint is a chain
-//     parent -slider(parent y)- I1 -slider(parent z)- I2 -hinge(x at the anchor)- child
-// with the locked DOFs skipped (all locked: a fixed joint). I1 and I2 are
-// near-massless intermediate bodies (1e-6 kg, gravity off). Each ODE joint has
-// body1 on the child side. The chain is built with every joint coordinate at
-// zero, so ODE's slider positions and hinge angles are the core's (shear, axial,
-// theta) of JointSpec; the bodies are then moved to the scene's initial poses.
+//     parent -slider(parent y)- I1 -PR(slide along parent z, turn about x at the anchor)- child
+// with the locked DOFs skipped (all locked: a fixed joint). Where axial or theta
+// is locked, or the PR's parent side would be the static environment, the pair
+// is a slider(parent z) - I2 - hinge(x) instead. I1 and I2 are near-massless
+// intermediate bodies (1e-6 kg, gravity off). ODE's PR joint fixes its
+// prismatic axis in body1 and its rotoide anchor in body2, so a PR has body1 on
+// the parent side, with both axes reversed (-z, -x) so that its position and
+// angle increase with the core's axial and theta; sliders and hinges have body1
+// on the child side. The chain is built with every joint coordinate at zero, so
+// ODE's measures are the core's (shear, axial, theta) of JointSpec; the bodies
+// are then moved to the scene's initial poses, and the constructor checks that
+// every ODE measure equals the core's coordinate there.
+//
+// The PR joint has 4 constraint rows where slider + hinge have 10 and an
+// intermediate body less: dWorldStep's factorisation is O(rows³)
+// (docs/performance.md). ODE applies the force of a PR's prismatic limit (the
+// implicit axial spring) at the midpoint of the two bodies' centres, not at the
+// anchor where the core's law acts; OdeSimulation adds the couple that moves
+// it there (pr_limit_couple()).
 // The base is ODE's static environment (body 0), so the tree of y/z sliders and
 // x hinges from it keeps every body in the sagittal plane.
 #pragma once
 #include <ode/ode.h>
 
 #include <array>
+#include <memory>
 #include <vector>
 
 #include "traction/device.hpp"
@@ -26,9 +40,10 @@ inline constexpr double kIntermediateInertia = 1e-10;  ///< kg·m², 1e-6 kg at 
 
 /// One free DOF of a joint and the ODE joint that carries it.
 struct DofLink {
+  enum class Kind { slider, hinge, pr_slide, pr_turn };
   Dof dof = Dof::theta;
-  dJointID joint = nullptr;  ///< slider for shear/axial, hinge for theta
-  bool is_hinge() const { return dof == Dof::theta; }
+  Kind kind = Kind::hinge;
+  dJointID joint = nullptr;  ///< slider, hinge, or the PR joint carrying axial and theta
   /// ODE's measure of the coordinate (slider position or hinge angle).
   double position() const;
   /// Sets the joint's stops and their ERP/CFM.
@@ -43,6 +58,10 @@ struct JointChain {
   std::vector<dBodyID> intermediates;
   std::vector<DofLink> links;  ///< the free DOFs, in the order shear, axial, theta
   dJointID fixed = nullptr;    ///< set when every DOF is locked
+  /// The PR joint carrying axial and theta, if any, and ODE's feedback of the
+  /// forces it applied in the last step (for the limit-force couple).
+  dJointID pr = nullptr;
+  std::unique_ptr<dJointFeedback> pr_feedback;
   std::array<int, 3> link_index{-1, -1, -1};  ///< per Dof, index into links or -1
   const DofLink* link(Dof d) const {
     const int i = link_index[static_cast<int>(d)];
@@ -92,6 +111,13 @@ class OdeMultibody {
   void create_chain(int j, const std::vector<Pose2>& zero_poses);
   void move_to(const Scene& scene);
 };
+
+/// The couple (N·m about x) that moves the force of `chain`'s PR limit in
+/// ODE's last step from the midpoint of the PR's two bodies to its anchor:
+/// (anchor − midpoint) × F, F the limit force on body1 (ODE's feedback along
+/// the prismatic axis; no other PR row has a component along it). Add it to
+/// the parent side and subtract it from the child. 0 without a PR.
+double pr_limit_couple(const JointChain& chain);
 
 /// Sets an ODE body's pose (x = 0) and zero velocity.
 void set_body_pose(dBodyID b, const Pose2& pose);

@@ -116,6 +116,14 @@ void OdeSimulation::internal_step(ForceModel& forces, double h) {
       if (!dof_set_[chain.joint][static_cast<int>(link.dof)]) link.clear_stops();
   for (const LineLoad& l : loads.lines) apply_line(l, h);
   for (const PointLoad& p : loads.points) apply_point(p);
+  // The axial springs of PR joints: ODE applies their force at the bodies'
+  // midpoint; the couple of the last step's force moves it to the anchor
+  // (one step late, so exact at rest; ode_chain.hpp).
+  for (const JointChain& chain : mb_->chains()) {
+    const double tau = pr_limit_couple(chain);
+    wrenches_[m.joint_parent(chain.joint)].torque += tau;
+    wrenches_[m.joint_child(chain.joint)].torque -= tau;
+  }
   apply_wrenches();
 
   dWorldStep(mb_->world(), h);
@@ -123,7 +131,6 @@ void OdeSimulation::internal_step(ForceModel& forces, double h) {
   mb_->read_state(state_);
   mb_->project(state_);
   state_.t += h;
-  (void)m;
   forces.commit(state_, h);
 }
 
@@ -201,11 +208,12 @@ void OdeSimulation::apply_wrenches() {
 
 std::string OdeSimulation::describe() const {
   const Model& m = *model_;
-  int imp = 0, expl = 0, fixed = 0, free_dofs = 0;
+  int imp = 0, expl = 0, fixed = 0, free_dofs = 0, pr = 0;
   for (int j = 0; j < m.joint_count(); ++j) {
     const JointChain& chain = mb_->chains()[j];
     if (chain.fixed) ++fixed;
     for (const DofLink& link : chain.links) {
+      pr += link.kind == DofLink::Kind::pr_slide;
       if (!m.dof_law(j, link.dof)) { ++free_dofs; continue; }
       (dof_how_[j][static_cast<int>(link.dof)] == Realisation::implicit ? imp : expl)++;
     }
@@ -216,8 +224,9 @@ std::string OdeSimulation::describe() const {
   os << dGetConfiguration() << "; dWorldStep (direct solver), world CFM 1e-14\n"
      << "bodies: " << (m.body_count() - 1) << " moving + base as the static environment; "
      << mb_->intermediate_count()
-     << " intermediate bodies (1e-6 kg, gravity off) in slider(y)-slider(z)-hinge(x) "
-        "chains, locked DOFs skipped, " << fixed << " fixed joints\n"
+     << " intermediate bodies (1e-6 kg, gravity off) in slider(y)-PR(z, x) chains (" << pr
+     << " PR joints; slider(z)-hinge(x) where axial or theta is locked or the parent is the base), "
+        "locked DOFs skipped, " << fixed << " fixed joints\n"
      << "joint laws: " << imp << " DOFs implicit (equal stops at q + f_el/k_t, "
         "ERP = h k_t/(h k_t + c), CFM = 1/(h k_t + c), from the core's law each step), "
      << expl << " explicit (core force as joint wrench: soft enough), " << free_dofs
