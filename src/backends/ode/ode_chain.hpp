@@ -44,7 +44,7 @@ struct DofLink {
   Dof dof = Dof::theta;
   Kind kind = Kind::hinge;
   dJointID joint = nullptr;  ///< slider, hinge, or the PR joint carrying axial and theta
-  /// ODE's measure of the coordinate (slider position or hinge angle).
+  /// ODE's measure of the coordinate (slider position, hinge angle, PR position or angle).
   double position() const;
   /// Sets the joint's stops and their ERP/CFM.
   void set_stops(double lo, double hi, double erp, double cfm) const;
