@@ -17,3 +17,6 @@
 #include "traction/batch.hpp"
 #include "traction/calibration.hpp"
 #include "traction/sweep.hpp"
+#include "traction/effects.hpp"
+#include "traction/discrepancy.hpp"
+#include "traction/naming.hpp"
