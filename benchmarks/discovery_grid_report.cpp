@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <sstream>
 
@@ -100,6 +101,15 @@ std::string confusion_markdown(const GridSettings& g, const std::vector<EffectSi
           if (effects[i] == e && ceilings.at[li][i].draws > 0) return ceilings.at[li][i].rate(int(i));
     return std::nan("");
   };
+  // The mean ceiling at λ over the effects `include` accepts that have one (NaN: none).
+  auto mean_ceiling = [&](double l, const std::function<bool(const std::string&)>& include) {
+    double sum = 0;
+    int n = 0;
+    for (const auto& e : effects)
+      if (include(e) && std::isfinite(ceiling(e, l))) sum += ceiling(e, l), ++n;
+    return n ? sum / n : std::nan("");
+  };
+  auto percent = [](double fraction, int prec) { return std::isfinite(fraction) ? num(100.0 * fraction, prec) + "%" : "–"; };
   std::ostringstream md;
   md << "# Discovery benchmark: confusion matrix\n\n"
      << "Command: `" << g.command << "`\n\n"
@@ -167,13 +177,7 @@ std::string confusion_markdown(const GridSettings& g, const std::vector<EffectSi
     md << "\n";
   }
   md << "| mean over the reachable effects |";
-  for (double l : g.lambdas) {
-    double sum = 0;
-    int cnt = 0;
-    for (const auto& e : effects)
-      if (std::isfinite(ceiling(e, l))) sum += ceiling(e, l), ++cnt;
-    md << " " << (cnt ? num(100.0 * sum / cnt, 1) + "%" : "–") << " |";
-  }
+  for (double l : g.lambdas) md << " " << percent(mean_ceiling(l, [](const std::string&) { return true; }), 1) << " |";
   md << "\n\nNo hidden effect: a false name in " << (ceilings.null.draws ? num(100.0 * ceilings.null.rate(-1), 1) : "–")
      << "% of the draws.\n";
 
@@ -207,13 +211,10 @@ std::string confusion_markdown(const GridSettings& g, const std::vector<EffectSi
   Tally null;
   for (const auto& r : runs) (r.truth == "none" ? null : by_lambda[r.lambda_target]).add(r);
   for (const auto& [l, t] : by_lambda) {
-    double sum = 0;
-    int cnt = 0;
-    for (const auto& e : effects)
-      if (cells.count(e + " @ " + num(l, 0)) && std::isfinite(ceiling(e, l))) sum += ceiling(e, l), ++cnt;
+    const double c = mean_ceiling(l, [&](const std::string& e) { return cells.count(e + " @ " + num(l, 0)) > 0; });
     md << "| " << num(l, 0) << " | " << t.runs << " | " << t.correct << " (" << pct(t.correct, t.runs) << ") | "
-       << wilson(t.correct, t.runs) << " | " << (cnt ? num(100.0 * sum / cnt, 0) + "%" : "–") << " | " << t.amb_in
-       << " | " << t.wrong << " | " << t.amb_out << " | " << t.none << " |\n";
+       << wilson(t.correct, t.runs) << " | " << percent(c, 0) << " | " << t.amb_in << " | " << t.wrong << " | "
+       << t.amb_out << " | " << t.none << " |\n";
   }
   md << "\nRuns whose data the omnibus test calls consistent with the base (χ² below the 95% point of χ²_n; a "
         "stop rule that applied before round 1 would have screened nothing in them):";
