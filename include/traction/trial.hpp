@@ -47,6 +47,11 @@ struct Protocol {
 /// 5 s hold [hold chosen]). Throws std::invalid_argument for other names.
 Protocol protocol_by_name(const std::string& name);
 std::vector<std::string> protocol_names();
+/// A short ramp/hold protocol for tests, benchmarks and quick looks: ch45's
+/// step and rest speed, a fixed settle of `settle_s` (settle_max_s = settle_s),
+/// the given baseline and measurement windows, ramp and hold (s).
+Protocol fixed_settle_protocol(const std::string& name, double settle_s, double baseline_window_s,
+                               double measure_window_s, double ramp_s, double hold_s);
 
 struct TrialSpec {
   ModelPtr model;

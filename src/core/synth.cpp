@@ -9,17 +9,7 @@
 
 namespace traction {
 
-Protocol quick_protocol() {
-  Protocol p = protocol_by_name("ch45");
-  p.name = "quick";
-  p.settle_s = 1.0;
-  p.settle_max_s = p.settle_s;  // a fixed settle (short, for speed)
-  p.baseline_window_s = 0.25;
-  p.measure_window_s = 0.25;
-  p.profile.ramp_s = 2.0;
-  p.profile.hold_s = 1.0;
-  return p;
-}
+Protocol quick_protocol() { return fixed_settle_protocol("quick", 1.0, 0.25, 0.25, 2.0, 1.0); }
 
 Protocol discovery_protocol(const std::string& name) { return name == "quick" ? quick_protocol() : protocol_by_name(name); }
 

@@ -44,6 +44,19 @@ Protocol protocol_by_name(const std::string& name) {
 
 std::vector<std::string> protocol_names() { return {"ch45", "ch3", "intermittent"}; }
 
+Protocol fixed_settle_protocol(const std::string& name, double settle_s, double baseline_window_s,
+                               double measure_window_s, double ramp_s, double hold_s) {
+  Protocol p = protocol_by_name("ch45");
+  p.name = name;
+  p.settle_s = settle_s;
+  p.settle_max_s = settle_s;  // a fixed settle (short, for speed)
+  p.baseline_window_s = baseline_window_s;
+  p.measure_window_s = measure_window_s;
+  p.profile.ramp_s = ramp_s;
+  p.profile.hold_s = hold_s;
+  return p;
+}
+
 namespace {
 
 void check_ranges(const TrialSpec& t, std::vector<std::string>& warnings) {

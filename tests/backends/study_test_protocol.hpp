@@ -6,16 +6,6 @@
 
 namespace traction::test_support {
 
-inline Protocol short_study_protocol() {
-  Protocol p = protocol_by_name("ch45");
-  p.name = "short";
-  p.settle_s = 1.0;
-  p.settle_max_s = p.settle_s;  // a fixed settle (short, for speed)
-  p.baseline_window_s = 0.1;
-  p.measure_window_s = 0.2;
-  p.profile.ramp_s = 2.0;
-  p.profile.hold_s = 1.0;
-  return p;
-}
+inline Protocol short_study_protocol() { return fixed_settle_protocol("short", 1.0, 0.1, 0.2, 2.0, 1.0); }
 
 }  // namespace traction::test_support

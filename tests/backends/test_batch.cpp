@@ -12,16 +12,7 @@ namespace {
 
 /// A short protocol so the test is quick (it tests threading, not physics):
 /// 0.2 s settle, 0.3 s ramp, 0.2 s hold.
-Protocol short_protocol() {
-  Protocol p = protocol_by_name("ch45");
-  p.settle_s = 0.2;
-  p.settle_max_s = p.settle_s;  // a fixed settle (short, for speed)
-  p.baseline_window_s = 0.05;
-  p.measure_window_s = 0.05;
-  p.profile.ramp_s = 0.3;
-  p.profile.hold_s = 0.2;
-  return p;
-}
+Protocol short_protocol() { return fixed_settle_protocol("ch45", 0.2, 0.05, 0.05, 0.3, 0.2); }
 
 bool bit_equal(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 

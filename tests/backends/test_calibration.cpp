@@ -14,17 +14,7 @@ using namespace traction;
 
 namespace {
 
-Protocol short_protocol() {
-  Protocol p = protocol_by_name("ch45");
-  p.name = "short";
-  p.settle_s = 0.5;
-  p.settle_max_s = p.settle_s;  // a fixed settle (short, for speed)
-  p.baseline_window_s = 0.1;
-  p.measure_window_s = 0.1;
-  p.profile.ramp_s = 1.0;
-  p.profile.hold_s = 0.5;
-  return p;
-}
+Protocol short_protocol() { return fixed_settle_protocol("short", 0.5, 0.1, 0.1, 1.0, 0.5); }
 
 ModelSpec spec_of(const std::string& name) {
   Diagnostics d;

@@ -22,17 +22,7 @@ namespace fs = std::filesystem;
 namespace {
 
 /// As test_batch.cpp: 0.5 s settle, 1 s ramp, 0.5 s hold.
-Protocol short_protocol() {
-  Protocol p = protocol_by_name("ch45");
-  p.name = "short";
-  p.settle_s = 0.5;
-  p.settle_max_s = p.settle_s;  // a fixed settle (short, for speed)
-  p.baseline_window_s = 0.1;
-  p.measure_window_s = 0.1;
-  p.profile.ramp_s = 1.0;
-  p.profile.hold_s = 0.5;
-  return p;
-}
+Protocol short_protocol() { return fixed_settle_protocol("short", 0.5, 0.1, 0.1, 1.0, 0.5); }
 
 std::vector<std::string> engines() {
   register_builtin_backends();
