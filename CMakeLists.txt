@@ -35,10 +35,8 @@ set(TRACTION_INSTALL_MODELS_DIR "${CMAKE_INSTALL_FULL_DATADIR}/traction/models")
 
 add_compile_options(-Wall -Wextra)
 
-add_subdirectory(src/core)
-add_subdirectory(src/backends)
-add_subdirectory(src/report)
-add_subdirectory(src/cli)
+include(cmake/TractionLayers.cmake)
+add_subdirectory(src)
 
 if(TRACTION_BUILD_EXAMPLES OR TRACTION_BUILD_TESTS)
   enable_testing()

@@ -4,10 +4,10 @@
 #include <benchmark/benchmark.h>
 
 #include "bench_common.hpp"
-#include "traction/batch.hpp"
+#include "traction/sim/batch.hpp"
 
 #if __has_include("study_ch3_sweep.hpp")
-#include "study_ch3_sweep.hpp"
+#include "studies/ch3_sweep.hpp"
 #define TRACTION_BENCH_CH3_STUDY 1
 #endif
 

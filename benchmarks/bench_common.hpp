@@ -4,9 +4,9 @@
 
 #include <string>
 
-#include "traction/backend.hpp"
-#include "traction/model_io.hpp"
-#include "traction/trial.hpp"
+#include "traction/sim/backend.hpp"
+#include "traction/parse/model_io.hpp"
+#include "traction/sim/trial.hpp"
 
 namespace traction::bench {
 

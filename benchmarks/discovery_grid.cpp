@@ -38,11 +38,11 @@
 #include <string>
 #include <vector>
 
-#include "atomic_file.hpp"
+#include "report/atomic_file.hpp"
 #include "discovery_grid_report.hpp"
 #include "discovery_grid_size.hpp"
-#include "traction/backend.hpp"
-#include "traction/discrepancy.hpp"
+#include "traction/sim/backend.hpp"
+#include "traction/analysis/discrepancy.hpp"
 
 using namespace traction;
 using namespace traction::bench;

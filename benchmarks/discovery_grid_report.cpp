@@ -1,7 +1,7 @@
 // Outcomes and the confusion-matrix report of the hidden-effect benchmark.
 #include "discovery_grid_report.hpp"
 
-#include "report_format.hpp"
+#include "report/report_format.hpp"
 
 #include <algorithm>
 #include <cmath>

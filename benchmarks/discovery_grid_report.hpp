@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "discovery_grid_size.hpp"
-#include "traction/discrepancy.hpp"
+#include "traction/analysis/discrepancy.hpp"
 
 namespace traction::bench {
 

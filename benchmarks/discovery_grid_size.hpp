@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "traction/effects.hpp"
-#include "traction/naming.hpp"
+#include "traction/analysis/effects.hpp"
+#include "traction/analysis/naming.hpp"
 
 namespace traction::bench {
 

@@ -1,38 +1,45 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Unit tests of the engine-free core.
-file(GLOB TRACTION_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
-add_executable(traction_unit_tests ${TRACTION_UNIT_TESTS})
-target_link_libraries(traction_unit_tests PRIVATE traction::core traction::analysis GTest::gtest_main)
-target_compile_definitions(traction_unit_tests PRIVATE
-  TRACTION_SOURCE_MODELS_DIR="${TRACTION_SOURCE_MODELS_DIR}"
-  TRACTION_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}"
-  TRACTION_CLI="$<TARGET_FILE:traction>")
-gtest_discover_tests(traction_unit_tests DISCOVERY_TIMEOUT 60)
-
-# Backend tests: closed-form cases on every built engine.
-file(GLOB TRACTION_BACKEND_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/backends/*.cpp)
-if(TRACTION_BACKEND_TESTS)
-  add_executable(traction_backend_tests ${TRACTION_BACKEND_TESTS})
-  # traction::report: the studies run at a reduced size (test_studies_small.cpp).
-  target_link_libraries(traction_backend_tests PRIVATE traction::core traction::backends traction::report GTest::gtest_main)
-  target_compile_definitions(traction_backend_tests PRIVATE
-    TRACTION_SOURCE_MODELS_DIR="${TRACTION_SOURCE_MODELS_DIR}")
-  gtest_discover_tests(traction_backend_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
-endif()
-
-# Cross-engine consistency.
-file(GLOB TRACTION_CONSISTENCY_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/consistency/*.cpp)
-if(TRACTION_CONSISTENCY_TESTS)
-  add_executable(traction_consistency_tests ${TRACTION_CONSISTENCY_TESTS})
-  target_link_libraries(traction_consistency_tests PRIVATE traction::core traction::backends GTest::gtest_main)
-  gtest_discover_tests(traction_consistency_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200 LABELS consistency)
-endif()
+# The tests mirror src/: one GoogleTest program per folder, named
+# traction_test_<folder>, linking the layer it tests (and the engines where
+# the folder runs trials). fixtures/ holds what several folders share: the
+# test chains and the short protocols.
+#   folder        links                                   runs trials
+set(_traction_test_folders
+  "model|traction::core"
+  "mechanics|traction::core"
+  "parse|traction::core"
+  "analysis|traction::analysis,traction::backends"
+  "sim|traction::core,traction::backends"
+  "sweep|traction::sweep,traction::backends"
+  "backends|traction::core,traction::backends"
+  "studies|traction::studies,traction::backends"
+  "consistency|traction::core,traction::backends")
+foreach(_entry IN LISTS _traction_test_folders)
+  string(REPLACE "|" ";" _parts "${_entry}")
+  string(REPLACE "," ";" _parts "${_parts}")
+  list(GET _parts 0 _folder)
+  list(REMOVE_AT _parts 0)
+  file(GLOB _sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${_folder}/*.cpp)
+  if(NOT _sources)
+    continue()
+  endif()
+  set(_exe traction_test_${_folder})
+  add_executable(${_exe} ${_sources})
+  target_include_directories(${_exe} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${_exe} PRIVATE ${_parts} GTest::gtest_main)
+  target_compile_definitions(${_exe} PRIVATE
+    TRACTION_SOURCE_MODELS_DIR="${TRACTION_SOURCE_MODELS_DIR}"
+    TRACTION_TEST_BINARY_DIR="${CMAKE_CURRENT_BINARY_DIR}/${_folder}"
+    TRACTION_CLI="$<TARGET_FILE:traction>")
+  gtest_discover_tests(${_exe} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 1200 LABELS ${_folder})
+endforeach()
 
 # Command-line and install tests (shell scripts run by ctest).
 file(GLOB TRACTION_SCRIPT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
 foreach(_t IN LISTS TRACTION_SCRIPT_TESTS)
   get_filename_component(_n ${_t} NAME_WE)
   add_test(NAME cli.${_n} COMMAND bash ${_t} $<TARGET_FILE:traction> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(cli.${_n} PROPERTIES LABELS cli)
 endforeach()

@@ -14,7 +14,7 @@ endif()
 add_library(traction_backends builtin_backends.cpp)
 add_library(traction::backends ALIAS traction_backends)
 set_target_properties(traction_backends PROPERTIES EXPORT_NAME backends)
-target_link_libraries(traction_backends PUBLIC traction::core)
+target_link_libraries(traction_backends PUBLIC traction::sim)
 target_compile_definitions(traction_backends PRIVATE ${_builtin_defs})
 if(TRACTION_WITH_BULLET)
   target_link_libraries(traction_backends PUBLIC traction::bullet)
@@ -25,3 +25,7 @@ endif()
 install(TARGETS traction_backends EXPORT tractionTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+
+# The adapters see the core's model, mechanics and sim layers, nothing above.
+file(GLOB_RECURSE _backend_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)
+traction_check_layer_includes(backends "model;mechanics;sim" "${_backend_files}")

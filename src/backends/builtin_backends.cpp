@@ -2,7 +2,7 @@
 // compiled out that says so when it is asked for.
 #include <mutex>
 
-#include "traction/backend.hpp"
+#include "traction/sim/backend.hpp"
 
 #ifdef TRACTION_HAVE_BULLET
 #include "bullet/bullet_backend.hpp"

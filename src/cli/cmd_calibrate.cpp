@@ -6,12 +6,12 @@
 #include <memory>
 #include <sstream>
 
-#include "atomic_file.hpp"
-#include "calibration_report.hpp"
-#include "model_options.hpp"
-#include "registry.hpp"
-#include "traction/calibration.hpp"
-#include "traction/model_io.hpp"
+#include "report/atomic_file.hpp"
+#include "report/calibration_report.hpp"
+#include "cli/model_options.hpp"
+#include "cli/registry.hpp"
+#include "traction/analysis/calibration.hpp"
+#include "traction/parse/model_io.hpp"
 
 namespace traction::cli {
 

@@ -3,11 +3,11 @@
 #include <iostream>
 #include <memory>
 
-#include "commands.hpp"
-#include "model_options.hpp"
-#include "traction/engine_comparison.hpp"
-#include "traction/model_io.hpp"
-#include "trial_output.hpp"
+#include "cli/commands.hpp"
+#include "cli/model_options.hpp"
+#include "traction/sim/engine_comparison.hpp"
+#include "traction/parse/model_io.hpp"
+#include "report/trial_output.hpp"
 
 namespace traction::cli {
 

@@ -6,9 +6,9 @@
 #include <memory>
 #include <sstream>
 
-#include "commands.hpp"
-#include "traction/model_io.hpp"
-#include "traction/units.hpp"
+#include "cli/commands.hpp"
+#include "traction/parse/model_io.hpp"
+#include "traction/model/units.hpp"
 
 namespace traction::cli {
 namespace {

@@ -2,10 +2,10 @@
 #include <cstdio>
 #include <iostream>
 
-#include "discovery_report.hpp"
-#include "model_options.hpp"
-#include "registry.hpp"
-#include "traction/discrepancy.hpp"
+#include "report/discovery_report.hpp"
+#include "cli/model_options.hpp"
+#include "cli/registry.hpp"
+#include "traction/analysis/discrepancy.hpp"
 
 namespace traction::cli {
 namespace {

@@ -3,8 +3,8 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "registry.hpp"
-#include "traction/effects.hpp"
+#include "cli/registry.hpp"
+#include "traction/analysis/effects.hpp"
 
 namespace traction::cli {
 namespace {

@@ -2,11 +2,11 @@
 #include <iostream>
 #include <memory>
 
-#include "commands.hpp"
-#include "model_options.hpp"
-#include "trial_output.hpp"
-#include "traction/model_io.hpp"
-#include "traction/trial.hpp"
+#include "cli/commands.hpp"
+#include "cli/model_options.hpp"
+#include "report/trial_output.hpp"
+#include "traction/parse/model_io.hpp"
+#include "traction/sim/trial.hpp"
 
 namespace traction::cli {
 

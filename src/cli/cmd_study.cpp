@@ -5,10 +5,10 @@
 #include <cstdio>
 #include <memory>
 
-#include "model_options.hpp"
-#include "registry.hpp"
-#include "study_options.hpp"
-#include "study_positions.hpp"
+#include "cli/model_options.hpp"
+#include "cli/registry.hpp"
+#include "cli/study_options.hpp"
+#include "studies/positions.hpp"
 
 namespace traction::cli {
 

@@ -3,10 +3,10 @@
 #include <cstdio>
 #include <memory>
 
-#include "model_options.hpp"
-#include "registry.hpp"
-#include "study_options.hpp"
-#include "study_experiment.hpp"
+#include "cli/model_options.hpp"
+#include "cli/registry.hpp"
+#include "cli/study_options.hpp"
+#include "studies/experiment.hpp"
 
 namespace traction::cli {
 

@@ -12,8 +12,8 @@
 #include <set>
 #include <stdexcept>
 
-#include "registry.hpp"
-#include "traction/sweep.hpp"
+#include "cli/registry.hpp"
+#include "traction/sweep/sweep.hpp"
 
 namespace traction::cli {
 

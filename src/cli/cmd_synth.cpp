@@ -1,10 +1,10 @@
 // traction synth: "measured" data from a model with effects, in the experiment CSV layout.
 #include <cstdio>
 
-#include "model_options.hpp"
-#include "registry.hpp"
-#include "atomic_file.hpp"
-#include "traction/discrepancy.hpp"
+#include "cli/model_options.hpp"
+#include "cli/registry.hpp"
+#include "report/atomic_file.hpp"
+#include "traction/analysis/discrepancy.hpp"
 
 namespace traction::cli {
 namespace {

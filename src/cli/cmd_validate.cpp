@@ -5,8 +5,8 @@
 #include <memory>
 #include <stdexcept>
 
-#include "commands.hpp"
-#include "traction/model_io.hpp"
+#include "cli/commands.hpp"
+#include "traction/parse/model_io.hpp"
 
 namespace traction::cli {
 namespace {

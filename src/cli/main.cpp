@@ -3,9 +3,9 @@
 #include <exception>
 #include <iostream>
 
-#include "commands.hpp"
-#include "registry.hpp"
-#include "traction/backend.hpp"
+#include "cli/commands.hpp"
+#include "cli/registry.hpp"
+#include "traction/sim/backend.hpp"
 
 int main(int argc, char** argv) {
   traction::register_builtin_backends();

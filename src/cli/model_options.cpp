@@ -1,4 +1,4 @@
-#include "model_options.hpp"
+#include "cli/model_options.hpp"
 
 #include <unistd.h>
 
@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "traction/model_io.hpp"
+#include "traction/parse/model_io.hpp"
 
 namespace traction::cli {
 

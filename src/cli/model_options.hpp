@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "traction/model.hpp"
+#include "traction/model/model.hpp"
 
 namespace traction::cli {
 

@@ -1,4 +1,4 @@
-#include "registry.hpp"
+#include "cli/registry.hpp"
 
 namespace traction::cli {
 

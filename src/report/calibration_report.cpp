@@ -1,13 +1,13 @@
-#include "calibration_report.hpp"
+#include "report/calibration_report.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <set>
 #include <sstream>
 
-#include "atomic_file.hpp"
-#include "report_format.hpp"
-#include "svg_plot.hpp"
+#include "report/atomic_file.hpp"
+#include "report/report_format.hpp"
+#include "report/svg_plot.hpp"
 
 namespace traction::report {
 

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "traction/calibration.hpp"
+#include "traction/analysis/calibration.hpp"
 
 namespace traction::report {
 

@@ -1,4 +1,4 @@
-#include "discovery_report.hpp"
+#include "report/discovery_report.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -6,9 +6,9 @@
 #include <set>
 #include <sstream>
 
-#include "atomic_file.hpp"
-#include "report_format.hpp"
-#include "svg_plot.hpp"
+#include "report/atomic_file.hpp"
+#include "report/report_format.hpp"
+#include "report/svg_plot.hpp"
 
 namespace traction::report {
 

@@ -4,7 +4,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "traction/discrepancy.hpp"
+#include "traction/analysis/discrepancy.hpp"
 
 namespace traction::report {
 

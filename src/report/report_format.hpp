@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <string>
 
-#include "traction/sensors.hpp"
+#include "traction/mechanics/sensors.hpp"
 
 namespace traction::report {
 

@@ -1,4 +1,4 @@
-#include "svg_heatmap.hpp"
+#include "report/svg_heatmap.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "traction/trial.hpp"
+#include "traction/sim/trial.hpp"
 
 namespace traction::report {
 

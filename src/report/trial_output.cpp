@@ -1,11 +1,11 @@
-#include "trial_output.hpp"
+#include "report/trial_output.hpp"
 
 #include <cstdio>
 #include <sstream>
 
-#include "atomic_file.hpp"
-#include "report_format.hpp"
-#include "svg_plot.hpp"
+#include "report/atomic_file.hpp"
+#include "report/report_format.hpp"
+#include "report/svg_plot.hpp"
 
 namespace traction::report {
 

@@ -3,7 +3,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "traction/trial.hpp"
+#include "traction/sim/trial.hpp"
 
 namespace traction::report {
 

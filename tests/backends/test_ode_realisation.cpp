@@ -17,12 +17,12 @@
 #include <thread>
 #include <vector>
 
-#include "traction/backend.hpp"
-#include "traction/device.hpp"
-#include "traction/kinematics.hpp"
-#include "traction/loads.hpp"
-#include "traction/model.hpp"
-#include "traction/model_io.hpp"
+#include "traction/sim/backend.hpp"
+#include "traction/model/device.hpp"
+#include "traction/mechanics/kinematics.hpp"
+#include "traction/mechanics/loads.hpp"
+#include "traction/model/model.hpp"
+#include "traction/parse/model_io.hpp"
 
 namespace traction {
 namespace {

@@ -33,7 +33,7 @@ fi
 components="${components#;}"
 
 # What a user gets: headers, the CMake package and the command.
-test -f "$prefix/include/traction/force_laws.hpp" || { echo "headers not installed"; exit 1; }
+test -f "$prefix/include/traction/model/force_laws.hpp" || { echo "headers not installed"; exit 1; }
 ls "$prefix"/lib*/cmake/traction/tractionConfig.cmake >/dev/null || { echo "CMake package not installed"; exit 1; }
 installed_exe="$prefix/bin/$(basename "$exe")"
 test -x "$installed_exe" || { echo "$(basename "$exe") not installed in $prefix/bin"; exit 1; }

@@ -9,8 +9,8 @@
 #include <cstdio>
 #include <ostream>
 
-#include "traction/engine_comparison.hpp"
-#include "traction/model_io.hpp"
+#include "traction/sim/engine_comparison.hpp"
+#include "traction/parse/model_io.hpp"
 
 using namespace traction;
 

@@ -12,7 +12,7 @@ add_library(traction_bullet
   substep_rule.cpp)
 add_library(traction::bullet ALIAS traction_bullet)
 set_target_properties(traction_bullet PROPERTIES EXPORT_NAME bullet OUTPUT_NAME traction_bullet)
-target_link_libraries(traction_bullet PUBLIC traction::core PkgConfig::BULLET)
+target_link_libraries(traction_bullet PUBLIC traction::sim PkgConfig::BULLET)
 install(TARGETS traction_bullet EXPORT tractionTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -6,7 +6,7 @@
 #pragma once
 #include <memory>
 
-#include "traction/backend.hpp"
+#include "traction/sim/backend.hpp"
 
 namespace traction {
 

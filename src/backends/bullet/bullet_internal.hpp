@@ -9,7 +9,7 @@
 #include <LinearMath/btAlignedObjectArray.h>
 #include <Eigen/Dense>
 
-#include "traction/backend.hpp"
+#include "traction/sim/backend.hpp"
 
 // The adapter is written for Bullet's double-precision build (bullet-float64).
 // A single-precision btScalar here means the define and the libraries are

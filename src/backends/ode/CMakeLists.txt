@@ -8,7 +8,7 @@ add_library(traction_ode
   ode_simulation.cpp)
 add_library(traction::ode ALIAS traction_ode)
 set_target_properties(traction_ode PROPERTIES EXPORT_NAME ode OUTPUT_NAME traction_ode)
-target_link_libraries(traction_ode PUBLIC traction::core PRIVATE PkgConfig::ODE)
+target_link_libraries(traction_ode PUBLIC traction::sim PRIVATE PkgConfig::ODE)
 install(TARGETS traction_ode EXPORT tractionTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -3,7 +3,7 @@
 #pragma once
 #include <memory>
 
-#include "traction/backend.hpp"
+#include "traction/sim/backend.hpp"
 
 namespace traction {
 

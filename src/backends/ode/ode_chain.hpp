@@ -29,9 +29,9 @@
 #include <memory>
 #include <vector>
 
-#include "traction/device.hpp"
-#include "traction/kinematics.hpp"
-#include "traction/model.hpp"
+#include "traction/model/device.hpp"
+#include "traction/mechanics/kinematics.hpp"
+#include "traction/model/model.hpp"
 
 namespace traction::ode_detail {
 

@@ -13,10 +13,10 @@
 #pragma once
 #include <string>
 
-#include "traction/device.hpp"
-#include "traction/force_laws.hpp"
-#include "traction/kinematics.hpp"
-#include "traction/model.hpp"
+#include "traction/model/device.hpp"
+#include "traction/model/force_laws.hpp"
+#include "traction/mechanics/kinematics.hpp"
+#include "traction/model/model.hpp"
 
 namespace traction::ode_detail {
 

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "ode_chain.hpp"
-#include "traction/backend.hpp"
+#include "traction/sim/backend.hpp"
 
 namespace traction::ode_detail {
 

@@ -1,0 +1,116 @@
+// The trial runner (spec §6–§7): place, settle, baseline, pull, hold, measure.
+// Engine-free: the engine comes in through a Backend chosen by name.
+#pragma once
+#include <functional>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "traction/sim/backend.hpp"
+#include "traction/model/device.hpp"
+#include "traction/model/model.hpp"
+#include "traction/mechanics/sensors.hpp"
+
+namespace traction {
+
+/// Traction force against time (spec §6), after settling (t = 0 at the start
+/// of traction).
+struct LoadProfile {
+  enum class Kind { ramp_hold, intermittent };
+  Kind kind = Kind::ramp_hold;
+  double ramp_s = 10.0;    ///< linear ramp 0 -> target
+  double hold_s = 5.0;     ///< constant at the target
+  double on_s = 10.0;      ///< intermittent: force on for on_s of every period_s
+  double period_s = 15.0;
+  int cycles = 1;          ///< intermittent: number of cycles
+  /// Force fraction of the target at time t (0..1).
+  double fraction(double t) const;
+  double duration() const;
+};
+
+struct Protocol {
+  std::string name = "ch45";
+  double dt = 1.0 / 360.0;       ///< s [seed §2.2.2]
+  /// Settling (spec §7: "until it is at rest"): at least settle_s, then on
+  /// until no body has moved faster than rest_speed over the whole baseline
+  /// window, and at most settle_max_s (then the result carries a warning).
+  /// settle_max_s <= settle_s gives a fixed settle of settle_s.
+  double settle_s = 2.0;         ///< s [chosen]
+  double settle_max_s = 10.0;    ///< s [chosen]
+  double rest_speed = 1e-5;      ///< m/s (0.01 mm/s) [chosen]
+  double baseline_window_s = 0.5;
+  double measure_window_s = 1.0; ///< averaged over the last window of the trial
+  LoadProfile profile;
+};
+/// "ch45" (Chapters 4–5: 10 s ramp, 5 s hold) or "ch3" (Chapter 3: 60 s ramp,
+/// 5 s hold [hold chosen]). Throws std::invalid_argument for other names.
+Protocol protocol_by_name(const std::string& name);
+std::vector<std::string> protocol_names();
+/// A short ramp/hold protocol for tests, benchmarks and quick looks: ch45's
+/// step and rest speed, a fixed settle of `settle_s` (settle_max_s = settle_s),
+/// the given baseline and measurement windows, ramp and hold (s).
+Protocol fixed_settle_protocol(const std::string& name, double settle_s, double baseline_window_s,
+                               double measure_window_s, double ramp_s, double hold_s);
+
+struct TrialSpec {
+  ModelPtr model;
+  DeviceSpec device;
+  double angle = deg2rad(30);  ///< rad
+  double force = 148.0;        ///< N
+  Protocol protocol;
+  std::string engine = "bullet";
+  int substeps = 0;                 ///< 0 = the backend's choice
+  bool allow_out_of_range = false;  ///< run outside the device's angle/force ranges (with a warning)
+  int series_stride = 36;           ///< record the time series every N steps (0 = none)
+};
+
+struct Movement {
+  double head_displacement = 0.0;  ///< |head CoM during - baseline|, relative to the chair, m
+  double c2_displacement = 0.0;    ///< the same for C2, m
+  double c2_rotation = 0.0;        ///< change of C2's angle relative to C7, rad
+  double trunk_lean = 0.0;         ///< change of the hip angle (+ = back toward extension), rad
+  bool left_backrest = false;      ///< a back contact lost touch during traction
+};
+
+struct SeriesRow {
+  double t = 0.0;       ///< s since the start of traction (negative while settling)
+  double force = 0.0;   ///< N
+  std::vector<SidePair> change;  ///< per segment, change from baseline, m
+  double hip_angle = 0.0;        ///< rad
+};
+
+struct TrialResult {
+  std::string engine, model, device, protocol;
+  double angle = 0, force = 0, dt = 0;
+  int substeps = 0;
+  SeparationSummary changes;     ///< during - baseline, m
+  std::vector<SidePair> baseline;   ///< disc heights at baseline, m
+  Movement movement;
+  double max_body_speed_end = 0.0;  ///< largest body (CoM) speed over the last second, m/s
+  std::string fastest_body_end;     ///< the body that had it
+  double settle_time_s = 0.0;       ///< how long settling ran (protocol settle_s..settle_max_s), s
+  double max_body_speed_settle = 0.0;  ///< largest body speed over the baseline window, m/s
+  std::string fastest_body_settle;  ///< the body that had it
+  bool settled = false;             ///< settling ended at rest (max_body_speed_settle <= rest_speed)
+  double wall_time_s = 0.0;
+  std::vector<SeriesRow> series;
+  std::vector<Pose2> poses_baseline, poses_traction;  ///< for drawing the spine
+  Scene scene;
+  std::vector<std::string> warnings;
+};
+
+/// Thrown when the state becomes non-finite or a body leaves the box around the chair.
+class DivergenceError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Progress callback: fraction done in [0, 1] and the simulated time.
+using ProgressFn = std::function<void(double fraction, double t)>;
+
+/// Runs one trial. Throws std::invalid_argument for out-of-range inputs (unless
+/// allowed), DivergenceError when the simulation diverges.
+TrialResult run_trial(const TrialSpec& spec, const ProgressFn& progress = {});
+
+}  // namespace traction

@@ -1,0 +1,162 @@
+// Sweeps: many trials whose results are kept on disk, one file per trial,
+// so that a sweep can be interrupted at any moment (Ctrl-C, kill -9, power
+// loss) and restarted with the same inputs to end with exactly the results of
+// an uninterrupted run, whatever the number of worker threads.
+//
+// The engine room (run_sweep) takes any list of trials; a grid (SweepGrid,
+// expand_grid) is one way to make that list. Each trial is named by a stable
+// key: a hash of everything that decides its result (the compiled model's
+// content, the device, angle, force, protocol, engine, substeps, tags), never
+// of file paths or the time of day. Its file, DIR/trials/KEY.json, holds the
+// inputs and the results (no wall time: that goes to DIR/timing.csv) and ends
+// with a checksum of the rest, so a torn or corrupted file is detected and the
+// trial recomputed. See docs/sweep.md.
+#pragma once
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "traction/sim/trial.hpp"
+
+namespace traction {
+
+// ---- keys and fingerprints ------------------------------------------------
+
+/// 64-bit FNV-1a of `text` (stable across platforms and runs).
+std::uint64_t fnv1a64(const std::string& text, std::uint64_t seed = 0xcbf29ce484222325ULL);
+/// 16 lower-case hex digits.
+std::string hex64(std::uint64_t v);
+
+/// Fingerprint (16 hex digits) of what a compiled model means to a trial:
+/// bodies, joints, every force law (its kind, description and values sampled
+/// over the coordinate's range), ligaments, sensors, contacts, halter and
+/// parameters. Source locations and the description text do not count, so the
+/// same model read from the source tree or the install has the same print.
+std::string model_fingerprint(const Model& m);
+/// The same for a device.
+std::string device_fingerprint(const DeviceSpec& d);
+
+/// One trial of a sweep: the spec and free-form tags (e.g. the parameter
+/// variant's label) that are written with it and take part in its key.
+struct SweepTrial {
+  TrialSpec spec;
+  std::vector<std::pair<std::string, std::string>> tags;
+};
+
+/// Canonical inputs of a trial, (name, value-as-text) in a fixed order; the key
+/// is the hash of these. Numbers are written exactly (shortest round trip).
+std::vector<std::pair<std::string, std::string>> sweep_inputs(const SweepTrial& t);
+/// The trial's key: 16 hex digits.
+std::string sweep_key(const SweepTrial& t);
+
+// ---- result records --------------------------------------------------------
+
+/// What a result file holds.
+struct SweepRecord {
+  std::string key;
+  std::vector<std::pair<std::string, std::string>> inputs;  ///< as sweep_inputs()
+  bool ok = false;
+  std::string error;   ///< the trial's error when !ok (divergence, out-of-range inputs)
+  /// The trial's summary: engine, model, device, protocol, angle, force, dt,
+  /// substeps, changes, baseline, movement, end speed, warnings. No series,
+  /// poses, scene or wall time. Lengths round-trip through mm (not bit-exact).
+  TrialResult result;
+  /// Input value by name ("" if none).
+  std::string input(const std::string& name) const;
+};
+
+/// The file content for a record (deterministic: the same record gives the same bytes).
+std::string format_sweep_record(const SweepRecord& r);
+/// Parses and verifies a result file's content: format, checksum, fields.
+/// Returns false (with the reason in `why`) for anything unexpected.
+bool parse_sweep_record(const std::string& content, SweepRecord& out, std::string* why = nullptr);
+/// Reads DIR/trials/KEY.json; false if missing, corrupted or not for `key`.
+bool read_sweep_record(const std::string& dir, const std::string& key, SweepRecord& out, std::string* why = nullptr);
+
+/// results.csv of a list of records, in their order: inputs, status, the C2–C7,
+/// upper and lower changes, movement, end speed, then every segment seen.
+std::string sweep_results_csv(const std::vector<SweepRecord>& records);
+
+// ---- the engine room -------------------------------------------------------
+
+struct SweepProgress {
+  int total = 0;      ///< trials in the sweep (distinct keys)
+  int done = 0;       ///< finished, including those found on disk
+  int skipped = 0;    ///< found on disk, valid
+  int failed = 0;     ///< finished with an error record (deterministic failures)
+  double elapsed_s = 0.0;
+  double remaining_s = -1.0;  ///< estimate; < 0 while unknown
+  std::string last;   ///< the trial that just finished, "model device angle engine"
+};
+
+struct SweepOptions {
+  std::string out_dir;     ///< results go to out_dir/trials/, out_dir/results.csv, out_dir/timing.csv
+  int jobs = 1;            ///< worker threads (<= 0: one per hardware thread); results do not depend on it
+  bool write_csv = true;   ///< write out_dir/results.csv when every trial has a record
+  /// Called from one thread at a time: once after scanning the directory and
+  /// after each finished trial.
+  std::function<void(const SweepProgress&)> progress;
+  /// Set to true (e.g. from a SIGINT handler) to stop: running trials are
+  /// abandoned (nothing written for them), finished ones are kept.
+  const std::atomic<bool>* cancel = nullptr;
+  /// Messages worth showing (recomputing a corrupted file, a trial that could
+  /// not be run); default: none.
+  std::function<void(const std::string&)> log;
+};
+
+struct SweepSummary {
+  int total = 0, skipped = 0, computed = 0, failed = 0;
+  int corrupted = 0;   ///< files found invalid and recomputed
+  int not_run = 0;     ///< trials that threw something other than a result (e.g. no such engine); nothing written
+  bool cancelled = false;
+  bool complete() const { return !cancelled && not_run == 0; }
+  double elapsed_s = 0.0;
+  /// One per input trial, in the input order (empty records for trials not run).
+  std::vector<SweepRecord> records;
+  std::string csv_path;  ///< empty when not written
+};
+
+/// Runs every trial that has no valid result file in opt.out_dir, writing
+/// each one's file atomically (temporary file, fsync, rename, fsync of the
+/// directory) as it finishes. Trials with the same key run once. Takes an
+/// exclusive lock on out_dir/.lock (throws std::runtime_error if another sweep
+/// holds it). Trials that throw DivergenceError or std::invalid_argument get an
+/// error record (their failure is deterministic); other exceptions leave no
+/// file and count as not_run. Returns the records read back from the files.
+SweepSummary run_sweep(const std::vector<SweepTrial>& trials, const SweepOptions& opt);
+
+// ---- grids -----------------------------------------------------------------
+
+/// A parameter variant of a model: scale_group factors, then set_parameter values.
+struct ParameterVariant {
+  std::vector<std::pair<std::string, double>> scales;  ///< GROUP, FACTOR
+  std::vector<std::pair<std::string, double>> sets;    ///< NAME, VALUE (SI)
+  /// "" for none; else e.g. "axial*0.5;hip.theta.k=3".
+  std::string label() const;
+};
+
+/// models × variants × devices × angles × forces × protocols × engines
+/// (engines vary fastest).
+struct SweepGrid {
+  std::vector<std::string> models{"model2"};  ///< names or files
+  std::vector<ParameterVariant> variants{ParameterVariant{}};
+  std::vector<std::string> devices{"inclined"};  ///< names or files
+  std::vector<double> angles_deg{30};
+  std::vector<double> forces_N{148};
+  std::vector<Protocol> protocols{protocol_by_name("ch45")};
+  std::vector<std::string> engines{"bullet"};
+  int substeps = 0;
+  bool allow_out_of_range = false;
+  int series_stride = 0;  ///< the series is not kept in result files
+};
+
+/// The grid's trials in grid order, each model variant compiled once and
+/// shared. Throws (ModelError, std::invalid_argument, std::runtime_error) for
+/// an unreadable model or device, an unknown group or parameter, or an empty axis.
+/// Tags: "parameters" (the variant's label).
+std::vector<SweepTrial> expand_grid(const SweepGrid& g);
+
+}  // namespace traction

@@ -1,0 +1,127 @@
+// Calibration: named free parameters (what a name means, its default bounds).
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "traction/analysis/calibration.hpp"
+
+namespace traction {
+
+namespace {
+
+[[noreturn]] void unknown(const std::string& name, const std::string& why) {
+  throw std::invalid_argument("unknown parameter '" + name + "': " + why);
+}
+
+double law_param(const DofSpec& d, const std::string& full, const std::string& p) {
+  if (p.rfind("rom_", 0) == 0) {
+    if (!d.rom) unknown(full, "this DOF has no range-of-motion limit");
+    if (p == "rom_min") return d.rom->q_min;
+    if (p == "rom_max") return d.rom->q_max;
+    if (p == "rom_k_lo") return d.rom->k_lo;
+    if (p == "rom_k_hi") return d.rom->k_hi;
+    unknown(full, "ROM parameters are rom_min, rom_max, rom_k_lo, rom_k_hi");
+  }
+  if (!d.law) unknown(full, "this DOF is not spring-loaded");
+  if (auto* l = dynamic_cast<const LinearLaw*>(d.law.get())) {
+    if (p == "k") return l->k;
+    if (p == "c") return l->c;
+    if (p == "q0") return l->q0;
+  } else if (auto* b = dynamic_cast<const BilinearLaw*>(d.law.get())) {
+    if (p == "k_pos" || p == "k") return b->k_pos;
+    if (p == "k_neg") return b->k_neg;
+    if (p == "c") return b->c;
+    if (p == "q0") return b->q0;
+  } else if (auto* c = dynamic_cast<const CurveLaw*>(d.law.get())) {
+    if (p == "scale") return c->scale;
+    if (p == "c") return c->c;
+  }
+  unknown(full, "the '" + d.law->kind() + "' law has no parameter '" + p + "'");
+}
+
+}  // namespace
+
+double get_parameter(const ModelSpec& spec, const std::string& name) {
+  const auto dot1 = name.find('.');
+  if (dot1 == std::string::npos) unknown(name, "expected JOINT.DOF.PARAM, ligament.NAME.PARAM or halter.PARAM");
+  const std::string head = name.substr(0, dot1), rest = name.substr(dot1 + 1);
+  if (head == "halter") {
+    if (rest != "chin_fraction") unknown(name, "the halter has chin_fraction");
+    return spec.halter.chin_fraction;
+  }
+  const auto dot2 = rest.find('.');
+  if (dot2 == std::string::npos) unknown(name, "expected three parts separated by '.'");
+  const std::string mid = rest.substr(0, dot2), param = rest.substr(dot2 + 1);
+  if (head == "ligament") {
+    for (const auto& l : spec.ligaments)
+      if (l.name == mid) {
+        if (param == "k") return l.stiffness;
+        if (param == "c") return l.damping;
+        if (param == "slack") {
+          if (l.slack_length) return *l.slack_length;
+          unknown(name, "ligament '" + mid + "' has no explicit slack length (it defaults to the reference length)");
+        }
+        unknown(name, "a ligament has k, c, slack");
+      }
+    unknown(name, "no ligament '" + mid + "'");
+  }
+  for (const auto& j : spec.joints)
+    if (j.name == head) {
+      for (Dof d : kAllDofs)
+        if (mid == dof_name(d)) return law_param(j.dof(d), name, param);
+      unknown(name, "DOF must be shear, axial or theta");
+    }
+  unknown(name, "no joint '" + head + "'");
+}
+
+FreeParameter free_parameter(const ModelSpec& base, const std::string& name) {
+  FreeParameter p;
+  p.name = name;
+  auto relative_group = [&](const std::string& group) {
+    bool known = false;
+    for (const auto& g : scale_group_names()) known = known || g == group;
+    if (!known) {
+      ModelSpec probe;
+      scale_group(probe, group, 1.0);  // throws, naming the known groups
+    }
+    p.initial = 1.0;
+    p.lower = 0.1;
+    p.upper = 10.0;
+    p.doc = "relative multiplier of the '" + group + "' group on top of the model file (1 = the file)";
+    p.apply = [group](ModelSpec& s, double v) { scale_group(s, group, v); };
+  };
+  if (name == "rotational_scale") {
+    relative_group("rotational");
+  } else if (name == "ligament_scale") {
+    relative_group("ligament");
+  } else if (name.rfind("scale:", 0) == 0) {
+    relative_group(name.substr(6));
+  } else {
+    p.initial = get_parameter(base, name);  // throws for an unknown name
+    if (name == "halter.chin_fraction") {
+      p.lower = 0.0;
+      p.upper = 1.0;
+    } else if (p.initial > 0) {
+      p.lower = 0.1 * p.initial;
+      p.upper = 10.0 * p.initial;
+    } else if (p.initial < 0) {
+      p.lower = 10.0 * p.initial;
+      p.upper = 0.1 * p.initial;
+    } else {
+      throw std::invalid_argument("parameter '" + name + "' is 0 in the model: give its bounds (NAME=LO:HI)");
+    }
+    p.doc = "absolute value (SI) set with set_parameter";
+    p.apply = [name](ModelSpec& s, double v) { set_parameter(s, name, v); };
+  }
+  return p;
+}
+
+ModelSpec apply_parameters(const ModelSpec& base, const std::vector<FreeParameter>& free,
+                           const std::vector<double>& values) {
+  if (values.size() != free.size()) throw std::invalid_argument("apply_parameters: values and parameters differ in number");
+  ModelSpec s = base;
+  for (std::size_t i = 0; i < free.size(); ++i) free[i].apply(s, values[i]);
+  return s;
+}
+
+}  // namespace traction

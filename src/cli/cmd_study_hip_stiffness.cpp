@@ -1,0 +1,39 @@
+// traction study hip-stiffness: Model 2 with the hip stiffness at 30/50/100%
+// in both devices, 10–40° at 148 N (seed §5.4.1, Figs. 70/71; spec §9 check 7).
+#include <cstdio>
+#include <memory>
+
+#include "cli/model_options.hpp"
+#include "cli/registry.hpp"
+#include "cli/study_options.hpp"
+#include "studies/hip_stiffness.hpp"
+
+namespace traction::cli {
+
+namespace {
+
+void add_hip_stiffness_study(CLI::App& study, const CommandContext& ctx) {
+  auto o = std::make_shared<report::HipStiffnessOptions>();
+  o->command_line = ctx.command_line;
+  CLI::App* s = study.add_subcommand(
+      "hip-stiffness", "hip stiffness 30/50/100% of 10 Nm/rad, both devices, 10–40° at 148 N (seed Figs. 70/71; check 7)");
+  add_study_options(s, *o);
+  s->add_option("--hip-percent", o->hip_percent, "hip stiffness, % of the model's (at least two)")
+      ->capture_default_str();
+  auto no_trials = std::make_shared<bool>(false);
+  s->add_flag("--no-trial-outputs", *no_trials, "do not write each trial's outputs under OUT/trials/");
+  int* rc = ctx.rc;
+  s->callback([o, rc, no_trials] {
+    o->write_trials = !*no_trials;
+    ProgressLine line("study hip-stiffness");
+    const std::string report =
+        report::run_hip_stiffness_study(*o, [&](double f, const std::string&) { line(f, -1.0); });
+    std::printf("wrote %s\n", report.c_str());
+    *rc = 0;
+  });
+}
+
+StudyRegistrar hip_stiffness_registrar("hip-stiffness", &add_hip_stiffness_study);
+
+}  // namespace
+}  // namespace traction::cli

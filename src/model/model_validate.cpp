@@ -1,0 +1,299 @@
+// Model::validate: every rule a ModelSpec must satisfy, whether it came from a
+// file or was built in code. All problems are reported at once, each with the
+// element's name and its source location. File-level problems (malformed XML,
+// units, unknown elements) are the readers'.
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "traction/model/model.hpp"
+#include "traction/model/units.hpp"
+
+namespace traction {
+namespace {
+
+const char* kGroups[] = {"spine", "hip", "shoulder", "elbow", "fixed"};
+
+std::string q(const std::string& s) { return "'" + s + "'"; }
+std::string also_at(const SourceLoc& l) { return l.line > 0 ? " (line " + std::to_string(l.line) + ")" : ""; }
+bool finite(const Vec2& v) { return std::isfinite(v.x()) && std::isfinite(v.y()); }
+
+/// Reports `name` twice in the same list.
+template <class T>
+void check_unique(const std::vector<T>& v, const char* kind, Diagnostics& out) {
+  std::map<std::string, const T*> seen;
+  for (const auto& x : v) {
+    if (x.name.empty()) out.error(x.loc, kind, "name is empty");
+    else if (auto [it, fresh] = seen.emplace(x.name, &x); !fresh)
+      out.error(x.loc, std::string(kind) + " " + q(x.name), "name is used twice, first" + also_at(it->second->loc));
+  }
+}
+
+// ---- bodies and the tree ------------------------------------------------------
+
+void check_body_values(const BodySpec& b, Diagnostics& out) {
+  const std::string el = "body " + q(b.name);
+  if (!finite(b.com_ref) || !std::isfinite(b.x_ref)) out.error(b.loc, el, "centre of mass must be finite");
+  if (b.is_base) return;  // the base's mass and inertia are not used
+  if (!(std::isfinite(b.mass) && b.mass > 0))
+    out.error(b.loc, el, "mass must be > 0 and finite, got " + format_quantity(b.mass, Dimension::mass));
+  const char* axes[] = {"Ixx", "Iyy", "Izz"};
+  for (int i = 0; i < 3; ++i)
+    if (!(std::isfinite(b.inertia[i]) && b.inertia[i] >= 0))
+      out.error(b.loc, el, std::string("inertia ") + axes[i] + " must be >= 0 and finite, got " +
+                               format_quantity(b.inertia[i], Dimension::inertia));
+  if (std::isfinite(b.inertia[0]) && !(b.inertia[0] > 0))
+    out.error(b.loc, el, "inertia Ixx (the planar one) must be > 0, got " +
+                             format_quantity(b.inertia[0], Dimension::inertia));
+}
+
+void check_base(const ModelSpec& s, Diagnostics& out) {
+  std::vector<std::string> bases;
+  for (const auto& b : s.bodies)
+    if (b.is_base) bases.push_back(b.name);
+  if (bases.size() == 1) return;
+  std::string names;
+  for (const auto& n : bases) names += (names.empty() ? "" : ", ") + n;
+  out.error(s.loc, "model " + q(s.name),
+            "exactly one base body is required (a body that is no joint's child), found " +
+                std::to_string(bases.size()) + (names.empty() ? "" : ": " + names));
+}
+
+/// Joint endpoints exist, no body has two parents, the base has none.
+std::map<std::string, const JointSpec*> check_parents(const ModelSpec& s, Diagnostics& out) {
+  std::map<std::string, const JointSpec*> parent_of;
+  for (const auto& j : s.joints) {
+    const std::string el = "joint " + q(j.name);
+    const BodySpec* p = const_cast<ModelSpec&>(s).find_body(j.parent);
+    const BodySpec* c = const_cast<ModelSpec&>(s).find_body(j.child);
+    if (!p) out.error(j.loc, el, "parent body " + q(j.parent) + " does not exist");
+    if (!c) out.error(j.loc, el, "child body " + q(j.child) + " does not exist");
+    if (j.parent == j.child) out.error(j.loc, el, "parent and child are the same body " + q(j.child));
+    if (c && c->is_base) out.error(j.loc, el, "child " + q(j.child) + " is the base body; the base has no parent");
+    if (!c) continue;
+    if (auto [it, fresh] = parent_of.emplace(j.child, &j); !fresh)
+      out.error(j.loc, el, "body " + q(j.child) + " has two parents: joint " + q(it->second->name) +
+                               also_at(it->second->loc) + " and this one");
+  }
+  return parent_of;
+}
+
+/// Every body hangs from the base; a chain of parents that comes back on
+/// itself is a loop.
+void check_connected(const ModelSpec& s, const std::map<std::string, const JointSpec*>& parent_of,
+                     Diagnostics& out) {
+  std::set<std::string> reported;
+  for (const auto& b : s.bodies) {
+    if (b.is_base || reported.count(b.name)) continue;
+    std::vector<const JointSpec*> chain;
+    std::set<std::string> visited{b.name};
+    std::string cur = b.name;
+    bool reached_base = false, loop = false;
+    while (true) {
+      auto it = parent_of.find(cur);
+      if (it == parent_of.end()) break;
+      chain.push_back(it->second);
+      cur = it->second->parent;
+      const BodySpec* p = const_cast<ModelSpec&>(s).find_body(cur);
+      if (!p) break;  // reported by check_parents
+      if (p->is_base || reported.count(cur)) { reached_base = true; break; }  // base, or a loop already reported
+      if (!visited.insert(cur).second) { loop = true; break; }
+    }
+    if (reached_base) continue;
+    if (loop) {
+      std::string names;
+      for (const auto* j : chain) names += (names.empty() ? "" : " -> ") + j->name;
+      for (const auto* j : chain) reported.insert(j->child);
+      out.error(chain.back()->loc, "joint " + q(chain.back()->name), "joints form a loop: " + names);
+    } else if (chain.empty()) {
+      out.error(b.loc, "body " + q(b.name), "has no parent joint and is not the base");
+    }
+  }
+}
+
+// ---- joints and their laws --------------------------------------------------------
+
+struct LawCheck {
+  Diagnostics& out;
+  SourceLoc loc;
+  std::string el, dof;
+  Dimension k_dim, c_dim, q_dim;
+  void bad(const std::string& m) { out.error(loc, el, "dof " + q(dof) + ": " + m); }
+  void positive(double k, const std::string& what) {
+    if (!(std::isfinite(k) && k > 0)) bad(what + " must be > 0, got " + format_quantity(k, k_dim));
+  }
+  void nonneg(double v, const std::string& what, Dimension d) {
+    if (!(std::isfinite(v) && v >= 0)) bad(what + " must be >= 0, got " + format_quantity(v, d));
+  }
+  std::string side(bool pos) const {
+    if (dof == "axial") return pos ? "tension stiffness" : "compression stiffness";
+    if (dof == "shear") return pos ? "anterior shear stiffness" : "posterior shear stiffness";
+    return pos ? "extension stiffness" : "flexion stiffness";
+  }
+  void curve(const CurveLaw& c) {
+    const auto& qs = c.q_table();
+    const auto& ms = c.m_table();
+    for (std::size_t i = 1; i < qs.size() && i < ms.size(); ++i) {
+      if (!(qs[i] > qs[i - 1])) bad("curve angles must be strictly increasing (point " + std::to_string(i) + ")");
+      if (ms[i] < ms[i - 1]) bad("curve moment must be non-decreasing (point " + std::to_string(i) + ")");
+    }
+    if (!(std::isfinite(c.scale) && c.scale > 0)) bad("curve scale must be > 0, got " + std::to_string(c.scale));
+    nonneg(c.c, "damping", c_dim);
+  }
+  void rom(const RangeLimit& r) {
+    if (std::isnan(r.q_min) || std::isnan(r.q_max) || r.q_min > r.q_max)
+      bad("range of motion: lower bound " + format_quantity(r.q_min, q_dim) + " is above upper bound " +
+          format_quantity(r.q_max, q_dim));
+    nonneg(r.k_lo, "rom stiffness below min", k_dim);
+    nonneg(r.k_hi, "rom stiffness above max", k_dim);
+    nonneg(r.c_lo, "rom damping below min", c_dim);
+    nonneg(r.c_hi, "rom damping above max", c_dim);
+  }
+  void law(const ForceLaw& f) {
+    if (auto* l = dynamic_cast<const LinearLaw*>(&f)) {
+      positive(l->k, "stiffness");
+      nonneg(l->c, "damping", c_dim);
+      if (!std::isfinite(l->q0)) bad("rest position q0 must be finite");
+    } else if (auto* b = dynamic_cast<const BilinearLaw*>(&f)) {
+      positive(b->k_pos, side(true));
+      positive(b->k_neg, side(false));
+      nonneg(b->c, "damping", c_dim);
+      if (!std::isfinite(b->q0)) bad("rest position q0 must be finite");
+    } else if (auto* c = dynamic_cast<const CurveLaw*>(&f)) {
+      curve(*c);
+    } else if (auto* r = dynamic_cast<const RangeLimit*>(&f)) {
+      rom(*r);
+    } else if (auto* s = dynamic_cast<const SumLaw*>(&f)) {
+      for (const auto& p : s->parts()) law(*p);
+    } else {
+      const LawEval e = f.evaluate(0.0, 0.0);
+      if (!std::isfinite(e.force) || !std::isfinite(e.stiffness)) bad("law '" + f.kind() + "' is not finite at rest");
+    }
+  }
+};
+
+bool dof_exists(const std::string& kind, Dof d) {
+  if (kind.empty() || kind == "planar") return true;
+  if (kind == "revolute") return d == Dof::theta;
+  return false;
+}
+
+void check_dof(const JointSpec& j, Dof d, Diagnostics& out) {
+  const DofSpec& ds = j.dof(d);
+  const bool rot = d == Dof::theta;
+  LawCheck lc{out, ds.loc.line > 0 ? ds.loc : j.loc, "joint " + q(j.name), dof_name(d),
+              rot ? Dimension::rot_stiffness : Dimension::lin_stiffness,
+              rot ? Dimension::rot_damping : Dimension::lin_damping, rot ? Dimension::angle : Dimension::length};
+  if (ds.mode != DofMode::locked && !dof_exists(j.kind, d))
+    lc.bad("a " + j.kind + " joint has no " + dof_name(d) + " DOF; it must be locked");
+  if (ds.mode == DofMode::spring && !ds.law) lc.bad("mode 'spring' needs a force law");
+  if (ds.mode != DofMode::spring && ds.law)
+    out.warning(lc.loc, lc.el, "dof " + q(lc.dof) + ": mode '" + dof_mode_name(ds.mode) + "': its law is ignored");
+  if (ds.law) lc.law(*ds.law);
+  if (ds.rom) lc.rom(*ds.rom);
+}
+
+void check_joints(const ModelSpec& s, Diagnostics& out) {
+  for (const auto& j : s.joints) {
+    bool known = false;
+    for (const char* g : kGroups) known = known || j.group == g;
+    if (!known)
+      out.warning(j.loc, "joint " + q(j.name),
+                  "group " + q(j.group) + " is not one of spine, hip, shoulder, elbow, fixed; parameter "
+                  "groups (--scale) will not include it");
+    if (!finite(j.anchor_ref)) out.error(j.loc, "joint " + q(j.name), "anchor (centre of rotation) must be finite");
+    for (Dof d : kAllDofs) check_dof(j, d, out);
+  }
+}
+
+// ---- elements attached to bodies ---------------------------------------------------
+
+bool body_exists(const ModelSpec& s, const std::string& n) {
+  for (const auto& b : s.bodies)
+    if (b.name == n) return true;
+  return false;
+}
+
+void need_body(const ModelSpec& s, const std::string& body, const char* role, const SourceLoc& loc,
+               const std::string& el, Diagnostics& out) {
+  if (!body_exists(s, body)) out.error(loc, el, std::string(role) + " body " + q(body) + " does not exist");
+}
+
+void check_ligaments(const ModelSpec& s, Diagnostics& out) {
+  check_unique(s.ligaments, "ligament", out);
+  for (const auto& l : s.ligaments) {
+    const std::string el = "ligament " + q(l.name);
+    need_body(s, l.body_a, "body_a", l.loc, el, out);
+    need_body(s, l.body_b, "body_b", l.loc, el, out);
+    if (l.body_a == l.body_b) out.error(l.loc, el, "body_a and body_b are the same body " + q(l.body_a));
+    if (!(std::isfinite(l.stiffness) && l.stiffness > 0))
+      out.error(l.loc, el, "stiffness must be > 0, got " + format_quantity(l.stiffness, Dimension::lin_stiffness));
+    if (!(std::isfinite(l.damping) && l.damping >= 0))
+      out.error(l.loc, el, "damping must be >= 0, got " + format_quantity(l.damping, Dimension::lin_damping));
+    if (l.slack_length && !(std::isfinite(*l.slack_length) && *l.slack_length > 0))
+      out.error(l.loc, el, "slack length must be > 0, got " + format_quantity(*l.slack_length, Dimension::length));
+    if (!finite(l.point_a_ref) || !finite(l.point_b_ref)) out.error(l.loc, el, "points must be finite");
+    else if (!l.slack_length && (l.point_b_ref - l.point_a_ref).norm() < 1e-9)
+      out.error(l.loc, el, "the two points coincide: the ligament has no direction");
+  }
+}
+
+void check_sensors(const ModelSpec& s, Diagnostics& out) {
+  check_unique(s.sensors, "sensor", out);
+  for (const auto& x : s.sensors) {
+    const std::string el = "sensor " + q(x.name);
+    need_body(s, x.upper, "upper", x.loc, el, out);
+    need_body(s, x.lower, "lower", x.loc, el, out);
+    if (x.upper == x.lower) out.error(x.loc, el, "upper and lower are the same body " + q(x.upper));
+    if (!finite(x.ai_ref) || !finite(x.pi_ref) || !finite(x.as_ref) || !finite(x.ps_ref))
+      out.error(x.loc, el, "points must be finite");
+  }
+}
+
+void check_contacts(const ModelSpec& s, Diagnostics& out) {
+  check_unique(s.contacts, "contact", out);
+  for (const auto& c : s.contacts) {
+    const std::string el = "contact " + q(c.name);
+    need_body(s, c.body, "its", c.loc, el, out);
+    if (c.plane.empty()) out.error(c.loc, el, "plane name is empty");
+    if (!finite(c.point_ref)) out.error(c.loc, el, "point must be finite");
+  }
+}
+
+void check_halter(const ModelSpec& s, Diagnostics& out) {
+  const HalterSpec& h = s.halter;
+  const SourceLoc loc = h.loc.line > 0 || !h.loc.file.empty() ? h.loc : s.loc;
+  need_body(s, h.body, "halter", loc, "halter", out);
+  if (!(h.chin_fraction >= 0 && h.chin_fraction <= 1))
+    out.error(loc, "halter", "chin_fraction must be in [0, 1], got " + std::to_string(h.chin_fraction));
+  if (!finite(h.chin_ref) || !finite(h.occiput_ref) || !finite(h.apex_ref))
+    out.error(loc, "halter", "points must be finite");
+}
+
+void check_parameters(const ModelSpec& s, Diagnostics& out) {
+  check_unique(s.parameters, "parameter", out);
+  for (const auto& p : s.parameters)
+    if (!std::isfinite(p.value)) out.error(p.loc, "parameter " + q(p.name), "value must be finite");
+}
+
+}  // namespace
+
+void Model::validate(const ModelSpec& spec, Diagnostics& out) {
+  if (spec.version != 1)
+    out.error(spec.loc, "model " + q(spec.name),
+              "unsupported format version " + std::to_string(spec.version) + " (supported: 1)");
+  check_unique(spec.bodies, "body", out);
+  check_unique(spec.joints, "joint", out);
+  for (const auto& b : spec.bodies) check_body_values(b, out);
+  check_base(spec, out);
+  const auto parent_of = check_parents(spec, out);
+  check_connected(spec, parent_of, out);
+  check_joints(spec, out);
+  check_ligaments(spec, out);
+  check_sensors(spec, out);
+  check_contacts(spec, out);
+  check_halter(spec, out);
+  check_parameters(spec, out);
+}
+
+}  // namespace traction

@@ -1,0 +1,257 @@
+#include "studies/experiment.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "report/atomic_file.hpp"
+#include "report/report_format.hpp"
+#include "studies/study_batch.hpp"
+#include "report/svg_plot.hpp"
+#include "report/trial_output.hpp"
+#include "traction/sim/batch.hpp"
+#include "traction/parse/model_io.hpp"
+
+namespace traction::report {
+
+namespace {
+
+/// Unsigned (RMSE and other magnitudes).
+std::string fmt_u(double v, int prec = 3) {
+  if (!std::isfinite(v)) return "–";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.*f", prec, v);
+  return b;
+}
+
+}  // namespace
+
+const GridCell* ExperimentResults::find(const std::string& model, const std::string& device, double angle) const {
+  for (const auto& c : cells)
+    if (c.model == model && c.device == device && std::abs(c.angle_deg - angle) < 1e-9) return &c;
+  return nullptr;
+}
+
+ExperimentResults run_experiment_trials(const ExperimentStudyOptions& o,
+                                        const std::function<void(double, const std::string&)>& progress) {
+  ExperimentResults res;
+  const MeasuredData data = read_measured_csv(resolve_data_path(o.data));
+  for (const auto& p : fit_points(data))
+    for (const auto& d : o.devices)
+      for (double a : o.angles_deg)
+        if (p.device == d && std::abs(p.angle_deg - a) < 1e-9) res.points.push_back(p);
+  const Protocol protocol = o.use_override ? o.protocol_override : protocol_by_name(o.protocol);
+  std::vector<TrialSpec> trials;
+  for (const auto& name : o.models) {
+    const ModelPtr model = load_model(name);
+    for (const auto& dev : o.devices) {
+      const DeviceSpec device = load_device(dev);
+      for (double a : o.angles_deg) {
+        TrialSpec t;
+        t.model = model;
+        t.device = device;
+        t.angle = deg2rad(a);
+        t.force = o.force;
+        t.protocol = protocol;
+        t.engine = o.engine;
+        trials.push_back(t);
+        res.cells.push_back({name, dev, a, {}});
+      }
+    }
+  }
+  auto results = run_study_trials(trials, o.jobs, progress);
+  for (std::size_t i = 0; i < results.size(); ++i) res.cells[i].r = std::move(results[i]);
+  for (const auto& name : o.models) {
+    auto& y = res.predicted[name];
+    for (const auto& p : res.points) y.push_back(point_value(res.find(name, p.device, p.angle_deg)->r, p));
+    res.rmse[name] = rmse(res.points, y);
+  }
+  return res;
+}
+
+std::string write_experiment_report(const ExperimentStudyOptions& o, const ExperimentResults& res) {
+  const MeasuredData data = read_measured_csv(resolve_data_path(o.data));
+  auto measured = [&](const std::string& dev, int side, const std::string& seg, double a) {
+    const auto v = data.find(dev, kSides[side], seg, a);
+    return v ? *v * kMm : NAN;
+  };
+  const auto& names = res.cells.front().r.changes.names;
+
+  // ---- numbers --------------------------------------------------------------
+  std::ostringstream csv;
+  csv << "model,device,angle_deg,side,segment,simulated_mm,measured_mm\n";
+  nlohmann::ordered_json js;
+  js["engine"] = o.engine;
+  js["force_N"] = o.force;
+  auto& jt = js["trials"] = nlohmann::ordered_json::array();
+  for (const auto& c : res.cells) {
+    for (int side = 0; side < 2; ++side) {
+      for (std::size_t i = 0; i < names.size(); ++i)
+        csv << c.model << "," << c.device << "," << c.angle_deg << "," << kSides[side] << "," << names[i] << ","
+            << side_of(c.r.changes.segments[i], side) * kMm << "," << measured(c.device, side, names[i], c.angle_deg)
+            << "\n";
+      csv << c.model << "," << c.device << "," << c.angle_deg << "," << kSides[side] << ",C27,"
+          << side_of(c.r.changes.c2c7, side) * kMm << "," << measured(c.device, side, "C27", c.angle_deg) << "\n";
+    }
+    jt.push_back(summary_json(c.r));
+  }
+  std::ostringstream rcsv;
+  rcsv << "model,group,rmse_mm,n\n";
+  auto& jr = js["rmse_mm"];
+  for (const auto& m : o.models) {
+    const RmseTable& t = res.rmse.at(m);
+    rcsv << m << ",all," << t.overall * kMm << "," << res.points.size() << "\n";
+    jr[m]["all"] = t.overall * kMm;
+    for (const auto& [g, v] : t.by_group) {
+      int n = 0;
+      for (const auto& p : res.points) n += p.device == g || p.side == g || p.device + "/" + p.side == g;
+      rcsv << m << "," << g << "," << v * kMm << "," << n << "\n";
+      jr[m][g] = v * kMm;
+    }
+  }
+  write_file_atomic(o.out + "/results.csv", csv.str());
+  write_file_atomic(o.out + "/rmse.csv", rcsv.str());
+  write_file_atomic(o.out + "/results.json", js.dump(2) + "\n");
+
+  // ---- figures (seed Figs. 67–69) -----------------------------------------------
+  std::vector<std::string> figs;
+  auto fig = [&](const std::string& file, const std::string& svg) {
+    write_file_atomic(o.out + "/" + file, svg);
+    figs.push_back(file);
+  };
+  struct Measure {
+    std::string key, title;
+    std::vector<std::string> segs;
+    SidePair SeparationSummary::*field;
+  };
+  const std::vector<Measure> measures = {{"c2c7", "C2-C7", {"C27"}, &SeparationSummary::c2c7},
+                                         {"upper_c2c4", "upper spine C2-C4", {"C23", "C34"}, &SeparationSummary::upper},
+                                         {"lower_c4c7", "lower spine C4-C7", {"C45", "C56", "C67"},
+                                          &SeparationSummary::lower}};
+  for (const auto& dev : o.devices)
+    for (const auto& ms : measures)
+      for (int side = 0; side < 2; ++side) {
+        if (ms.key != "c2c7" && side == 0) continue;  // upper/lower: posterior (seed Fig. 69)
+        LinePlot p;
+        p.title = ms.title + " " + kSides[side] + ", " + dev + " (" + o.engine + ")";
+        p.xlabel = "traction angle (deg)";
+        p.ylabel = "change of disc space (mm)";
+        int k = 0;
+        for (const auto& m : o.models) {
+          Series s{m, {}, {}, palette(k++), false, true};
+          for (double a : o.angles_deg) {
+            const GridCell* c = res.find(m, dev, a);
+            s.x.push_back(a);
+            s.y.push_back(side_of(c->r.changes.*ms.field, side) * kMm);
+          }
+          p.series.push_back(s);
+        }
+        Series mea{"measured (Tables 7/8)", {}, {}, "#000000", true, true};
+        for (double a : o.angles_deg) {
+          double v = 0;
+          for (const auto& seg : ms.segs) v += measured(dev, side, seg, a);
+          if (std::isfinite(v)) {
+            mea.x.push_back(a);
+            mea.y.push_back(v);
+          }
+        }
+        if (!mea.x.empty()) p.series.push_back(mea);
+        fig(ms.key + "_" + kSides[side] + "_" + dev + ".svg", p.svg());
+      }
+  {
+    BarChart b;
+    b.title = "RMSE per segment value against Tables 7/8";
+    b.ylabel = "RMSE (mm)";
+    for (const auto& dev : o.devices)
+      for (const char* side : kSides) b.categories.push_back(dev + " " + side);
+    int k = 0;
+    for (const auto& m : o.models) {
+      BarSeries s{m, {}, palette(k++), {}};
+      for (const auto& dev : o.devices)
+        for (const char* side : kSides) {
+          const auto& g = res.rmse.at(m).by_group;
+          const auto it = g.find(dev + "/" + side);
+          s.values.push_back(it == g.end() ? NAN : it->second * kMm);
+        }
+      b.series.push_back(s);
+    }
+    fig("rmse.svg", b.svg());
+  }
+
+  // ---- report -------------------------------------------------------------------
+  std::ostringstream md;
+  md << "# Experiment vs Model 1, Model 1 modified and Model 2 (seed Figs. 67–69)\n\n"
+     << "Engine `" << o.engine << "`, protocol `" << (o.use_override ? o.protocol_override.name + " (shortened)" : o.protocol)
+     << "`, " << o.force << " N. Measured: `" << data.file << "` (seed Tables 7/8: means of 4 inclined and 5 sitting "
+     << "subjects pulled at 100–160 N). Changes are during − before traction, mm; + opens the disc space. RMSE is "
+     << "over the per-segment values (C23…C67, both sides, every angle; the C2–C7 totals are sums and left out).\n\n"
+     << "## RMSE per segment value (mm)\n\n| model | all |";
+  std::vector<std::string> groups;
+  for (const auto& dev : o.devices) groups.push_back(dev);
+  for (const char* s : kSides) groups.push_back(s);
+  for (const auto& dev : o.devices)
+    for (const char* s : kSides) groups.push_back(dev + "/" + s);
+  for (const auto& g : groups) md << " " << g << " |";
+  md << "\n|---|---|";
+  for (std::size_t i = 0; i < groups.size(); ++i) md << "---|";
+  md << "\n";
+  for (const auto& m : o.models) {
+    const RmseTable& t = res.rmse.at(m);
+    md << "| `" << m << "` | " << fmt_u(t.overall * kMm) << " |";
+    for (const auto& g : groups) md << " " << (t.by_group.count(g) ? fmt_u(t.by_group.at(g) * kMm) : "–") << " |";
+    md << "\n";
+  }
+  md << "\n## C2–C7 and upper/lower spine (simulated; measured in the last rows)\n\n";
+  for (const auto& dev : o.devices) {
+    md << "**" << dev << "**\n\n| model | angle | C2–C7 ant | C2–C7 post | C2–C4 post | C4–C7 post | trunk lean ° | "
+       << "left backrest | head moved mm | C2 rot ° |\n|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& m : o.models)
+      for (double a : o.angles_deg) {
+        const auto& r = res.find(m, dev, a)->r;
+        md << "| `" << m << "` | " << angle_label(a) << " | " << fmt(r.changes.c2c7.anterior * kMm) << " | "
+           << fmt(r.changes.c2c7.posterior * kMm) << " | " << fmt(r.changes.upper.posterior * kMm) << " | "
+           << fmt(r.changes.lower.posterior * kMm) << " | " << fmt(rad2deg(r.movement.trunk_lean), 1) << " | "
+           << (r.movement.left_backrest ? "yes" : "no") << " | " << fmt_u(r.movement.head_displacement * kMm, 1)
+           << " | " << fmt(rad2deg(r.movement.c2_rotation), 1) << " |\n";
+      }
+    for (double a : o.angles_deg)
+      md << "| measured | " << angle_label(a) << " | " << fmt(measured(dev, 0, "C27", a)) << " | "
+         << fmt(measured(dev, 1, "C27", a)) << " | " << fmt(measured(dev, 1, "C23", a) + measured(dev, 1, "C34", a))
+         << " | "
+         << fmt(measured(dev, 1, "C45", a) + measured(dev, 1, "C56", a) + measured(dev, 1, "C67", a))
+         << " | | | | |\n";
+    md << "\n";
+  }
+  md << "## Per segment (simulated / measured, mm)\n\n";
+  for (const auto& m : o.models)
+    for (const auto& dev : o.devices)
+      for (int side = 0; side < 2; ++side) {
+        md << "**`" << m << "`, " << dev << ", " << kSides[side] << "**\n\n| angle |";
+        for (const auto& n : names) md << " " << n << " |";
+        md << "\n|---|";
+        for (std::size_t i = 0; i < names.size(); ++i) md << "---|";
+        md << "\n";
+        for (double a : o.angles_deg) {
+          const auto& r = res.find(m, dev, a)->r;
+          md << "| " << angle_label(a) << " |";
+          for (std::size_t i = 0; i < names.size(); ++i)
+            md << " " << fmt(side_of(r.changes.segments[i], side) * kMm) << " / "
+               << fmt(measured(dev, side, names[i], a)) << " |";
+          md << "\n";
+        }
+        md << "\n";
+      }
+  md << "## Figures\n\n";
+  for (const auto& f : figs) md << "![" << f << "](" << f << ")\n\n";
+  md << "## How this was made\n\n```\n" << (o.command_line.empty() ? "(library call)" : o.command_line)
+     << "\n```\n\nAll numbers: `results.csv`, `rmse.csv`, `results.json`.\n";
+  write_file_atomic(o.out + "/report.md", md.str());
+  return o.out + "/report.md";
+}
+
+std::string run_experiment_study(const ExperimentStudyOptions& o,
+                                 const std::function<void(double, const std::string&)>& progress) {
+  return write_experiment_report(o, run_experiment_trials(o, progress));
+}
+
+}  // namespace traction::report

@@ -1,0 +1,327 @@
+#include "studies/stiffness_sensitivity.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+#include "report/atomic_file.hpp"
+#include "report/report_format.hpp"
+#include "studies/study_batch.hpp"
+#include "report/svg_plot.hpp"
+#include "report/trial_output.hpp"
+#include "traction/sim/batch.hpp"
+#include "traction/parse/model_io.hpp"
+
+namespace traction::report {
+
+namespace {
+
+/// 0.7 -> "−30%", 1.3 -> "+30%".
+std::string factor_label(double f) {
+  const double p = std::round((f - 1) * 1000) / 10;
+  return (p < 0 ? "−" : "+") + plain(std::abs(p)) + "%";
+}
+
+std::string group_label(const std::string& g) {
+  if (g == "axial") return "tension/compression (axial)";
+  if (g == "rotational") return "rotational (flexion/extension)";
+  if (g == "shear") return "shear (anterior/posterior)";
+  if (g == "all_disc") return "all (all_disc)";
+  if (g.empty()) return "unscaled";
+  return g;
+}
+
+SensitivityMeasures measures_of(const SeparationSummary& s) {
+  return {s.c2c7.anterior, s.c2c7.posterior, s.upper.posterior, s.lower.posterior};
+}
+
+std::string row_dir(const StiffnessSensitivityRow& r) {
+  return r.device + "_" + std::to_string(int(std::lround(r.angle_deg))) + "_" +
+         (r.group.empty() ? std::string("unscaled") : r.group + "_x" + plain(r.factor));
+}
+
+}  // namespace
+
+double SensitivityMeasures::operator[](int i) const {
+  switch (i) {
+    case 0: return anterior_c2c7;
+    case 1: return posterior_c2c7;
+    case 2: return posterior_c2c4;
+    default: return posterior_c4c7;
+  }
+}
+const char* SensitivityMeasures::name(int i) {
+  static const char* n[] = {"anterior C2–C7", "posterior C2–C7", "posterior C2–C4", "posterior C4–C7"};
+  return n[std::clamp(i, 0, 3)];
+}
+const char* SensitivityMeasures::key(int i) {
+  static const char* n[] = {"anterior_c2c7", "posterior_c2c7", "posterior_c2c4", "posterior_c4c7"};
+  return n[std::clamp(i, 0, 3)];
+}
+
+const StiffnessSensitivityRow* StiffnessSensitivityResult::find(const std::string& device, double angle_deg,
+                                                                const std::string& group, double factor) const {
+  for (const auto& r : rows)
+    if (r.device == device && same(r.angle_deg, angle_deg) && r.group == group && (group.empty() || same(r.factor, factor)))
+      return &r;
+  return nullptr;
+}
+
+StiffnessSensitivityResult compute_stiffness_sensitivity(const StiffnessSensitivityOptions& o,
+                                                         const StudyProgress& progress) {
+  const Protocol protocol = o.protocol_override ? *o.protocol_override : protocol_by_name(o.protocol);
+  Diagnostics d;
+  const ModelSpec base = read_model_file(resolve_model_path(o.model), d);
+  d.throw_if_errors("cannot read model '" + o.model + "'");
+  StiffnessSensitivityResult res;
+  res.model = o.model;
+  res.engine = o.engine;
+  res.protocol = protocol.name + (o.protocol_override ? " (custom)" : "");
+  res.ramp_s = protocol.profile.ramp_s;
+  res.hold_s = protocol.profile.hold_s;
+  res.force = o.force;
+  res.angles_deg = o.angles_deg;
+  res.factors = o.factors;
+  res.groups = o.groups;
+  // The variants: unscaled first, then group × factor.
+  struct Variant { std::string group; double factor; ModelPtr model; };
+  std::vector<Variant> variants{{"", 1.0, Model::compile(base)}};
+  for (const auto& g : o.groups)
+    for (double f : o.factors) {
+      ModelSpec s = base;
+      scale_group(s, g, f);
+      variants.push_back({g, f, Model::compile(std::move(s))});
+    }
+  std::vector<TrialSpec> trials;
+  for (const char* dev : kDevices) {
+    const DeviceSpec device = load_device(dev);
+    for (double a : o.angles_deg)
+      for (const auto& v : variants) {
+        TrialSpec t;
+        t.model = v.model;
+        t.device = device;
+        t.angle = deg2rad(a);
+        t.force = o.force;
+        t.protocol = protocol;
+        t.engine = o.engine;
+        trials.push_back(t);
+        StiffnessSensitivityRow r;
+        r.device = dev;
+        r.angle_deg = a;
+        r.group = v.group;
+        r.factor = v.factor;
+        res.rows.push_back(r);
+      }
+  }
+  auto results = run_study_trials(trials, o.jobs, progress, &res.total_wall_time_s);
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    auto& r = res.rows[i];
+    r.value = measures_of(results[i].changes);
+    r.axial_mean_c2c7 = 0.5 * (results[i].changes.c2c7.anterior + results[i].changes.c2c7.posterior);
+    r.movement = results[i].movement;
+    r.wall_time_s = results[i].wall_time_s;
+    if (o.write_trials) write_trial_outputs(o.out + "/trials/" + row_dir(r), *trials[i].model, results[i]);
+  }
+  for (auto& r : res.rows) {
+    const auto* b = res.baseline(r.device, r.angle_deg);
+    double ch[4], pc[4];
+    for (int i = 0; i < 4; ++i) {
+      ch[i] = r.value[i] - b->value[i];
+      pc[i] = b->value[i] != 0 ? 100 * ch[i] / std::abs(b->value[i]) : NAN;
+    }
+    r.change = {ch[0], ch[1], ch[2], ch[3]};
+    r.percent = {pc[0], pc[1], pc[2], pc[3]};
+  }
+  for (const char* dev : kDevices) {
+    std::vector<GroupEffect> e;
+    for (const auto& g : o.groups) {
+      GroupEffect ge{dev, g, 0};
+      for (double a : o.angles_deg)
+        for (double f : o.factors) ge.effect = std::max(ge.effect, std::abs(res.find(dev, a, g, f)->change.posterior_c2c7));
+      e.push_back(ge);
+    }
+    std::stable_sort(e.begin(), e.end(), [](const GroupEffect& x, const GroupEffect& y) { return x.effect > y.effect; });
+    if (!e.empty()) res.top_group.emplace_back(dev, e.front().group);
+    for (const auto& ge : e)
+      if (ge.group != "all_disc") {
+        res.top_single_group.emplace_back(dev, ge.group);
+        break;
+      }
+    res.effects.insert(res.effects.end(), e.begin(), e.end());
+  }
+  auto all_axial = [](const std::vector<std::pair<std::string, std::string>>& v) {
+    if (v.size() != 2) return false;
+    for (const auto& [dev, g] : v)
+      if (g != "axial") return false;
+    return true;
+  };
+  res.check8_pass = all_axial(res.top_group);
+  res.check8_single_pass = all_axial(res.top_single_group);
+  return res;
+}
+
+std::string write_stiffness_sensitivity_report(const StiffnessSensitivityOptions& o,
+                                               const StiffnessSensitivityResult& r) {
+  const std::string who = r.model + " (" + r.engine + ")";
+  // ---- numbers --------------------------------------------------------------
+  std::ostringstream csv;
+  csv << "device,angle_deg,group,factor,measure,value_mm,change_mm,percent_change\n";
+  for (const auto& row : r.rows)
+    for (int i = 0; i < SensitivityMeasures::size; ++i)
+      csv << row.device << "," << row.angle_deg << "," << (row.group.empty() ? "unscaled" : row.group) << ","
+          << row.factor << "," << SensitivityMeasures::key(i) << "," << row.value[i] * kMm << ","
+          << row.change[i] * kMm << "," << row.percent[i] << "\n";
+  write_file_atomic(o.out + "/results.csv", csv.str());
+  nlohmann::ordered_json js = study_json("stiffness-sensitivity", r.model, r.engine, r.protocol, r.ramp_s, r.hold_s);
+  js["force_N"] = r.force;
+  js["angles_deg"] = r.angles_deg;
+  js["groups"] = r.groups;
+  js["factors"] = r.factors;
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  for (const auto& row : r.rows) {
+    nlohmann::ordered_json j, v, c, p;
+    j["device"] = row.device;
+    j["angle_deg"] = row.angle_deg;
+    j["group"] = row.group.empty() ? "unscaled" : row.group;
+    j["factor"] = row.factor;
+    for (int i = 0; i < SensitivityMeasures::size; ++i) {
+      v[std::string(SensitivityMeasures::key(i)) + "_mm"] = row.value[i] * kMm;
+      c[std::string(SensitivityMeasures::key(i)) + "_mm"] = row.change[i] * kMm;
+      p[SensitivityMeasures::key(i)] = std::isfinite(row.percent[i]) ? nlohmann::ordered_json(row.percent[i]) : nullptr;
+    }
+    j["value"] = v;
+    j["change"] = c;
+    j["percent_change"] = p;
+    j["axial_mean_c2c7_mm"] = row.axial_mean_c2c7 * kMm;
+    j["trunk_lean_deg"] = rad2deg(row.movement.trunk_lean);
+    rows.push_back(j);
+  }
+  js["rows"] = rows;
+  nlohmann::ordered_json eff = nlohmann::ordered_json::array();
+  for (const auto& e : r.effects)
+    eff.push_back({{"device", e.device}, {"group", e.group}, {"effect_posterior_c2c7_mm", e.effect * kMm}});
+  js["effects"] = {{"definition", "max over factors and angles of |posterior C2-C7 change - unscaled|, mm"},
+                   {"per_group", eff}};
+  nlohmann::ordered_json top = nlohmann::ordered_json::object(), tops = nlohmann::ordered_json::object();
+  for (const auto& [dev, g] : r.top_group) top[dev] = g;
+  for (const auto& [dev, g] : r.top_single_group) tops[dev] = g;
+  js["check8"] = {{"statement", "tension/compression (axial) changes posterior C2-C7 the most, both devices "
+                                "(spec §9 check 8)"},
+                  {"top_group", top},
+                  {"pass", r.check8_pass},
+                  {"top_single_direction_group", tops},
+                  {"pass_single_direction_groups", r.check8_single_pass}};
+  js["total_wall_time_s"] = r.total_wall_time_s;
+  write_file_atomic(o.out + "/results.json", js.dump(2) + "\n");
+
+  // ---- figures ----------------------------------------------------------------
+  std::vector<std::pair<std::string, std::string>> figs;
+  auto fig = [&](const std::string& file, const std::string& svg, const std::string& caption) {
+    write_file_atomic(o.out + "/" + file, svg);
+    figs.emplace_back(file, caption);
+  };
+  for (const char* dev : kDevices)
+    for (double a : r.angles_deg) {
+      const std::string suffix = std::string(dev) + "_" + std::to_string(int(std::lround(a)));
+      BarChart b;  // seed Fig. 72: the change of the posterior separation
+      b.title = std::string("Posterior C2-C7 change vs unscaled, ") + dev + " " + angle_label(a) + ", " + who;
+      b.ylabel = "scaled - unscaled (mm)";
+      for (const auto& g : r.groups) b.categories.push_back(g);
+      int k = 0;
+      for (double f : r.factors) {
+        BarSeries s{factor_label(f), {}, palette(k++), {}};
+        for (const auto& g : r.groups) s.values.push_back(r.find(dev, a, g, f)->change.posterior_c2c7 * kMm);
+        b.series.push_back(s);
+      }
+      fig("posterior_c2c7_change_" + suffix + ".svg", b.svg(),
+          std::string("Change of posterior C2–C7 (mm) when one group is scaled, ") + dev + " " + angle_label(a) +
+              " (seed Fig. 72).");
+      BarChart p;
+      p.title = std::string("% change vs unscaled, ") + dev + " " + angle_label(a) + ", " + who;
+      p.ylabel = "% change";
+      for (int i = 0; i < SensitivityMeasures::size; ++i) p.categories.push_back(SensitivityMeasures::name(i));
+      k = 0;
+      for (const auto& g : r.groups)
+        for (double f : r.factors) {
+          BarSeries s{g + " " + factor_label(f), {}, palette(k++), {}};
+          for (int i = 0; i < SensitivityMeasures::size; ++i) {
+            const double v = r.find(dev, a, g, f)->percent[i];
+            s.values.push_back(std::isfinite(v) ? v : 0.0);
+          }
+          p.series.push_back(s);
+        }
+      fig("percent_change_" + suffix + ".svg", p.svg(),
+          std::string("The table's % changes as bars, ") + dev + " " + angle_label(a) + ".");
+    }
+
+  // ---- report -------------------------------------------------------------------
+  std::ostringstream md;
+  md << "# Stiffness sensitivity: ±30% disc stiffness groups\n\n"
+     << "Model `" << r.model << "` on engine `" << r.engine << "`, protocol `" << r.protocol << "` (" << plain(r.ramp_s)
+     << " s ramp, " << plain(r.hold_s) << " s hold), " << plain(r.force) << " N, traction angle";
+  for (double a : r.angles_deg) md << " " << angle_label(a);
+  md << "; each group of the C2–C7 intervertebral joints' stiffness scaled by";
+  for (double f : r.factors) md << " " << plain(f);
+  md << " (`scale_group`; the ROM limits' stiffness scales with it, damping does not) (seed §5.4.2, Tables 16/17). "
+        "Groups: ";
+  for (std::size_t i = 0; i < r.groups.size(); ++i) md << (i ? ", " : "") << "`" << r.groups[i] << "` = " << group_label(r.groups[i]);
+  md << ".\n\n% change = 100 × (scaled − unscaled) / |unscaled|, so + means the separation grew (or the "
+        "compression shrank). C2–C4 and C4–C7 are posterior. A group's **effect** (used for check 8) is the larger "
+        "of its |scaled − unscaled| posterior C2–C7 changes in mm over the factors";
+  if (r.angles_deg.size() > 1) md << " and angles";
+  md << ".\n\n## Summary\n\n";
+  auto top_of = [](const std::vector<std::pair<std::string, std::string>>& v, const std::string& dev) {
+    for (const auto& [d, g] : v)
+      if (d == dev) return g;
+    return std::string("–");
+  };
+  md << "- **Spec §9 check 8** (tension/compression changes posterior C2–C7 the most, both devices): **"
+     << (r.check8_pass ? "PASS" : "FAIL") << "** over all groups (largest: inclined `" << top_of(r.top_group, "inclined")
+     << "`, sitting `" << top_of(r.top_group, "sitting") << "`); over the single-direction groups (without "
+     << "`all_disc`, which contains `axial`): **" << (r.check8_single_pass ? "PASS" : "FAIL") << "** (inclined `"
+     << top_of(r.top_single_group, "inclined") << "`, sitting `" << top_of(r.top_single_group, "sitting") << "`).\n";
+  for (const char* dev : kDevices) {
+    md << "- " << dev << ", effect on posterior C2–C7 (mm):";
+    for (const auto& e : r.effects)
+      if (e.device == dev) md << " `" << e.group << "` " << fmt(e.effect * kMm, 3) << ";";
+    md << "\n";
+  }
+  int table = 16;
+  for (const char* dev : kDevices) {
+    for (double a : r.angles_deg) {
+      const auto* b = r.baseline(dev, a);
+      md << "\n## Table " << table << ": " << dev << ", " << angle_label(a) << " — % change relative to the unscaled "
+         << "model\n\nUnscaled model:";
+      for (int i = 0; i < SensitivityMeasures::size; ++i)
+        md << " " << SensitivityMeasures::name(i) << " " << fmt(b->value[i] * kMm, 3) << " mm" << (i < 3 ? ";" : ".");
+      md << "\n\n| group | scale |";
+      for (int i = 0; i < SensitivityMeasures::size; ++i) md << " " << SensitivityMeasures::name(i) << " |";
+      md << "\n|---|---|---|---|---|---|\n";
+      for (const auto& g : r.groups)
+        for (double f : r.factors) {
+          const auto* row = r.find(dev, a, g, f);
+          md << "| " << group_label(g) << " | " << factor_label(f) << " |";
+          for (int i = 0; i < SensitivityMeasures::size; ++i)
+            md << " " << fmt(row->percent[i], 1) << "% (" << fmt(row->change[i] * kMm, 3) << " mm) |";
+          md << "\n";
+        }
+    }
+    ++table;
+  }
+  md << "\nIn brackets: the change in mm (scaled − unscaled). Tables 16 (inclined) and 17 (sitting) are the seed's "
+        "numbering; the seed's own values are withheld from our copy, so there is nothing to compare against here.\n";
+  md << "\n## Figures\n\n";
+  md << figure_list(figs);
+  md << how_made_section(o.command_line, "`results.csv` and `results.json`", o.write_trials, r.total_wall_time_s, wall_times(r.rows));
+  write_file_atomic(o.out + "/report.md", md.str());
+  return o.out + "/report.md";
+}
+
+std::string run_stiffness_sensitivity_study(const StiffnessSensitivityOptions& o, const StudyProgress& progress) {
+  return write_stiffness_sensitivity_report(o, compute_stiffness_sensitivity(o, progress));
+}
+
+}  // namespace traction::report

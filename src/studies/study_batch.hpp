@@ -1,0 +1,63 @@
+// Running a study's trials: the shared engine room (batch.hpp) with the
+// study's progress callback and the total wall time.
+#pragma once
+#include <chrono>
+#include <cstdio>
+#include <functional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "traction/sim/batch.hpp"
+
+namespace traction::report {
+
+/// Progress of a study: fraction done and a label ("3/8 trials").
+using StudyProgress = std::function<void(double fraction, const std::string& label)>;
+
+/// Runs `trials` on `jobs` threads (results in input order, independent of
+/// `jobs`), reporting "done/total trials"; throws naming the first failed
+/// trial. The total wall time goes to `*wall_s` if given.
+inline std::vector<TrialResult> run_study_trials(const std::vector<TrialSpec>& trials, int jobs,
+                                                 const StudyProgress& progress, double* wall_s = nullptr) {
+  BatchOptions batch;
+  batch.jobs = jobs;
+  batch.progress = [&](int done, int total) {
+    if (progress) progress(double(done) / total, std::to_string(done) + "/" + std::to_string(total) + " trials");
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  auto results = run_trials_or_throw(trials, batch);
+  if (wall_s) *wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return results;
+}
+
+/// A report's figures, each as a Markdown image followed by its caption.
+inline std::string figure_list(const std::vector<std::pair<std::string, std::string>>& files_and_captions) {
+  std::string md;
+  for (const auto& [f, cap] : files_and_captions) md += "![" + f + "](" + f + ")\n\n*" + cap + "*\n\n";
+  return md;
+}
+
+/// The wall time of each of a study's trials (any rows with wall_time_s).
+template <class Rows>
+std::vector<double> wall_times(const Rows& rows) {
+  std::vector<double> w;
+  for (const auto& x : rows) w.push_back(x.wall_time_s);
+  return w;
+}
+
+/// The closing "How this was made" section of a study's report.md: the exact
+/// command, where the numbers are (`files`), and the wall time of the batch.
+inline std::string how_made_section(const std::string& command_line, const std::string& files, bool trials_written,
+                                    double total_wall_s, const std::vector<double>& trial_wall_s) {
+  double sum = 0;
+  for (double w : trial_wall_s) sum += w;
+  char b[160];
+  std::snprintf(b, sizeof b, ". Wall time: %.1f s for %zu trials, %.2f s per trial on average.\n", total_wall_s,
+                trial_wall_s.size(), trial_wall_s.empty() ? 0.0 : sum / trial_wall_s.size());
+  return "## How this was made\n\n```\n" + (command_line.empty() ? std::string("(library call)") : command_line) +
+         "\n```\n\nAll numbers are in " + files +
+         (trials_written ? "; each trial's summary, time series and pictures are under `trials/`" : "") + b;
+}
+
+}  // namespace traction::report

@@ -1,0 +1,281 @@
+// The sweep's engine room: scan the result directory, run what is missing on
+// a pool of threads, write each result atomically as it finishes.
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include "sweep_internal.hpp"
+#include "traction/sweep/sweep.hpp"
+
+namespace traction {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+[[noreturn]] void sys_fail(const std::string& what, const std::string& path) {
+  throw std::runtime_error(what + " '" + path + "': " + std::strerror(errno));
+}
+
+/// An exclusive lock on DIR/.lock for the sweep's lifetime. The kernel drops
+/// it when the process dies, however it dies.
+class DirLock {
+ public:
+  explicit DirLock(const std::string& dir) {
+    const std::string path = dir + "/.lock";
+    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) sys_fail("cannot open", path);
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      ::close(fd_);
+      throw std::runtime_error("another sweep is running in '" + dir + "' (it holds " + path + ")");
+    }
+  }
+  ~DirLock() { ::close(fd_); }
+  DirLock(const DirLock&) = delete;
+  DirLock& operator=(const DirLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+void fsync_dir(const std::string& dir) {
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) sys_fail("cannot open directory", dir);
+  ::fsync(fd);
+  ::close(fd);
+}
+
+/// Temporary file in the same directory, fsync, rename, fsync the directory:
+/// after a crash the file is either absent or complete (and on disk).
+void write_durable(const std::string& dir, const std::string& name, const std::string& content) {
+  static std::atomic<unsigned> counter{0};
+  const std::string path = dir + "/" + name;
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) sys_fail("cannot write", tmp);
+  for (std::size_t done = 0; done < content.size();) {
+    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      const int e = errno;
+      ::close(fd);
+      ::unlink(tmp.c_str());
+      errno = e;
+      sys_fail("cannot write", tmp);
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+    ::unlink(tmp.c_str());
+    sys_fail("cannot write", tmp);
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int e = errno;
+    ::unlink(tmp.c_str());
+    errno = e;
+    sys_fail("cannot rename into", path);
+  }
+  fsync_dir(dir);
+}
+
+/// One line appended with a single write(2) (O_APPEND): lines of concurrent
+/// writers do not interleave; a crash can at worst cut the last one.
+void append_line(const std::string& path, const std::string& header, const std::string& line) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (fd < 0) sys_fail("cannot open", path);
+  std::string text = line;
+  if (::lseek(fd, 0, SEEK_END) == 0) text = header + text;
+  const ssize_t n = ::write(fd, text.data(), text.size());
+  ::close(fd);
+  if (n != static_cast<ssize_t>(text.size())) sys_fail("cannot append to", path);
+}
+
+/// Removes temporary files left by a process that died mid-write.
+void remove_stale_temporaries(const std::string& dir) {
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().filename().string().find(".tmp.") != std::string::npos) fs::remove(e.path());
+}
+
+struct Cancelled {};
+
+double now_s() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+/// Relative cost of a trial, for the schedule and the remaining-time estimate.
+double cost(const TrialSpec& t) {
+  return (t.protocol.settle_s + t.protocol.profile.duration()) / t.protocol.dt;
+}
+
+std::string label(const TrialSpec& t) {
+  char b[64];
+  std::snprintf(b, sizeof b, " %g deg %g N ", rad2deg(t.angle), t.force);
+  return (t.model ? t.model->name() : "?") + " " + t.device.name + b + t.protocol.name + " " + t.engine;
+}
+
+}  // namespace
+
+SweepSummary run_sweep(const std::vector<SweepTrial>& trials, const SweepOptions& opt) {
+  if (opt.out_dir.empty()) throw std::invalid_argument("run_sweep: no output directory");
+  const double t0 = now_s();
+  const std::string dir = opt.out_dir, tdir = opt.out_dir + "/trials";
+  fs::create_directories(tdir);
+  DirLock lock(dir);
+  remove_stale_temporaries(tdir);
+  remove_stale_temporaries(dir);
+  auto log = [&](const std::string& m) {
+    if (opt.log) opt.log(m);
+  };
+
+  // Distinct keys, in the order of first appearance.
+  std::vector<std::string> keys(trials.size());
+  std::vector<std::vector<std::pair<std::string, std::string>>> inputs(trials.size());
+  std::map<std::string, int> first;
+  std::vector<int> unique;
+  for (std::size_t i = 0; i < trials.size(); ++i) {
+    inputs[i] = sweep_inputs(trials[i]);
+    keys[i] = sweep_key(trials[i]);
+    if (first.emplace(keys[i], static_cast<int>(i)).second) unique.push_back(static_cast<int>(i));
+  }
+
+  SweepSummary sum;
+  sum.total = static_cast<int>(unique.size());
+  std::vector<int> pending;
+  for (const int i : unique) {
+    SweepRecord r;
+    std::string why;
+    const bool exists = fs::exists(tdir + "/" + keys[i] + ".json");
+    if (read_sweep_record(dir, keys[i], r, &why) && r.inputs == inputs[i]) {
+      ++sum.skipped;
+      if (!r.ok) ++sum.failed;
+      continue;
+    }
+    if (exists) {
+      ++sum.corrupted;
+      log("recomputing " + keys[i] + " (" + label(trials[i].spec) + "): its result file is invalid: " +
+          (why.empty() ? std::string("inputs differ") : why));
+    }
+    pending.push_back(i);
+  }
+  // Longest first: the last trials to finish are short, so workers end together.
+  std::stable_sort(pending.begin(), pending.end(),
+                   [&](int a, int b) { return cost(trials[a].spec) > cost(trials[b].spec); });
+  double cost_total = 0, cost_done = 0;
+  for (const int i : pending) cost_total += cost(trials[i].spec);
+
+  std::mutex mu;
+  SweepProgress prog;
+  prog.total = sum.total;
+  prog.done = prog.skipped = sum.skipped;
+  prog.failed = sum.failed;
+  auto report = [&] {
+    prog.elapsed_s = now_s() - t0;
+    prog.remaining_s = cost_done > 0 ? prog.elapsed_s * (cost_total - cost_done) / cost_done : -1.0;
+    if (pending.empty()) prog.remaining_s = 0;
+    if (opt.progress) opt.progress(prog);
+  };
+  report();
+
+  const int n = static_cast<int>(pending.size());
+  int jobs = opt.jobs > 0 ? opt.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  jobs = std::max(1, std::min(jobs, n));
+  std::atomic<int> next{0};
+  std::atomic<bool> stop{false};
+  std::exception_ptr fatal;
+  auto cancelled = [&] { return stop.load() || (opt.cancel && opt.cancel->load()); };
+
+  auto worker = [&] {
+    for (int w = next++; w < n && !cancelled(); w = next++) {
+      const int i = pending[w];
+      TrialSpec spec = trials[i].spec;
+      spec.series_stride = 0;  // not kept in the result file
+      SweepRecord rec;
+      rec.key = keys[i];
+      rec.inputs = inputs[i];
+      const double w0 = now_s();
+      bool write = true;
+      try {
+        rec.result = run_trial(spec, [&](double, double) {
+          if (cancelled()) throw Cancelled{};
+        });
+        rec.ok = true;
+      } catch (const Cancelled&) {
+        return;
+      } catch (const DivergenceError& e) {
+        rec.error = e.what();
+      } catch (const std::invalid_argument& e) {
+        rec.error = e.what();
+      } catch (const std::exception& e) {
+        write = false;
+        std::lock_guard<std::mutex> g(mu);
+        ++sum.not_run;
+        log("trial " + keys[i] + " (" + label(spec) + ") could not be run: " + e.what());
+      }
+      const double wall = now_s() - w0;
+      try {
+        if (write) {
+          write_durable(tdir, keys[i] + ".json", format_sweep_record(rec));
+          char line[512];
+          std::snprintf(line, sizeof line, "%s,%s,%.6f,%d\n", keys[i].c_str(), label(spec).c_str(), wall, jobs);
+          append_line(dir + "/timing.csv", "key,trial,wall_time_s,jobs\n", line);
+        }
+      } catch (...) {
+        std::lock_guard<std::mutex> g(mu);
+        if (!fatal) fatal = std::current_exception();
+        stop = true;
+        return;
+      }
+      std::lock_guard<std::mutex> g(mu);
+      cost_done += cost(spec);
+      if (write) {
+        ++sum.computed;
+        ++prog.done;
+        if (!rec.ok) ++sum.failed, ++prog.failed;
+      }
+      prog.last = label(spec);
+      report();
+    }
+  };
+  if (jobs == 1) {
+    worker();
+  } else {
+    std::vector<std::thread> pool;
+    for (int t = 0; t < jobs; ++t) pool.emplace_back(worker);
+    for (auto& t : pool) t.join();
+  }
+  if (fatal) std::rethrow_exception(fatal);
+  sum.cancelled = opt.cancel && opt.cancel->load();
+
+  // The records as they are on disk, in the input order.
+  sum.records.resize(trials.size());
+  int missing = 0;
+  for (std::size_t i = 0; i < trials.size(); ++i) {
+    SweepRecord r;
+    if (read_sweep_record(dir, keys[i], r) && r.inputs == inputs[i])
+      sum.records[i] = std::move(r);
+    else if (first[keys[i]] == static_cast<int>(i))
+      ++missing;
+  }
+  if (!sum.cancelled && missing > sum.not_run) sum.not_run = missing;
+  if (sum.complete() && opt.write_csv) {
+    write_durable(dir, "results.csv", sweep_results_csv(sum.records));
+    sum.csv_path = dir + "/results.csv";
+  }
+  sum.elapsed_s = now_s() - t0;
+  return sum;
+}
+
+}  // namespace traction

@@ -1,0 +1,105 @@
+// The experiment and findings studies at a reduced size (2 angles, a 4 s
+// protocol, small check grids): the report directories have the expected files
+// and table sizes, and the physics the checks rest on shows even at this size.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "studies/experiment.hpp"
+#include "studies/findings.hpp"
+#include "traction/sim/backend.hpp"
+#include "fixtures/study_test_protocol.hpp"
+
+using namespace traction;
+using namespace traction::report;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string out_dir(const std::string& study) {
+  const fs::path p = fs::path(::testing::TempDir()) / ("traction_" + study + "_small");
+  fs::remove_all(p);
+  return p.string();
+}
+
+std::size_t lines(const std::string& path) {
+  std::ifstream f(path);
+  std::stringstream s;
+  s << f.rdbuf();
+  const std::string t = s.str();
+  return static_cast<std::size_t>(std::count(t.begin(), t.end(), '\n'));
+}
+
+bool has_ode() {
+  register_builtin_backends();
+  const auto b = available_backends();
+  return std::find(b.begin(), b.end(), "ode") != b.end();
+}
+
+TEST(ExperimentStudy, SmallRunWritesTheReportAndShowsTheModelsDiffer) {
+  if (!has_ode()) GTEST_SKIP() << "built without ODE";
+  ExperimentStudyOptions o;
+  o.models = {"model1-ch5", "model2-calibrated"};
+  o.engine = "ode";
+  o.use_override = true;
+  o.protocol_override = test_support::short_study_protocol();
+  o.angles_deg = {10, 40};
+  o.out = out_dir("experiment");
+  o.jobs = 2;
+  const ExperimentResults res = run_experiment_trials(o);
+  const std::string report = write_experiment_report(o, res);
+  EXPECT_TRUE(fs::exists(report));
+  for (const char* f : {"results.csv", "rmse.csv", "results.json", "rmse.svg", "c2c7_posterior_inclined.svg",
+                        "lower_c4c7_posterior_sitting.svg"})
+    EXPECT_TRUE(fs::exists(fs::path(o.out) / f)) << f;
+  // 2 models x 2 devices x 2 angles x 2 sides x (5 segments + C27), plus the header.
+  EXPECT_EQ(lines(o.out + "/results.csv"), 1u + 2 * 2 * 2 * 2 * 6);
+  EXPECT_EQ(res.points.size(), 2u * 2 * 5 * 2);  // devices x sides x segments x angles
+  for (const auto& m : o.models) {
+    EXPECT_TRUE(std::isfinite(res.rmse.at(m).overall));
+    EXPECT_EQ(res.rmse.at(m).by_group.count("inclined/posterior"), 1u);
+  }
+  // Model 1 (Chapter 5 parameters) has no ligaments or shear: its posterior
+  // C2–C7 falls with the angle in the inclined device (seed Fig. 67).
+  const double m1_10 = res.find("model1-ch5", "inclined", 10)->r.changes.c2c7.posterior;
+  const double m1_40 = res.find("model1-ch5", "inclined", 40)->r.changes.c2c7.posterior;
+  EXPECT_LT(m1_40, m1_10);
+  // Model 2 at 40° inclined flexes: the posterior opens more than the anterior.
+  const auto& m2 = res.find("model2-calibrated", "inclined", 40)->r.changes.c2c7;
+  EXPECT_GT(m2.posterior, m2.anterior);
+}
+
+TEST(FindingsStudy, SmallRunReportsEveryCheckWithNumbers) {
+  if (!has_ode()) GTEST_SKIP() << "built without ODE";
+  FindingsOptions o;
+  o.engine = "ode";
+  o.use_override = true;
+  o.protocol_override = test_support::short_study_protocol();
+  o.angles_deg = {10, 40};
+  o.ch3_angles_deg = {10, 40};
+  o.ch3_forces = {148};
+  o.hip_angles_deg = {40};
+  o.sensitivity_angles_deg = {40};
+  o.out = out_dir("findings");
+  o.jobs = 2;
+  const FindingsResult r = run_findings_study(o);
+  ASSERT_EQ(r.findings.size(), 9u);
+  for (std::size_t i = 0; i < r.findings.size(); ++i) {
+    EXPECT_EQ(r.findings[i].number, int(i) + 1);
+    EXPECT_FALSE(r.findings[i].numbers.empty()) << i + 1;
+  }
+  EXPECT_TRUE(fs::exists(r.report_path));
+  EXPECT_TRUE(fs::exists(o.out + "/findings.json"));
+  const auto j = findings_json(r);
+  EXPECT_EQ(j["findings"].size(), 9u);
+  EXPECT_EQ(j["all_pass"].get<bool>(), r.all_pass());
+  // Physics that holds at this size: the inclined device moves the head less
+  // (check 6), and the sitting subject is more sensitive to the hip (check 7).
+  EXPECT_TRUE(r.findings[5].pass) << r.findings[5].numbers;
+  EXPECT_TRUE(r.findings[6].pass) << r.findings[6].numbers;
+}
+
+}  // namespace
