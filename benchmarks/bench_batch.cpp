@@ -68,9 +68,9 @@ void BM_ShortBatch(benchmark::State& st, const std::string& engine) {
   o.jobs = static_cast<int>(st.range(1));
   for (auto _ : st) benchmark::DoNotOptimize(run_trials_or_throw(v, o));
   st.counters["trials"] = static_cast<double>(v.size());
-  st.counters["s_per_trial"] = benchmark::Counter(static_cast<double>(v.size()),
-                                                  benchmark::Counter::kIsIterationInvariantRate |
-                                                      benchmark::Counter::kInvert);
+  st.counters["s_per_trial"] =
+      benchmark::Counter(static_cast<double>(v.size()),
+                         benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 bool registered = [] {

@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "traction/sim/backend.hpp"
 #include "traction/parse/model_io.hpp"
+#include "traction/sim/backend.hpp"
 #include "traction/sim/trial.hpp"
 
 namespace traction::bench {

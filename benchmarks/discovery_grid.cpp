@@ -38,11 +38,11 @@
 #include <string>
 #include <vector>
 
-#include "report/atomic_file.hpp"
 #include "discovery_grid_report.hpp"
 #include "discovery_grid_size.hpp"
-#include "traction/sim/backend.hpp"
+#include "report/atomic_file.hpp"
 #include "traction/analysis/discrepancy.hpp"
+#include "traction/sim/backend.hpp"
 
 using namespace traction;
 using namespace traction::bench;
@@ -67,7 +67,9 @@ std::uint64_t run_seed(const std::string& cell, int rep) {
 struct Cell {
   std::string truth;  // "none" for the null runs
   EffectSize size;
-  std::string key() const { return truth == "none" ? truth : truth + "@" + std::to_string(int(size.lambda_target)); }
+  std::string key() const {
+    return truth == "none" ? truth : truth + "@" + std::to_string(int(size.lambda_target));
+  }
 };
 
 }  // namespace
@@ -93,23 +95,45 @@ int main(int argc, char** argv) {
       return 2;
     }
     const std::string v = argv[++i];
-    if (a == "--reps") reps = std::atoi(v.c_str());
-    else if (a == "--null-reps") null_reps = std::atoi(v.c_str());
-    else if (a == "--signature-lambda") signature_lambda = std::atof(v.c_str());
-    else if (a == "--noise-mm") noise = std::atof(v.c_str());
-    else if (a == "--protocol") protocol = v;
-    else if (a == "--out") out = v;
-    else if (a == "--base") base_name = v;
-    else if (a == "--engine") engine = v;
-    else if (a == "--jobs") jobs = std::atoi(v.c_str());
-    else if (a == "--bootstrap") bootstrap = std::atoi(v.c_str());
-    else if (a == "--ceiling-draws") ceiling_draws = std::atoi(v.c_str());
-    else if (a == "--effects") effects = split(v);
-    else if (a == "--curve") curve = v;
-    else if (a == "--lambdas") { lambdas.clear(); for (auto& x : split(v)) lambdas.push_back(std::atof(x.c_str())); }
-    else if (a == "--forces") { forces.clear(); for (auto& x : split(v)) forces.push_back(std::atof(x.c_str())); }
-    else if (a == "--angles") { angles.clear(); for (auto& x : split(v)) angles.push_back(std::atof(x.c_str())); }
-    else { std::fprintf(stderr, "unknown option %s\n", a.c_str()); return 2; }
+    if (a == "--reps")
+      reps = std::atoi(v.c_str());
+    else if (a == "--null-reps")
+      null_reps = std::atoi(v.c_str());
+    else if (a == "--signature-lambda")
+      signature_lambda = std::atof(v.c_str());
+    else if (a == "--noise-mm")
+      noise = std::atof(v.c_str());
+    else if (a == "--protocol")
+      protocol = v;
+    else if (a == "--out")
+      out = v;
+    else if (a == "--base")
+      base_name = v;
+    else if (a == "--engine")
+      engine = v;
+    else if (a == "--jobs")
+      jobs = std::atoi(v.c_str());
+    else if (a == "--bootstrap")
+      bootstrap = std::atoi(v.c_str());
+    else if (a == "--ceiling-draws")
+      ceiling_draws = std::atoi(v.c_str());
+    else if (a == "--effects")
+      effects = split(v);
+    else if (a == "--curve")
+      curve = v;
+    else if (a == "--lambdas") {
+      lambdas.clear();
+      for (auto& x : split(v)) lambdas.push_back(std::atof(x.c_str()));
+    } else if (a == "--forces") {
+      forces.clear();
+      for (auto& x : split(v)) forces.push_back(std::atof(x.c_str()));
+    } else if (a == "--angles") {
+      angles.clear();
+      for (auto& x : split(v)) angles.push_back(std::atof(x.c_str()));
+    } else {
+      std::fprintf(stderr, "unknown option %s\n", a.c_str());
+      return 2;
+    }
   }
   if (forces.empty()) {
     std::fprintf(stderr, "--forces needs at least one force (N)\n");
@@ -163,7 +187,8 @@ int main(int argc, char** argv) {
     const auto e = effect_registry().get(en);
     for (double lt : lambdas) {
       EffectSize z = calibrate_effect_size(base, *e, y0, sigma, lt, grid);
-      std::fprintf(stderr, "size %-22s lambda %3.0f: value %.5g, lambda %.2f%s (bound %.4g: lambda %.1f; %d sims)\n",
+      std::fprintf(stderr,
+                   "size %-22s lambda %3.0f: value %.5g, lambda %.2f%s (bound %.4g: lambda %.1f; %d sims)\n",
                    en.c_str(), lt, z.value, z.lambda_actual, z.reachable ? "" : " UNREACHABLE", z.bound,
                    z.lambda_at_bound, z.evaluations);
       sizes.push_back(z);
@@ -190,7 +215,8 @@ int main(int argc, char** argv) {
 
   GridSettings g;
   g.base = base_name, g.engine = engine, g.protocol = protocol, g.command = command;
-  g.angles = angles, g.forces = forces, g.lambdas = lambdas, g.noise_mm = noise, g.reps = reps, g.bootstrap = bootstrap;
+  g.angles = angles, g.forces = forces, g.lambdas = lambdas, g.noise_mm = noise, g.reps = reps,
+  g.bootstrap = bootstrap;
   g.null_reps = null_reps < 0 ? reps : null_reps;
   g.signature_lambda = signature_lambda;
   g.points = int(pts0.size() * forces.size());
@@ -215,7 +241,8 @@ int main(int argc, char** argv) {
   dopt.noise_mm = noise;
   dopt.bootstrap = bootstrap;
   dopt.signature_lambda = signature_lambda;
-  dopt.profile_evaluations = 0;  // the interval is not scored here (Wald interval instead): 4 simulations saved per name
+  dopt.profile_evaluations =
+      0;  // the interval is not scored here (Wald interval instead): 4 simulations saved per name
   dopt.max_effects = 2;
   dopt.cache = std::make_shared<EvaluationCache>();
   if (forces.size() > 1) {  // the workflow simulates the stacked grid too (counted through r.evaluations)
@@ -250,18 +277,23 @@ int main(int argc, char** argv) {
       RunOutcome ro = outcome_of(r, c.truth);
       if (c.truth != "none") {
         double noise_chi2 = 0;  // data - truth = the noise
-        for (std::size_t i = 0; i < pts.size(); ++i) noise_chi2 += std::pow((pts[i].measured - truth_y[i]) / sigma, 2);
+        for (std::size_t i = 0; i < pts.size(); ++i)
+          noise_chi2 += std::pow((pts[i].measured - truth_y[i]) / sigma, 2);
         ro.gain_at_truth = r.chi2_before - noise_chi2;
         ro.fit_shortfall = ro.gain_at_truth - ro.truth_gain;
       }
-      ro.lambda_target = c.size.lambda_target, ro.lambda_actual = c.size.lambda_actual, ro.value = c.size.value;
+      ro.lambda_target = c.size.lambda_target, ro.lambda_actual = c.size.lambda_actual,
+      ro.value = c.size.value;
       ro.rep = k, ro.seed = o.seed;
       runs.push_back(ro);
       const double t = elapsed();
-      std::fprintf(stderr, "[%zu/%zu] %s rep %d -> %s%s (best %s, runner-up %s, dAICc %.1f; %d sims, %.0f s) "
+      std::fprintf(stderr,
+                   "[%zu/%zu] %s rep %d -> %s%s (best %s, runner-up %s, dAICc %.1f; %d sims, %.0f s) "
                    "elapsed %.1f min, ETA %.1f min\n",
                    runs.size(), total, c.key().c_str(), k, ro.first.c_str(),
-                   ro.first == "ambiguous" ? (ro.truth_in_ambiguity_set ? " (truth in set)" : " (truth not in set)") : "",
+                   ro.first == "ambiguous"
+                       ? (ro.truth_in_ambiguity_set ? " (truth in set)" : " (truth not in set)")
+                       : "",
                    ro.best.c_str(), ro.runner_up.c_str(), ro.delta_aicc, r.evaluations, r.wall_time_s, t / 60,
                    t / runs.size() * (total - runs.size()) / 60);
     }

@@ -11,7 +11,7 @@ namespace traction::bench {
 
 /// One discover() run on one noisy data set.
 struct RunOutcome {
-  std::string truth;       ///< hidden effect ("none" for a null run)
+  std::string truth;  ///< hidden effect ("none" for a null run)
   double lambda_target = 0, lambda_actual = 0, value = 0;
   int rep = 0;
   std::uint64_t seed = 0;
@@ -22,9 +22,9 @@ struct RunOutcome {
   std::vector<std::string> later;  ///< effects named in later rounds (extra names)
   double value_fit = 0.0;          ///< round 1's fitted value of the named effect (NaN if none)
   // Round 1's candidate table, for the reasons of a miss.
-  std::string best, runner_up;     ///< by AICc
-  double delta_aicc = 0.0;         ///< runner-up minus best
-  int truth_rank = 0;              ///< 1 = best AICc (0: null run or not screened)
+  std::string best, runner_up;  ///< by AICc
+  double delta_aicc = 0.0;      ///< runner-up minus best
+  int truth_rank = 0;           ///< 1 = best AICc (0: null run or not screened)
   double truth_p_holm = 1.0, truth_value = 0.0, truth_gain = 0.0, best_gain = 0.0, phi = 1.0;
   /// The data's χ² against the base, and whether it is below the 95% point of
   /// χ²_n (the omnibus test would call the base consistent with the noise).
@@ -58,8 +58,8 @@ struct GridSettings {
 /// on this grid (`ceilings`, from recovery_ceilings()).
 std::string confusion_markdown(const GridSettings& g, const std::vector<EffectSize>& sizes,
                                const std::vector<std::string>& effects,
-                               const std::vector<std::vector<std::vector<double>>>& cosines, const Ceilings& ceilings,
-                               const std::vector<RunOutcome>& runs);
+                               const std::vector<std::vector<std::vector<double>>>& cosines,
+                               const Ceilings& ceilings, const std::vector<RunOutcome>& runs);
 /// confusion.csv: truth, lambda, outcome, count.
 std::string confusion_csv(const std::vector<RunOutcome>& runs);
 /// runs.csv: one row per run.

@@ -23,9 +23,9 @@ struct Probe {
 
 }  // namespace
 
-EffectSize calibrate_effect_size(const ModelSpec& base, const Effect& e, const std::vector<double>& y0, double sigma,
-                                 double lambda_target, const GridPredictor& predict, double tolerance,
-                                 int max_evaluations) {
+EffectSize calibrate_effect_size(const ModelSpec& base, const Effect& e, const std::vector<double>& y0,
+                                 double sigma, double lambda_target, const GridPredictor& predict,
+                                 double tolerance, int max_evaluations) {
   const auto ps = e.parameters();
   if (ps.empty()) throw std::invalid_argument("effect '" + e.name() + "' has no parameter");
   const EffectParameter& p = ps[0];  // the benchmark sizes the first parameter; others stay neutral
@@ -88,8 +88,8 @@ EffectSize calibrate_effect_size(const ModelSpec& base, const Effect& e, const s
   return done(best);
 }
 
-std::vector<double> signature(const ModelSpec& base, const Effect& e, const std::vector<double>& y0, double sigma,
-                              const GridPredictor& predict) {
+std::vector<double> signature(const ModelSpec& base, const Effect& e, const std::vector<double>& y0,
+                              double sigma, const GridPredictor& predict) {
   std::vector<double> v = neutral_values(e);
   for (std::size_t i = 0; i < v.size(); ++i) v[i] += e.parameters()[i].step;
   ModelSpec s = base;
@@ -116,8 +116,9 @@ std::string effect_curve(const ModelSpec& base, const Effect& e, const std::vect
   };
   const std::vector<double> sig = signature(base, e, y0, sigma, predict);
   char b[200];
-  std::string out = e.name() + ": value, lambda, local exponent, |cos| with the signature, |cos| local direction vs "
-                               "signature\n";
+  std::string out = e.name() +
+                    ": value, lambda, local exponent, |cos| with the signature, |cos| local direction vs "
+                    "signature\n";
   double prev_u = 0, prev_l = 0;
   for (int i = 0; i < points; ++i) {
     const double u = u_min * std::pow(u_max / u_min, double(i) / (points - 1));
@@ -128,8 +129,8 @@ std::string effect_curve(const ModelSpec& base, const Effect& e, const std::vect
     double l = 0;
     for (double x : d) l += x * x;
     const double ex = i ? std::log(l / prev_l) / std::log(u / prev_u) : NAN;
-    std::snprintf(b, sizeof b, "%12.6g %12.4g %8.2f %8.3f %8.3f\n", p.neutral + dir * u, l, ex, abs_cosine(d, sig),
-                  abs_cosine(local, sig));
+    std::snprintf(b, sizeof b, "%12.6g %12.4g %8.2f %8.3f %8.3f\n", p.neutral + dir * u, l, ex,
+                  abs_cosine(d, sig), abs_cosine(local, sig));
     out += b;
     prev_u = u, prev_l = l;
   }
@@ -141,15 +142,16 @@ Ceilings recovery_ceilings(const std::vector<EffectSize>& sizes, const std::vect
                            std::uint64_t seed, const NamingRule& rule) {
   if (sizes.size() != effects.size() * n_lambdas)
     throw std::invalid_argument("recovery_ceilings: " + std::to_string(sizes.size()) + " sizes for " +
-                                std::to_string(effects.size()) + " effects x " + std::to_string(n_lambdas) + " lambdas");
+                                std::to_string(effects.size()) + " effects x " + std::to_string(n_lambdas) +
+                                " lambdas");
   auto candidates = [&](std::size_t l) {
     std::vector<CeilingCandidate> cs;
     for (std::size_t i = 0; i < effects.size(); ++i) {
       const EffectSize& z = sizes[i * n_lambdas + l];
       const auto ps = effect_registry().get(effects[i])->parameters();
       if (ps.size() != 1)
-        throw std::invalid_argument("recovery_ceilings: effect '" + effects[i] + "' has " + std::to_string(ps.size()) +
-                                    " parameters (one-parameter effects only)");
+        throw std::invalid_argument("recovery_ceilings: effect '" + effects[i] + "' has " +
+                                    std::to_string(ps.size()) + " parameters (one-parameter effects only)");
       const EffectParameter& p = ps[0];
       CeilingCandidate c;
       c.name = effects[i];
@@ -168,9 +170,10 @@ Ceilings recovery_ceilings(const std::vector<EffectSize>& sizes, const std::vect
     const auto cs = candidates(l);
     out.at.emplace_back();
     for (std::size_t i = 0; i < effects.size(); ++i)
-      out.at.back().push_back(sizes[i * n_lambdas + l].reachable
-                                  ? recovery_ceiling(cs, int(i), cs[i].change, draws, seed + 7919 * (l * 97 + i), rule)
-                                  : RecoveryCeiling{});
+      out.at.back().push_back(
+          sizes[i * n_lambdas + l].reachable
+              ? recovery_ceiling(cs, int(i), cs[i].change, draws, seed + 7919 * (l * 97 + i), rule)
+              : RecoveryCeiling{});
   }
   if (n_lambdas > 0) out.null = recovery_ceiling(candidates(n_lambdas - 1), -1, {}, draws, seed, rule);
   return out;
@@ -178,7 +181,8 @@ Ceilings recovery_ceilings(const std::vector<EffectSize>& sizes, const std::vect
 
 double abs_cosine(const std::vector<double>& a, const std::vector<double>& b) {
   double ab = 0, aa = 0, bb = 0;
-  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) ab += a[i] * b[i], aa += a[i] * a[i], bb += b[i] * b[i];
+  for (std::size_t i = 0; i < a.size() && i < b.size(); ++i)
+    ab += a[i] * b[i], aa += a[i] * a[i], bb += b[i] * b[i];
   return aa > 0 && bb > 0 ? std::abs(ab) / std::sqrt(aa * bb) : 0.0;
 }
 

@@ -20,13 +20,13 @@ using GridPredictor = std::function<std::vector<double>(const ModelSpec&)>;
 struct EffectSize {
   std::string effect;
   double lambda_target = 0.0;
-  double lambda_actual = 0.0;   ///< at `value`, from the real simulation
-  double value = 0.0;           ///< effect parameter
-  double lambda_at_bound = 0.0; ///< the largest lambda the bound in the step's direction gives
+  double lambda_actual = 0.0;    ///< at `value`, from the real simulation
+  double value = 0.0;            ///< effect parameter
+  double lambda_at_bound = 0.0;  ///< the largest lambda the bound in the step's direction gives
   double bound = 0.0;
-  bool reachable = false;       ///< |lambda_actual / lambda_target - 1| <= tolerance
-  int evaluations = 0;          ///< grid simulations spent
-  std::vector<double> y;        ///< the grid with the effect at `value` (m)
+  bool reachable = false;  ///< |lambda_actual / lambda_target - 1| <= tolerance
+  int evaluations = 0;     ///< grid simulations spent
+  std::vector<double> y;   ///< the grid with the effect at `value` (m)
 };
 
 /// lambda of a simulated grid `y` against the base grid `y0` (H = 0).
@@ -42,8 +42,8 @@ EffectSize calibrate_effect_size(const ModelSpec& base, const Effect& e, const s
                                  double tolerance = 0.05, int max_evaluations = 24);
 
 /// Signature of effect `e` on the grid: (y(neutral + step) - y0) / sigma.
-std::vector<double> signature(const ModelSpec& base, const Effect& e, const std::vector<double>& y0, double sigma,
-                              const GridPredictor& predict);
+std::vector<double> signature(const ModelSpec& base, const Effect& e, const std::vector<double>& y0,
+                              double sigma, const GridPredictor& predict);
 
 /// A table along the effect's range (neutral to the bound in the step's
 /// direction, geometric in |v - neutral|): lambda, the local exponent

@@ -19,10 +19,10 @@ int main() {
   DeviceSpec supine = load_device("inclined");  // start from a shipped device
   supine.name = "supine";
   supine.description = "lying on the back, pull at the angle above the horizontal";
-  supine.recline_by_angle = false;              // the recline no longer follows the angle
-  supine.extra_recline = deg2rad(90);           // lie down: rotate the chair 90° back about the vertex
-  supine.pull = PullMode::rotated_forward;      // pull at the angle forward of the chair's axis,
-                                                // i.e. above the horizontal once lying down
+  supine.recline_by_angle = false;          // the recline no longer follows the angle
+  supine.extra_recline = deg2rad(90);       // lie down: rotate the chair 90° back about the vertex
+  supine.pull = PullMode::rotated_forward;  // pull at the angle forward of the chair's axis,
+                                            // i.e. above the horizontal once lying down
   for (auto& plane : supine.planes) plane.friction = 0.5;  // a bed holds the back by friction
   // Lying down, the head rests on a pillow: a plane 4 cm in front of the
   // backrest in chair coordinates, under the occiput (example's own values).
@@ -55,9 +55,10 @@ int main() {
   for (double deg : {10.0, 30.0}) {
     trial.angle = deg2rad(deg);
     const TrialResult r = run_trial(trial);
-    std::printf("  %2.0f deg above horizontal: C2-C7 anterior %+.3f mm, posterior %+.3f mm, head moved %.2f mm\n",
-                deg, r.changes.c2c7.anterior * 1e3, r.changes.c2c7.posterior * 1e3,
-                r.movement.head_displacement * 1e3);
+    std::printf(
+        "  %2.0f deg above horizontal: C2-C7 anterior %+.3f mm, posterior %+.3f mm, head moved %.2f mm\n",
+        deg, r.changes.c2c7.anterior * 1e3, r.changes.c2c7.posterior * 1e3,
+        r.movement.head_displacement * 1e3);
   }
   return 0;
 }

@@ -4,15 +4,15 @@
 // (calibration, effects, discovery) is traction/analysis.hpp, the sweep
 // engine traction/sweep/sweep.hpp.
 #pragma once
+#include "traction/mechanics/kinematics.hpp"
+#include "traction/mechanics/loads.hpp"
+#include "traction/mechanics/sensors.hpp"
 #include "traction/model/device.hpp"
 #include "traction/model/diagnostics.hpp"
 #include "traction/model/force_laws.hpp"
 #include "traction/model/geometry.hpp"
 #include "traction/model/model.hpp"
 #include "traction/model/units.hpp"
-#include "traction/mechanics/kinematics.hpp"
-#include "traction/mechanics/loads.hpp"
-#include "traction/mechanics/sensors.hpp"
 #include "traction/parse/measured_data.hpp"
 #include "traction/parse/model_io.hpp"
 #include "traction/sim/backend.hpp"

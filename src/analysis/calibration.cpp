@@ -9,8 +9,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "traction/sim/batch.hpp"
 #include "traction/parse/model_io.hpp"
+#include "traction/sim/batch.hpp"
 
 namespace traction {
 
@@ -46,12 +46,13 @@ double point_value(const TrialResult& r, const FitPoint& p) {
   throw std::invalid_argument("the model has no segment '" + p.segment + "'");
 }
 
-std::vector<double> predict(const ModelSpec& spec, const std::vector<FitPoint>& points, const PredictOptions& o) {
+std::vector<double> predict(const ModelSpec& spec, const std::vector<FitPoint>& points,
+                            const PredictOptions& o) {
   return predict(spec, points, o, nullptr);
 }
 
-std::vector<double> predict(const ModelSpec& spec, const std::vector<FitPoint>& points, const PredictOptions& o,
-                            std::map<std::string, TrialResult>* trials_out) {
+std::vector<double> predict(const ModelSpec& spec, const std::vector<FitPoint>& points,
+                            const PredictOptions& o, std::map<std::string, TrialResult>* trials_out) {
   const ModelPtr model = Model::compile(spec);
   std::vector<TrialSpec> trials;
   std::vector<std::string> keys;
@@ -88,7 +89,8 @@ std::vector<double> predict(const ModelSpec& spec, const std::vector<FitPoint>& 
 }
 
 std::vector<double> residuals(const std::vector<FitPoint>& points, const std::vector<double>& predicted) {
-  if (points.size() != predicted.size()) throw std::invalid_argument("residuals: points and predictions differ in number");
+  if (points.size() != predicted.size())
+    throw std::invalid_argument("residuals: points and predictions differ in number");
   std::vector<double> r(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (!(points[i].sigma > 0)) throw std::invalid_argument("residuals: a point's sigma must be > 0");
@@ -128,10 +130,9 @@ namespace {
 struct Scaling {
   double lo, hi;
   bool log;
-  explicit Scaling(const FreeParameter& p) : lo(p.lower), hi(p.upper), log(p.lower > 0 && p.upper / p.lower >= 4) {}
-  double to_unit(double v) const {
-    return log ? std::log(v / lo) / std::log(hi / lo) : (v - lo) / (hi - lo);
-  }
+  explicit Scaling(const FreeParameter& p)
+      : lo(p.lower), hi(p.upper), log(p.lower > 0 && p.upper / p.lower >= 4) {}
+  double to_unit(double v) const { return log ? std::log(v / lo) / std::log(hi / lo) : (v - lo) / (hi - lo); }
   double from_unit(double u) const {
     u = std::clamp(u, 0.0, 1.0);
     return log ? lo * std::exp(u * std::log(hi / lo)) : lo + u * (hi - lo);
@@ -143,18 +144,26 @@ nlopt::algorithm algorithm_by_name(const std::string& n) {
   if (n == "neldermead") return nlopt::LN_NELDERMEAD;
   if (n == "sbplx") return nlopt::LN_SBPLX;
   if (n == "cobyla") return nlopt::LN_COBYLA;
-  throw std::invalid_argument("unknown calibration algorithm '" + n + "' (bobyqa, neldermead, sbplx, cobyla)");
+  throw std::invalid_argument("unknown calibration algorithm '" + n +
+                              "' (bobyqa, neldermead, sbplx, cobyla)");
 }
 
 std::string result_name(nlopt::result r) {
   switch (r) {
-    case nlopt::SUCCESS: return "success";
-    case nlopt::STOPVAL_REACHED: return "objective reached the stop value";
-    case nlopt::FTOL_REACHED: return "objective tolerance reached";
-    case nlopt::XTOL_REACHED: return "parameter tolerance reached";
-    case nlopt::MAXEVAL_REACHED: return "maximum number of evaluations reached";
-    case nlopt::MAXTIME_REACHED: return "time limit reached";
-    default: return "nlopt result " + std::to_string(int(r));
+    case nlopt::SUCCESS:
+      return "success";
+    case nlopt::STOPVAL_REACHED:
+      return "objective reached the stop value";
+    case nlopt::FTOL_REACHED:
+      return "objective tolerance reached";
+    case nlopt::XTOL_REACHED:
+      return "parameter tolerance reached";
+    case nlopt::MAXEVAL_REACHED:
+      return "maximum number of evaluations reached";
+    case nlopt::MAXTIME_REACHED:
+      return "time limit reached";
+    default:
+      return "nlopt result " + std::to_string(int(r));
   }
 }
 
@@ -167,7 +176,8 @@ CalibrationResult calibrate(const CalibrationProblem& pb, const CalibrationOptio
   std::vector<Scaling> sc;
   CalibrationResult res;
   for (const auto& p : pb.free) {
-    if (!(p.lower < p.upper)) throw std::invalid_argument("parameter '" + p.name + "': lower bound must be below upper");
+    if (!(p.lower < p.upper))
+      throw std::invalid_argument("parameter '" + p.name + "': lower bound must be below upper");
     if (p.initial < p.lower || p.initial > p.upper)
       throw std::invalid_argument("parameter '" + p.name + "': start value outside its bounds");
     sc.emplace_back(p);
@@ -179,7 +189,8 @@ CalibrationResult calibrate(const CalibrationProblem& pb, const CalibrationOptio
   std::map<std::vector<double>, std::vector<double>> cache;  // values -> predictions
   auto predictions = [&](const std::vector<double>& v) -> const std::vector<double>& {
     auto it = cache.find(v);
-    if (it == cache.end()) it = cache.emplace(v, predict(apply_parameters(pb.base, pb.free, v), pb.points, pb.predict)).first;
+    if (it == cache.end())
+      it = cache.emplace(v, predict(apply_parameters(pb.base, pb.free, v), pb.points, pb.predict)).first;
     return it->second;
   };
 
@@ -235,7 +246,8 @@ CalibrationResult calibrate(const CalibrationProblem& pb, const CalibrationOptio
     res.at_bound.push_back(u[i] < 1e-3 || u[i] > 1 - 1e-3);
   }
   // The optimiser returns its best point; keep the start if nothing was better.
-  if (objective(residuals(pb.points, predictions(res.values))) > res.objective_before) res.values = res.initial;
+  if (objective(residuals(pb.points, predictions(res.values))) > res.objective_before)
+    res.values = res.initial;
   res.predicted_after = predictions(res.values);
   res.objective_after = objective(residuals(pb.points, res.predicted_after));
   res.rmse_after = rmse(pb.points, res.predicted_after);

@@ -43,7 +43,8 @@ double law_param(const DofSpec& d, const std::string& full, const std::string& p
 
 double get_parameter(const ModelSpec& spec, const std::string& name) {
   const auto dot1 = name.find('.');
-  if (dot1 == std::string::npos) unknown(name, "expected JOINT.DOF.PARAM, ligament.NAME.PARAM or halter.PARAM");
+  if (dot1 == std::string::npos)
+    unknown(name, "expected JOINT.DOF.PARAM, ligament.NAME.PARAM or halter.PARAM");
   const std::string head = name.substr(0, dot1), rest = name.substr(dot1 + 1);
   if (head == "halter") {
     if (rest != "chin_fraction") unknown(name, "the halter has chin_fraction");
@@ -59,7 +60,8 @@ double get_parameter(const ModelSpec& spec, const std::string& name) {
         if (param == "c") return l.damping;
         if (param == "slack") {
           if (l.slack_length) return *l.slack_length;
-          unknown(name, "ligament '" + mid + "' has no explicit slack length (it defaults to the reference length)");
+          unknown(name, "ligament '" + mid +
+                            "' has no explicit slack length (it defaults to the reference length)");
         }
         unknown(name, "a ligament has k, c, slack");
       }
@@ -118,7 +120,8 @@ FreeParameter free_parameter(const ModelSpec& base, const std::string& name) {
 
 ModelSpec apply_parameters(const ModelSpec& base, const std::vector<FreeParameter>& free,
                            const std::vector<double>& values) {
-  if (values.size() != free.size()) throw std::invalid_argument("apply_parameters: values and parameters differ in number");
+  if (values.size() != free.size())
+    throw std::invalid_argument("apply_parameters: values and parameters differ in number");
   ModelSpec s = base;
   for (std::size_t i = 0; i < free.size(); ++i) free[i].apply(s, values[i]);
   return s;

@@ -18,14 +18,14 @@ std::vector<double> neutral_values(const Effect& e) {
 void apply_effect(ModelSpec& spec, const Effect& e, const std::vector<double>& values) {
   const auto ps = e.parameters();
   if (values.size() != ps.size())
-    throw std::invalid_argument("effect '" + e.name() + "' has " + std::to_string(ps.size()) + " parameter(s), got " +
-                                std::to_string(values.size()) + " value(s)");
+    throw std::invalid_argument("effect '" + e.name() + "' has " + std::to_string(ps.size()) +
+                                " parameter(s), got " + std::to_string(values.size()) + " value(s)");
   bool neutral = true;
   for (std::size_t i = 0; i < ps.size(); ++i) {
     if (!(values[i] >= ps[i].lower - 1e-12 && values[i] <= ps[i].upper + 1e-12)) {
       std::ostringstream m;
-      m << "effect '" << e.name() << "': " << ps[i].name << " = " << values[i] << " is outside [" << ps[i].lower
-        << ", " << ps[i].upper << "]";
+      m << "effect '" << e.name() << "': " << ps[i].name << " = " << values[i] << " is outside ["
+        << ps[i].lower << ", " << ps[i].upper << "]";
       throw std::invalid_argument(m.str());
     }
     neutral = neutral && values[i] == ps[i].neutral;
@@ -109,7 +109,10 @@ class SimpleEffect : public Effect {
  public:
   SimpleEffect(std::string name, std::string summary, std::string source, std::vector<EffectParameter> ps,
                bool smooth = true)
-      : name_(std::move(name)), summary_(std::move(summary)), source_(std::move(source)), ps_(std::move(ps)),
+      : name_(std::move(name)),
+        summary_(std::move(summary)),
+        source_(std::move(source)),
+        ps_(std::move(ps)),
         smooth_(smooth) {}
   std::string name() const override { return name_; }
   std::string summary() const override { return summary_; }
@@ -135,13 +138,14 @@ double t12_stiffness(const std::string& seg) { return (seg == "C56" || seg == "C
 class PosteriorLigaments final : public SimpleEffect {
  public:
   PosteriorLigaments()
-      : SimpleEffect("posterior_ligaments",
-                     "adds (or strengthens) a tension-only posterior ligament line per segment between the "
-                     "spinous-process tips (spec §3), stiffness = strength x the combined total of seed T12",
-                     "seed §5.2.1, T12 (91.74 / 84.86 N/mm combined), in-vivo scale 0.75 (§5.2.3); tips: spec §3 "
-                     "(cspinemodel / Panjabi 1991)",
-                     {{"strength", "", "added ligament stiffness as a fraction of the T12 combined total", 0.0, 1.5,
-                       0.0, 0.1}}) {}
+      : SimpleEffect(
+            "posterior_ligaments",
+            "adds (or strengthens) a tension-only posterior ligament line per segment between the "
+            "spinous-process tips (spec §3), stiffness = strength x the combined total of seed T12",
+            "seed §5.2.1, T12 (91.74 / 84.86 N/mm combined), in-vivo scale 0.75 (§5.2.3); tips: spec §3 "
+            "(cspinemodel / Panjabi 1991)",
+            {{"strength", "", "added ligament stiffness as a fraction of the T12 combined total", 0.0, 1.5,
+              0.0, 0.1}}) {}
   std::string applicable(const ModelSpec& s) const override {
     for (const auto& sen : s.sensors) {
       bool has = false;
@@ -153,7 +157,8 @@ class PosteriorLigaments final : public SimpleEffect {
           if (b.name == n) return true;
         return false;
       };
-      if (!tip_offset().count(sen.upper) || !tip_offset().count(sen.lower) || !body(sen.upper) || !body(sen.lower))
+      if (!tip_offset().count(sen.upper) || !tip_offset().count(sen.lower) || !body(sen.upper) ||
+          !body(sen.lower))
         return "no spinous-process geometry for segment " + sen.name;
     }
     return {};
@@ -187,8 +192,8 @@ class ShearFreedom final : public SimpleEffect {
                      "compliance c (stiffness 1/c), ROM +-1.5 mm; on a model with shear springs it adds c in "
                      "series (softens shear)",
                      "seed §5.2, T11 (shear 62 / 50 N/mm = 0.016-0.020 mm/N); ROM spec §4 [chosen]",
-                     {{"compliance", "mm/N", "shear compliance added per segment (0 = locked / unchanged)", 0.0,
-                       0.05, 0.0, 0.005}}) {}
+                     {{"compliance", "mm/N", "shear compliance added per segment (0 = locked / unchanged)",
+                       0.0, 0.05, 0.0, 0.005}}) {}
   void apply(ModelSpec& s, const std::vector<double>& v) const override {
     const double cm = v[0] * kMm;  // m/N
     for (JointSpec* j : disc_joints(s)) {
@@ -223,14 +228,15 @@ class ShearFreedom final : public SimpleEffect {
 class NonlinearRotation final : public SimpleEffect {
  public:
   NonlinearRotation()
-      : SimpleEffect("nonlinear_rotation",
-                     "blends each linear intervertebral theta spring toward the exponential stiffening curve of "
-                     "spec §4 (beta = 2, over the level's ROM), normalised so the curve's secant stiffness at the "
-                     "mean ROM equals the linear k: softer near neutral, as stiff at the range",
-                     "spec §4 nonlinear moment curves (Voo et al. 1998; stands in for de Jager 1996, seed §5.2.3, "
-                     "Fig. 58/59)",
-                     {{"blend", "", "0 = the linear law, 0.95 = nearly all curve (the linear part keeps k > 0)", 0.0,
-                       0.95, 0.0, 0.2}}) {}
+      : SimpleEffect(
+            "nonlinear_rotation",
+            "blends each linear intervertebral theta spring toward the exponential stiffening curve of "
+            "spec §4 (beta = 2, over the level's ROM), normalised so the curve's secant stiffness at the "
+            "mean ROM equals the linear k: softer near neutral, as stiff at the range",
+            "spec §4 nonlinear moment curves (Voo et al. 1998; stands in for de Jager 1996, seed §5.2.3, "
+            "Fig. 58/59)",
+            {{"blend", "", "0 = the linear law, 0.95 = nearly all curve (the linear part keeps k > 0)", 0.0,
+              0.95, 0.0, 0.2}}) {}
   std::string applicable(const ModelSpec& s) const override {
     for (const JointSpec* j : disc_joints(s)) {
       const DofSpec& d = j->dof(Dof::theta);
@@ -283,9 +289,10 @@ class NonlinearRotation final : public SimpleEffect {
 
 class GroupScale final : public SimpleEffect {
  public:
-  GroupScale(std::string name, std::string group, std::string summary, std::string source, double lo, double hi,
-             double step, std::string doc)
-      : SimpleEffect(std::move(name), std::move(summary), std::move(source), {{"factor", "", doc, lo, hi, 1.0, step}}),
+  GroupScale(std::string name, std::string group, std::string summary, std::string source, double lo,
+             double hi, double step, std::string doc)
+      : SimpleEffect(std::move(name), std::move(summary), std::move(source),
+                     {{"factor", "", doc, lo, hi, 1.0, step}}),
         group_(std::move(group)) {}
   std::string applicable(const ModelSpec& s) const override {
     if (group_ == "hip") {
@@ -304,12 +311,13 @@ class GroupScale final : public SimpleEffect {
 class RomScale final : public SimpleEffect {
  public:
   RomScale()
-      : SimpleEffect("rom_scale",
-                     "scales every intervertebral range-of-motion limit (flexion/extension, tension/compression, "
-                     "shear) by a factor; > 1 relaxes the limits as the seed's Chapter 4 did",
-                     "seed T3/T10 ranges, relaxed in §4.4.3 and §4.4.5",
-                     {{"factor", "", "multiplier on q_min and q_max of every disc DOF's ROM", 0.5, 3.0, 1.0, 0.25}},
-                     /*smooth=*/false) {}
+      : SimpleEffect(
+            "rom_scale",
+            "scales every intervertebral range-of-motion limit (flexion/extension, tension/compression, "
+            "shear) by a factor; > 1 relaxes the limits as the seed's Chapter 4 did",
+            "seed T3/T10 ranges, relaxed in §4.4.3 and §4.4.5",
+            {{"factor", "", "multiplier on q_min and q_max of every disc DOF's ROM", 0.5, 3.0, 1.0, 0.25}},
+            /*smooth=*/false) {}
   void apply(ModelSpec& s, const std::vector<double>& v) const override {
     for (JointSpec* j : disc_joints(s))
       for (Dof d : kAllDofs)
@@ -323,12 +331,14 @@ class RomScale final : public SimpleEffect {
 class HalterSplit final : public SimpleEffect {
  public:
   HalterSplit()
-      : SimpleEffect("halter_split",
-                     "moves share of the pull between chin and occiput in the split halter (+ = more at the chin)",
-                     "seed §3.2.2 (split halter, 50/50 default [chosen]); spec §6",
-                     {{"chin_shift", "", "added to the chin fraction of the pull", -0.3, 0.3, 0.0, 0.05}}) {}
+      : SimpleEffect(
+            "halter_split",
+            "moves share of the pull between chin and occiput in the split halter (+ = more at the chin)",
+            "seed §3.2.2 (split halter, 50/50 default [chosen]); spec §6",
+            {{"chin_shift", "", "added to the chin fraction of the pull", -0.3, 0.3, 0.0, 0.05}}) {}
   std::string applicable(const ModelSpec& s) const override {
-    return s.halter.mode == HalterMode::split ? std::string{} : std::string("the halter is not the split model");
+    return s.halter.mode == HalterMode::split ? std::string{}
+                                              : std::string("the halter is not the split model");
   }
   void apply(ModelSpec& s, const std::vector<double>& v) const override {
     s.halter.chin_fraction = std::clamp(s.halter.chin_fraction + v[0], 0.0, 1.0);
@@ -338,12 +348,13 @@ class HalterSplit final : public SimpleEffect {
 class CorShift final : public SimpleEffect {
  public:
   CorShift()
-      : SimpleEffect("cor_shift",
-                     "moves every intervertebral centre of rotation along the column (- = down, toward the disc "
-                     "centre / the lower vertebra)",
-                     "seed §3.2.4 (Model 1: COR at the upper vertebra's centre of mass) vs §5.2.3 (Model 2: disc "
-                     "centre, 9-10 mm lower); spec §3",
-                     {{"shift", "mm", "vertical shift of the COR", -12.0, 6.0, 0.0, -2.0}}) {}
+      : SimpleEffect(
+            "cor_shift",
+            "moves every intervertebral centre of rotation along the column (- = down, toward the disc "
+            "centre / the lower vertebra)",
+            "seed §3.2.4 (Model 1: COR at the upper vertebra's centre of mass) vs §5.2.3 (Model 2: disc "
+            "centre, 9-10 mm lower); spec §3",
+            {{"shift", "mm", "vertical shift of the COR", -12.0, 6.0, 0.0, -2.0}}) {}
   void apply(ModelSpec& s, const std::vector<double>& v) const override {
     for (JointSpec* j : disc_joints(s)) j->anchor_ref[1] += v[0] * kMm;
   }
@@ -364,13 +375,14 @@ std::vector<EffectPtr> builtin_effects() {
           0.5, 15.0, 0.5, "compression stiffness / the base's"),
       std::make_shared<GroupScale>(
           "disc_stiffness_scale", "all_disc",
-          "scales all disc stiffness (shear, axial, theta and their ROM stiffness): the in-vivo vs in-vitro factor",
-          "seed §5.2.3 in-vivo scales (x10 rotational, x0.75 ligaments), §5.4.2 (+-30% groups)", 0.3, 3.0, 0.1,
-          "all disc stiffness / the base's"),
-      std::make_shared<GroupScale>("hip_stiffness", "hip",
-                                   "scales the hip's rotational stiffness (the trunk's compliance on the chair)",
-                                   "seed §5.4.1 (10 Nm/rad; 30/50/100% studied)", 0.3, 3.0, 0.2,
-                                   "hip stiffness / the base's"),
+          "scales all disc stiffness (shear, axial, theta and their ROM stiffness): the in-vivo vs in-vitro "
+          "factor",
+          "seed §5.2.3 in-vivo scales (x10 rotational, x0.75 ligaments), §5.4.2 (+-30% groups)", 0.3, 3.0,
+          0.1, "all disc stiffness / the base's"),
+      std::make_shared<GroupScale>(
+          "hip_stiffness", "hip",
+          "scales the hip's rotational stiffness (the trunk's compliance on the chair)",
+          "seed §5.4.1 (10 Nm/rad; 30/50/100% studied)", 0.3, 3.0, 0.2, "hip stiffness / the base's"),
       std::make_shared<RomScale>(),
       std::make_shared<HalterSplit>(),
       std::make_shared<CorShift>(),

@@ -11,7 +11,9 @@ namespace traction {
 
 Protocol quick_protocol() { return fixed_settle_protocol("quick", 1.0, 0.25, 0.25, 2.0, 1.0); }
 
-Protocol discovery_protocol(const std::string& name) { return name == "quick" ? quick_protocol() : protocol_by_name(name); }
+Protocol discovery_protocol(const std::string& name) {
+  return name == "quick" ? quick_protocol() : protocol_by_name(name);
+}
 
 ModelSpec load_model_spec(const std::string& name) {
   (void)load_model(name);  // validates, throwing every problem at once

@@ -6,10 +6,10 @@
 #include <memory>
 #include <sstream>
 
-#include "report/atomic_file.hpp"
-#include "report/calibration_report.hpp"
 #include "cli/model_options.hpp"
 #include "cli/registry.hpp"
+#include "report/atomic_file.hpp"
+#include "report/calibration_report.hpp"
 #include "traction/analysis/calibration.hpp"
 #include "traction/parse/model_io.hpp"
 
@@ -18,7 +18,8 @@ namespace traction::cli {
 namespace {
 
 struct CalibrateOptions {
-  std::string model = "model2", data = "segment_changes.csv", engine = "ode", protocol = "ch45", out = "results/calibration";
+  std::string model = "model2", data = "segment_changes.csv", engine = "ode", protocol = "ch45",
+              out = "results/calibration";
   std::string free = "rotational_scale,ligament_scale", algorithm = "bobyqa", write_model, model_name;
   std::vector<std::string> bounds, starts, devices;
   std::vector<double> angles;
@@ -80,8 +81,14 @@ int run(const CalibrateOptions& o, const std::string& command_line) {
     std::fprintf(stderr, "  objective %.6g\n", f);
   };
   const CalibrationResult r = calibrate(pb, copt);
-  report::CalibrationRunInfo info{o.model, data.file, o.engine, o.protocol, o.force, command_line,
-                                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()};
+  report::CalibrationRunInfo info{
+      o.model,
+      data.file,
+      o.engine,
+      o.protocol,
+      o.force,
+      command_line,
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()};
   const std::string report = report::write_calibration_report(o.out, pb, r, info);
   const std::string name = o.model_name.empty() ? o.model + "-calibrated" : o.model_name;
   const std::string xml = report::calibrated_model_xml(name, pb, r, info);
@@ -105,7 +112,8 @@ int run(const CalibrateOptions& o, const std::string& command_line) {
 
 void add_calibrate_command(CLI::App& app, const CommandContext& ctx) {
   auto o = std::make_shared<CalibrateOptions>();
-  CLI::App* c = app.add_subcommand("calibrate", "fit named model parameters to measured data (bounded least squares)");
+  CLI::App* c =
+      app.add_subcommand("calibrate", "fit named model parameters to measured data (bounded least squares)");
   c->add_option("--model", o->model, "base model (name or file)")->capture_default_str();
   c->add_option("--free", o->free,
                 "comma-separated free parameters: rotational_scale, ligament_scale (relative, 1 = the file), "
@@ -116,16 +124,19 @@ void add_calibrate_command(CLI::App& app, const CommandContext& ctx) {
   c->add_option("--data", o->data, "measured data CSV (experiment layout)")->capture_default_str();
   c->add_option("--devices", o->devices, "use only these devices' rows");
   c->add_option("--angles", o->angles, "use only these angles' rows, deg");
-  c->add_flag("--include-totals", o->include_totals, "fit the C2-C7 totals too (they are sums of the segments)");
+  c->add_flag("--include-totals", o->include_totals,
+              "fit the C2-C7 totals too (they are sums of the segments)");
   c->add_option("--engine", o->engine, "physics engine")->capture_default_str();
   c->add_option("--protocol", o->protocol, "trial protocol")->capture_default_str();
   c->add_option("--force", o->force, "traction force, N")->capture_default_str();
   c->add_option("--jobs", o->jobs, "worker threads per evaluation")->capture_default_str();
-  c->add_option("--algorithm", o->algorithm, "NLopt algorithm: bobyqa, neldermead, sbplx, cobyla")->capture_default_str();
+  c->add_option("--algorithm", o->algorithm, "NLopt algorithm: bobyqa, neldermead, sbplx, cobyla")
+      ->capture_default_str();
   c->add_option("--max-evals", o->max_evals, "maximum objective evaluations")->capture_default_str();
   c->add_option("--out", o->out, "report directory")->capture_default_str();
   c->add_option("--name", o->model_name, "name of the fitted model (default: MODEL-calibrated)");
-  c->add_option("--write-model", o->write_model, "also write the fitted model file here (e.g. models/NAME.xml)");
+  c->add_option("--write-model", o->write_model,
+                "also write the fitted model file here (e.g. models/NAME.xml)");
   int* rc = ctx.rc;
   const std::string cmd = ctx.command_line;
   c->callback([o, rc, cmd] { *rc = run(*o, cmd); });

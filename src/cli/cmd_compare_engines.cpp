@@ -5,9 +5,9 @@
 
 #include "cli/commands.hpp"
 #include "cli/model_options.hpp"
-#include "traction/sim/engine_comparison.hpp"
-#include "traction/parse/model_io.hpp"
 #include "report/trial_output.hpp"
+#include "traction/parse/model_io.hpp"
+#include "traction/sim/engine_comparison.hpp"
 
 namespace traction::cli {
 
@@ -24,7 +24,8 @@ struct CompareOptions {
 int compare(const CompareOptions& o) {
   const std::vector<std::string> engines = o.engines.empty() ? available_backends() : o.engines;
   if (engines.size() < 2)
-    throw std::runtime_error("compare-engines needs two engines; this build has " + std::to_string(engines.size()));
+    throw std::runtime_error("compare-engines needs two engines; this build has " +
+                             std::to_string(engines.size()));
   AgreementTolerance tol;
   tol.abs_m = o.abs_um * 1e-6;
   tol.rel = o.rel;
@@ -33,8 +34,8 @@ int compare(const CompareOptions& o) {
   int failures = 0, n = 0;
   const int total = int(o.models.size() * o.devices.size() * o.angles.size() * o.forces.size());
   if (!o.json)
-    std::printf("%-34s %10s %8s %-18s %9s  %-23s %-23s %-23s %s\n", "configuration", "max diff", "rel", "where",
-                "series", "settled s", "end speed mm/s", "wall s", "ok");
+    std::printf("%-34s %10s %8s %-18s %9s  %-23s %-23s %-23s %s\n", "configuration", "max diff", "rel",
+                "where", "series", "settled s", "end speed mm/s", "wall s", "ok");
   for (const auto& model_name : o.models) {
     ModelOptions mo;
     mo.model = model_name;
@@ -63,7 +64,8 @@ int compare(const CompareOptions& o) {
             std::snprintf(b, sizeof b, "%s%s %.3g", speeds.empty() ? "" : ", ", r.engine.c_str(),
                           r.result.max_body_speed_end * 1e3);
             speeds += b;
-            std::snprintf(b, sizeof b, "%s%s %.2f", walls.empty() ? "" : ", ", r.engine.c_str(), r.result.wall_time_s);
+            std::snprintf(b, sizeof b, "%s%s %.2f", walls.empty() ? "" : ", ", r.engine.c_str(),
+                          r.result.wall_time_s);
             walls += b;
             runs.push_back(report::summary_json(r.result));
           }
@@ -86,10 +88,12 @@ int compare(const CompareOptions& o) {
         }
     }
   }
-  if (o.json) std::cout << out.dump(2) << "\n";
+  if (o.json)
+    std::cout << out.dump(2) << "\n";
   else
-    std::printf("%d of %d configurations within %.1f um or %.1f%% and at rest (< %.3g mm/s over the last second)\n",
-                total - failures, total, o.abs_um, o.rel * 100, o.rest_mm_s);
+    std::printf(
+        "%d of %d configurations within %.1f um or %.1f%% and at rest (< %.3g mm/s over the last second)\n",
+        total - failures, total, o.abs_um, o.rel * 100, o.rest_mm_s);
   return failures == 0 ? 0 : 2;
 }
 
@@ -106,7 +110,8 @@ void add_compare_engines_command(CLI::App& app, int& rc) {
   c->add_option("--protocol", o->protocol, "protocol")->capture_default_str();
   c->add_option("--tol-um", o->abs_um, "absolute tolerance, um")->capture_default_str();
   c->add_option("--tol-rel", o->rel, "relative tolerance")->capture_default_str();
-  c->add_option("--rest-mm-s", o->rest_mm_s, "largest body speed over the last second that counts as rest, mm/s")
+  c->add_option("--rest-mm-s", o->rest_mm_s,
+                "largest body speed over the last second that counts as rest, mm/s")
       ->capture_default_str();
   c->add_flag("--json", o->json, "print JSON");
   c->callback([o, &rc] { rc = compare(*o); });

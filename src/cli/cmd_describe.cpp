@@ -7,8 +7,8 @@
 #include <sstream>
 
 #include "cli/commands.hpp"
-#include "traction/parse/model_io.hpp"
 #include "traction/model/units.hpp"
+#include "traction/parse/model_io.hpp"
 
 namespace traction::cli {
 namespace {
@@ -20,7 +20,8 @@ std::string mm(const Vec2& p) {
 }
 
 void print_bodies(std::ostream& o, const ModelSpec& s) {
-  o << "bodies (" << s.bodies.size() << "): mass, inertia Ixx Iyy Izz, centre of mass (y, z) in the reference pose\n";
+  o << "bodies (" << s.bodies.size()
+    << "): mass, inertia Ixx Iyy Izz, centre of mass (y, z) in the reference pose\n";
   for (const auto& b : s.bodies) {
     o << "  " << b.name << ": ";
     if (b.is_base) {
@@ -47,7 +48,8 @@ void print_spanning_ligaments(std::ostream& o, const ModelSpec& s, const JointSp
   for (const auto& l : s.ligaments)
     if ((l.body_a == j.parent && l.body_b == j.child) || (l.body_a == j.child && l.body_b == j.parent)) {
       const double L0 = l.slack_length ? *l.slack_length : (l.point_b_ref - l.point_a_ref).norm();
-      o << "    ligament " << l.name << ": " << TensionOnlyLaw(l.stiffness, l.damping, L0).describe(false) << "\n";
+      o << "    ligament " << l.name << ": " << TensionOnlyLaw(l.stiffness, l.damping, L0).describe(false)
+        << "\n";
     }
 }
 
@@ -82,16 +84,16 @@ void print_attachments(std::ostream& o, const ModelSpec& s) {
     char buf[96];
     std::snprintf(buf, sizeof buf, "%.3f / %.3f mm", (x.ai_ref - x.as_ref).norm() * 1e3,
                   (x.pi_ref - x.ps_ref).norm() * 1e3);
-    o << "  " << x.name << ": " << x.upper << " AI " << mm(x.ai_ref) << " PI " << mm(x.pi_ref) << ", " << x.lower
-      << " AS " << mm(x.as_ref) << " PS " << mm(x.ps_ref) << "; " << buf << "\n";
+    o << "  " << x.name << ": " << x.upper << " AI " << mm(x.ai_ref) << " PI " << mm(x.pi_ref) << ", "
+      << x.lower << " AS " << mm(x.as_ref) << " PS " << mm(x.ps_ref) << "; " << buf << "\n";
   }
   o << "contacts (" << s.contacts.size() << "):\n";
   for (const auto& c : s.contacts)
     o << "  " << c.name << ": " << c.body << " " << mm(c.point_ref) << " against plane '" << c.plane << "'\n";
   const HalterSpec& h = s.halter;
-  o << "halter: on " << h.body << ", " << (h.mode == HalterMode::split ? "split" : "sling") << ", chin fraction "
-    << h.chin_fraction << ", chin " << mm(h.chin_ref) << ", occiput " << mm(h.occiput_ref) << ", apex "
-    << mm(h.apex_ref) << "\n";
+  o << "halter: on " << h.body << ", " << (h.mode == HalterMode::split ? "split" : "sling")
+    << ", chin fraction " << h.chin_fraction << ", chin " << mm(h.chin_ref) << ", occiput "
+    << mm(h.occiput_ref) << ", apex " << mm(h.apex_ref) << "\n";
   o << "parameters (" << s.parameters.size() << "):\n";
   for (const auto& p : s.parameters)
     o << "  " << p.name << " = " << p.value << (p.unit.empty() ? "" : " " + p.unit)
@@ -116,14 +118,16 @@ void describe_device(std::ostream& o, const std::string& path) {
   const DeviceSpec d = load_device(path);
   o << "device " << d.name << " (" << path << ")\n";
   if (!d.description.empty()) o << "  " << d.description << "\n";
-  o << "chair: " << (d.recline_by_angle ? "reclined by the traction angle" : "upright") << " about the vertex "
-    << mm(d.vertex_ref) << ", extra recline " << format_quantity(d.extra_recline, Dimension::angle) << "\n";
+  o << "chair: " << (d.recline_by_angle ? "reclined by the traction angle" : "upright")
+    << " about the vertex " << mm(d.vertex_ref) << ", extra recline "
+    << format_quantity(d.extra_recline, Dimension::angle) << "\n";
   o << "pull: " << (d.pull == PullMode::vertical ? "vertical" : "rotated forward by the traction angle")
     << ", extra rotation " << format_quantity(d.pull_extra_rotation, Dimension::angle) << ", pulley distance "
     << format_quantity(d.pulley_distance, Dimension::length) << "\n";
   o << "allowed: angle " << format_quantity(d.angle_min, Dimension::angle) << " .. "
-    << format_quantity(d.angle_max, Dimension::angle) << ", force " << format_quantity(d.force_min, Dimension::force)
-    << " .. " << format_quantity(d.force_max, Dimension::force) << "\n";
+    << format_quantity(d.angle_max, Dimension::angle) << ", force "
+    << format_quantity(d.force_min, Dimension::force) << " .. "
+    << format_quantity(d.force_max, Dimension::force) << "\n";
   o << "planes (" << d.planes.size() << "):\n";
   for (const auto& p : d.planes)
     o << "  " << p.name << ": through " << mm(p.point) << ", normal (" << p.normal.x() << ", " << p.normal.y()
@@ -139,15 +143,18 @@ int describe(const std::string& what) {
   } catch (const std::exception&) {
     path = resolve_device_path(what);
   }
-  if (file_kind(path) == FileKind::device) describe_device(std::cout, path);
-  else describe_model(std::cout, path);
+  if (file_kind(path) == FileKind::device)
+    describe_device(std::cout, path);
+  else
+    describe_model(std::cout, path);
   return 0;
 }
 
 }  // namespace
 
 void add_describe_command(CLI::App& app, int& rc) {
-  auto* cmd = app.add_subcommand("describe", "Show a model's bodies, joints and laws (or a device), in the seed's units");
+  auto* cmd = app.add_subcommand("describe",
+                                 "Show a model's bodies, joints and laws (or a device), in the seed's units");
   auto what = std::make_shared<std::string>();
   cmd->add_option("MODEL", *what, "model (or device) name or path, e.g. model2, models/model1.urdf, inclined")
       ->required();

@@ -26,8 +26,13 @@ void add_effects_command(CLI::App& app, const CommandContext& ctx) {
         x["smooth"] = e->smooth();
         auto ps = nlohmann::ordered_json::array();
         for (const auto& p : e->parameters())
-          ps.push_back({{"name", p.name}, {"unit", p.unit}, {"doc", p.doc}, {"lower", p.lower}, {"upper", p.upper},
-                        {"neutral", p.neutral}, {"step", p.step}});
+          ps.push_back({{"name", p.name},
+                        {"unit", p.unit},
+                        {"doc", p.doc},
+                        {"lower", p.lower},
+                        {"upper", p.upper},
+                        {"neutral", p.neutral},
+                        {"step", p.step}});
         x["parameters"] = ps;
         out.push_back(x);
       }
@@ -36,8 +41,9 @@ void add_effects_command(CLI::App& app, const CommandContext& ctx) {
       for (const auto& e : all) {
         std::printf("%s\n  %s\n", e->name().c_str(), e->summary().c_str());
         for (const auto& p : e->parameters())
-          std::printf("  parameter %s%s%s: [%g, %g], neutral %g (%s)\n", p.name.c_str(), p.unit.empty() ? "" : " ",
-                      p.unit.empty() ? "" : ("(" + p.unit + ")").c_str(), p.lower, p.upper, p.neutral, p.doc.c_str());
+          std::printf("  parameter %s%s%s: [%g, %g], neutral %g (%s)\n", p.name.c_str(),
+                      p.unit.empty() ? "" : " ", p.unit.empty() ? "" : ("(" + p.unit + ")").c_str(), p.lower,
+                      p.upper, p.neutral, p.doc.c_str());
         std::printf("  source: %s\n\n", e->source().c_str());
       }
     }

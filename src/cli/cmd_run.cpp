@@ -30,27 +30,31 @@ int run(const RunOptions& o) {
   t.engine = o.engine;
   t.substeps = o.substeps;
   t.allow_out_of_range = o.allow_out_of_range;
-  ProgressLine progress("traction run " + t.model->name() + " " + t.device.name + " " + std::to_string(int(o.angle_deg)) +
-                        " deg");
+  ProgressLine progress("traction run " + t.model->name() + " " + t.device.name + " " +
+                        std::to_string(int(o.angle_deg)) + " deg");
   const TrialResult r = run_trial(t, [&](double f, double ts) { progress(f, ts); });
   for (const auto& w : r.warnings) std::cerr << "traction: warning: " << w << "\n";
   if (!o.out.empty()) report::write_trial_outputs(o.out, *t.model, r);
   if (o.json) {
     std::cout << report::summary_json(r).dump(2) << "\n";
   } else {
-    std::printf("%s on %s, %s at %.1f deg, %.1f N, protocol %s, %d substeps per %.5f s step\n", r.model.c_str(),
-                r.engine.c_str(), r.device.c_str(), o.angle_deg, o.force, r.protocol.c_str(), r.substeps, r.dt);
+    std::printf("%s on %s, %s at %.1f deg, %.1f N, protocol %s, %d substeps per %.5f s step\n",
+                r.model.c_str(), r.engine.c_str(), r.device.c_str(), o.angle_deg, o.force, r.protocol.c_str(),
+                r.substeps, r.dt);
     std::printf("%-6s %12s %12s\n", "", "anterior mm", "posterior mm");
     for (std::size_t i = 0; i < r.changes.names.size(); ++i)
       std::printf("%-6s %12.4f %12.4f\n", r.changes.names[i].c_str(), r.changes.segments[i].anterior * 1e3,
                   r.changes.segments[i].posterior * 1e3);
-    std::printf("%-6s %12.4f %12.4f\n", "C2-C7", r.changes.c2c7.anterior * 1e3, r.changes.c2c7.posterior * 1e3);
+    std::printf("%-6s %12.4f %12.4f\n", "C2-C7", r.changes.c2c7.anterior * 1e3,
+                r.changes.c2c7.posterior * 1e3);
     std::printf("settled %.2f s (%s, fastest %.3g mm/s in the baseline window)\n", r.settle_time_s,
                 r.settled ? "at rest" : "NOT at rest", r.max_body_speed_settle * 1e3);
-    std::printf("trunk lean %.2f deg, head moved %.2f mm, left backrest: %s, end speed %.3g mm/s, wall %.2f s\n",
-                rad2deg(r.movement.trunk_lean), r.movement.head_displacement * 1e3,
-                r.movement.left_backrest ? "yes" : "no", r.max_body_speed_end * 1e3, r.wall_time_s);
-    if (!o.out.empty()) std::printf("wrote %s/{summary.json,series.csv,time_response.svg,spine.svg}\n", o.out.c_str());
+    std::printf(
+        "trunk lean %.2f deg, head moved %.2f mm, left backrest: %s, end speed %.3g mm/s, wall %.2f s\n",
+        rad2deg(r.movement.trunk_lean), r.movement.head_displacement * 1e3,
+        r.movement.left_backrest ? "yes" : "no", r.max_body_speed_end * 1e3, r.wall_time_s);
+    if (!o.out.empty())
+      std::printf("wrote %s/{summary.json,series.csv,time_response.svg,spine.svg}\n", o.out.c_str());
   }
   return 0;
 }

@@ -16,7 +16,8 @@ void add_ch3_sweep_study(CLI::App& study, const CommandContext& ctx) {
   auto o = std::make_shared<report::Ch3SweepOptions>();
   o->command_line = ctx.command_line;
   CLI::App* s = study.add_subcommand(
-      "ch3-sweep", "Model 1, both devices, 10–40° × 60–200 N, Chapter 3 protocol (seed Figs. 27/28; check 1)");
+      "ch3-sweep",
+      "Model 1, both devices, 10–40° × 60–200 N, Chapter 3 protocol (seed Figs. 27/28; check 1)");
   add_study_options(s, *o);
   s->add_option("--forces", o->forces, "traction forces, N")->capture_default_str();
   auto no_trials = std::make_shared<bool>(false);

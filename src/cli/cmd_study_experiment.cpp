@@ -15,13 +15,15 @@ namespace {
 void add_experiment_study(CLI::App& study, const CommandContext& ctx) {
   auto o = std::make_shared<report::ExperimentStudyOptions>();
   o->command_line = ctx.command_line;
-  CLI::App* c = study.add_subcommand("experiment", "Model 1, Model 1 modified and Model 2 against Tables 7/8 (Figs. 67-69)");
+  CLI::App* c = study.add_subcommand(
+      "experiment", "Model 1, Model 1 modified and Model 2 against Tables 7/8 (Figs. 67-69)");
   c->add_option("--models", o->models, "models to compare")->capture_default_str();
   add_study_options(c, *o);
   int* rc = ctx.rc;
   c->callback([o, rc] {
     ProgressLine line("study experiment");
-    const std::string report = report::run_experiment_study(*o, [&](double f, const std::string&) { line(f, -1.0); });
+    const std::string report =
+        report::run_experiment_study(*o, [&](double f, const std::string&) { line(f, -1.0); });
     std::printf("wrote %s\n", report.c_str());
     *rc = 0;
   });

@@ -16,7 +16,8 @@ void add_findings_study(CLI::App& study, const CommandContext& ctx) {
   auto o = std::make_shared<report::FindingsOptions>();
   auto json = std::make_shared<bool>(false);
   o->command_line = ctx.command_line;
-  CLI::App* c = study.add_subcommand("findings", "run every check of model-spec §9 and print pass/fail with the numbers");
+  CLI::App* c = study.add_subcommand("findings",
+                                     "run every check of model-spec §9 and print pass/fail with the numbers");
   c->add_option("--model1", o->model1, "Model 1 for check 1 (Chapter 3)")->capture_default_str();
   c->add_option("--model1-ch45", o->model1_ch45, "Model 1 for checks 2 and 6")->capture_default_str();
   c->add_option("--model2", o->model2, "Model 2")->capture_default_str();
@@ -24,7 +25,8 @@ void add_findings_study(CLI::App& study, const CommandContext& ctx) {
   c->add_option("--ch3-angles", o->ch3_angles_deg, "check 1: angles, deg")->capture_default_str();
   c->add_option("--ch3-forces", o->ch3_forces, "check 1: forces, N")->capture_default_str();
   c->add_option("--hip-angles", o->hip_angles_deg, "check 7: angles, deg")->capture_default_str();
-  c->add_option("--sensitivity-angles", o->sensitivity_angles_deg, "check 8: angles, deg")->capture_default_str();
+  c->add_option("--sensitivity-angles", o->sensitivity_angles_deg, "check 8: angles, deg")
+      ->capture_default_str();
   c->add_flag("--json", *json, "print the findings as JSON on stdout");
   int* rc = ctx.rc;
   c->callback([o, json, rc] {
@@ -37,8 +39,10 @@ void add_findings_study(CLI::App& study, const CommandContext& ctx) {
       std::printf("%s\n", report::findings_json(r).dump(2).c_str());
     } else {
       for (const auto& f : r.findings)
-        std::printf("%s  %d. %s\n         %s\n", f.pass ? "pass" : "FAIL", f.number, f.title.c_str(), f.numbers.c_str());
-      std::printf("%s; wrote %s\n", r.all_pass() ? "all checks pass" : "some checks fail", r.report_path.c_str());
+        std::printf("%s  %d. %s\n         %s\n", f.pass ? "pass" : "FAIL", f.number, f.title.c_str(),
+                    f.numbers.c_str());
+      std::printf("%s; wrote %s\n", r.all_pass() ? "all checks pass" : "some checks fail",
+                  r.report_path.c_str());
     }
     *rc = r.all_pass() ? 0 : 1;
   });

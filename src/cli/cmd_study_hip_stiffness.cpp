@@ -16,7 +16,8 @@ void add_hip_stiffness_study(CLI::App& study, const CommandContext& ctx) {
   auto o = std::make_shared<report::HipStiffnessOptions>();
   o->command_line = ctx.command_line;
   CLI::App* s = study.add_subcommand(
-      "hip-stiffness", "hip stiffness 30/50/100% of 10 Nm/rad, both devices, 10–40° at 148 N (seed Figs. 70/71; check 7)");
+      "hip-stiffness",
+      "hip stiffness 30/50/100% of 10 Nm/rad, both devices, 10–40° at 148 N (seed Figs. 70/71; check 7)");
   add_study_options(s, *o);
   s->add_option("--hip-percent", o->hip_percent, "hip stiffness, % of the model's (at least two)")
       ->capture_default_str();

@@ -72,20 +72,33 @@ Protocol protocol_from(const json& v) {
     if (k == "base" || k == "name") continue;
     if (!x.is_number()) bad("protocol field '" + k + "' must be a number");
     const double d = x.get<double>();
-    if (k == "dt_s") p.dt = d;
-    else if (k == "settle_s") p.settle_s = d;
-    else if (k == "settle_max_s") p.settle_max_s = d;
-    else if (k == "rest_speed_m_s") p.rest_speed = d;
-    else if (k == "baseline_window_s") p.baseline_window_s = d;
-    else if (k == "measure_window_s") p.measure_window_s = d;
-    else if (k == "ramp_s") p.profile.ramp_s = d;
-    else if (k == "hold_s") p.profile.hold_s = d;
-    else if (k == "on_s") p.profile.on_s = d;
-    else if (k == "period_s") p.profile.period_s = d;
-    else if (k == "cycles") p.profile.cycles = static_cast<int>(d);
-    else bad("unknown protocol field '" + k + "' (known: base, name, dt_s, settle_s, settle_max_s, rest_speed_m_s, "
-             "baseline_window_s, "
-             "measure_window_s, ramp_s, hold_s, on_s, period_s, cycles)");
+    if (k == "dt_s")
+      p.dt = d;
+    else if (k == "settle_s")
+      p.settle_s = d;
+    else if (k == "settle_max_s")
+      p.settle_max_s = d;
+    else if (k == "rest_speed_m_s")
+      p.rest_speed = d;
+    else if (k == "baseline_window_s")
+      p.baseline_window_s = d;
+    else if (k == "measure_window_s")
+      p.measure_window_s = d;
+    else if (k == "ramp_s")
+      p.profile.ramp_s = d;
+    else if (k == "hold_s")
+      p.profile.hold_s = d;
+    else if (k == "on_s")
+      p.profile.on_s = d;
+    else if (k == "period_s")
+      p.profile.period_s = d;
+    else if (k == "cycles")
+      p.profile.cycles = static_cast<int>(d);
+    else
+      bad("unknown protocol field '" + k +
+          "' (known: base, name, dt_s, settle_s, settle_max_s, rest_speed_m_s, "
+          "baseline_window_s, "
+          "measure_window_s, ramp_s, hold_s, on_s, period_s, cycles)");
   }
   if (!(p.dt > 0)) bad("protocol '" + p.name + "': dt_s must be > 0");
   return p;
@@ -103,11 +116,16 @@ SweepGrid read_grid(const std::string& path) {
   if (!j.is_object()) bad("the file must hold one JSON object");
   SweepGrid g;
   for (const auto& [k, v] : j.items()) {
-    if (k == "models") g.models = strings(v, "models");
-    else if (k == "devices") g.devices = strings(v, "devices");
-    else if (k == "engines") g.engines = strings(v, "engines");
-    else if (k == "angles_deg") g.angles_deg = numbers(v, "angles_deg");
-    else if (k == "forces_N") g.forces_N = numbers(v, "forces_N");
+    if (k == "models")
+      g.models = strings(v, "models");
+    else if (k == "devices")
+      g.devices = strings(v, "devices");
+    else if (k == "engines")
+      g.engines = strings(v, "engines");
+    else if (k == "angles_deg")
+      g.angles_deg = numbers(v, "angles_deg");
+    else if (k == "forces_N")
+      g.forces_N = numbers(v, "forces_N");
     else if (k == "protocols" || k == "protocol") {
       g.protocols.clear();
       for (const auto& p : as_list(v)) g.protocols.push_back(protocol_from(p));
@@ -120,9 +138,12 @@ SweepGrid read_grid(const std::string& path) {
         if (!s.is_object()) bad("'parameters' holds objects {\"scale\": {...}, \"set\": {...}}");
         ParameterVariant pv;
         for (const auto& [pk, pvv] : s.items()) {
-          if (pk == "scale") pv.scales = assignments(pvv, "a scale");
-          else if (pk == "set") pv.sets = assignments(pvv, "a set");
-          else bad("unknown field '" + pk + "' in a parameter variant (known: scale, set)");
+          if (pk == "scale")
+            pv.scales = assignments(pvv, "a scale");
+          else if (pk == "set")
+            pv.sets = assignments(pvv, "a set");
+          else
+            bad("unknown field '" + pk + "' in a parameter variant (known: scale, set)");
         }
         g.variants.push_back(pv);
       }
@@ -134,7 +155,8 @@ SweepGrid read_grid(const std::string& path) {
       g.allow_out_of_range = v.get<bool>();
     } else if (k == "description" || k == "comment") {
     } else {
-      bad("unknown field '" + k + "' (known: models, scales, parameters, devices, angles_deg, forces_N, "
+      bad("unknown field '" + k +
+          "' (known: models, scales, parameters, devices, angles_deg, forces_N, "
           "protocols, engines, substeps, allow_out_of_range, description)");
     }
   }
@@ -145,8 +167,10 @@ std::string clock(double s) {
   if (s < 0) return "?";
   const long t = std::lround(s);
   char b[32];
-  if (t >= 3600) std::snprintf(b, sizeof b, "%ld:%02ld:%02ld", t / 3600, t / 60 % 60, t % 60);
-  else std::snprintf(b, sizeof b, "%ld:%02ld", t / 60, t % 60);
+  if (t >= 3600)
+    std::snprintf(b, sizeof b, "%ld:%02ld:%02ld", t / 3600, t / 60 % 60, t % 60);
+  else
+    std::snprintf(b, sizeof b, "%ld:%02ld", t / 60, t % 60);
   return b;
 }
 
@@ -165,8 +189,9 @@ class ProgressBar {
     const int fill = static_cast<int>(f * 30);
     for (int i = 0; i < 30; ++i) bar[i] = i < fill ? '#' : '.';
     bar[30] = 0;
-    std::fprintf(stderr, "%ssweep [%s] %d/%d trials (%d from disk%s), elapsed %s, remaining %s%s", tty_ ? "\r" : "",
-                 bar, p.done, p.total, p.skipped, p.failed ? (", " + std::to_string(p.failed) + " failed").c_str() : "",
+    std::fprintf(stderr, "%ssweep [%s] %d/%d trials (%d from disk%s), elapsed %s, remaining %s%s",
+                 tty_ ? "\r" : "", bar, p.done, p.total, p.skipped,
+                 p.failed ? (", " + std::to_string(p.failed) + " failed").c_str() : "",
                  clock(p.elapsed_s).c_str(), p.remaining_s < 0 ? "?" : ("~" + clock(p.remaining_s)).c_str(),
                  tty_ ? "\x1b[K" : "\n");
     std::fflush(stderr);
@@ -194,8 +219,9 @@ int run(const SweepCliOptions& o) {
   if (o.list) {
     for (const auto& t : trials)
       std::printf("%s  %s %s %g deg %g N %s %s %s\n", sweep_key(t).c_str(), t.spec.model->name().c_str(),
-                  t.spec.device.name.c_str(), rad2deg(t.spec.angle), t.spec.force, t.spec.protocol.name.c_str(),
-                  t.spec.engine.c_str(), t.tags.empty() ? "" : t.tags[0].second.c_str());
+                  t.spec.device.name.c_str(), rad2deg(t.spec.angle), t.spec.force,
+                  t.spec.protocol.name.c_str(), t.spec.engine.c_str(),
+                  t.tags.empty() ? "" : t.tags[0].second.c_str());
     return 0;
   }
   ProgressBar bar;
@@ -217,7 +243,8 @@ int run(const SweepCliOptions& o) {
   }
   std::printf("%d trials: %d computed, %d from earlier runs%s%s; %.1f s\n", s.total, s.computed, s.skipped,
               s.corrupted ? (", " + std::to_string(s.corrupted) + " invalid files recomputed").c_str() : "",
-              s.failed ? (", " + std::to_string(s.failed) + " failed (see results.csv)").c_str() : "", s.elapsed_s);
+              s.failed ? (", " + std::to_string(s.failed) + " failed (see results.csv)").c_str() : "",
+              s.elapsed_s);
   if (!s.complete()) {
     std::fprintf(stderr, "traction: error: %d trials could not be run; results.csv not written\n", s.not_run);
     return 1;
@@ -228,9 +255,11 @@ int run(const SweepCliOptions& o) {
 
 void add_sweep_command(CLI::App& app, const CommandContext& ctx) {
   auto o = std::make_shared<SweepCliOptions>();
-  CLI::App* c = app.add_subcommand("sweep", "run a grid of trials from a JSON file; resumable (docs/sweep.md)");
+  CLI::App* c =
+      app.add_subcommand("sweep", "run a grid of trials from a JSON file; resumable (docs/sweep.md)");
   c->add_option("grid", o->grid, "grid file (JSON)")->required()->check(CLI::ExistingFile);
-  c->add_option("--out", o->out, "result directory (trials/, results.csv, timing.csv)")->capture_default_str();
+  c->add_option("--out", o->out, "result directory (trials/, results.csv, timing.csv)")
+      ->capture_default_str();
   c->add_option("--jobs,-j", o->jobs, "worker threads (0: one per core; results do not depend on it)")
       ->capture_default_str();
   c->add_flag("--list", o->list, "print the grid's trials and their keys, run nothing");

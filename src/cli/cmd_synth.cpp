@@ -20,7 +20,8 @@ struct SynthCli {
 
 void add_synth_command(CLI::App& app, const CommandContext& ctx) {
   auto o = std::make_shared<SynthCli>();
-  CLI::App* c = app.add_subcommand("synth", "write synthetic measured data (experiment CSV layout) from a model with effects");
+  CLI::App* c = app.add_subcommand(
+      "synth", "write synthetic measured data (experiment CSV layout) from a model with effects");
   c->add_option("--model", o->model, "model")->capture_default_str();
   c->add_option("--effect", o->effects, "EFFECT=VALUE[,VALUE...] (repeatable; see `traction effects`)");
   c->add_option("--noise-mm", o->noise, "Gaussian noise SD per segment value, mm")->required();
@@ -42,7 +43,8 @@ void add_synth_command(CLI::App& app, const CommandContext& ctx) {
     s.predict.jobs = o->jobs;
     for (const auto& e : o->effects) {
       const auto eq = e.find('=');
-      if (eq == std::string::npos) throw CLI::ValidationError("--effect", "expected NAME=VALUE, got '" + e + "'");
+      if (eq == std::string::npos)
+        throw CLI::ValidationError("--effect", "expected NAME=VALUE, got '" + e + "'");
       std::vector<double> v;
       std::string rest = e.substr(eq + 1);
       for (std::size_t p = 0; p <= rest.size();) {

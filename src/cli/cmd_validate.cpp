@@ -46,7 +46,8 @@ int validate_files(const std::vector<std::string>& files, bool strict) {
 }  // namespace
 
 void add_validate_command(CLI::App& app, int& rc) {
-  auto* cmd = app.add_subcommand("validate", "Check model and device files, reporting every problem with file and line");
+  auto* cmd = app.add_subcommand("validate",
+                                 "Check model and device files, reporting every problem with file and line");
   auto files = std::make_shared<std::vector<std::string>>();
   auto strict = std::make_shared<bool>(false);
   cmd->add_option("FILE", *files, "model files (.urdf, derived .xml), device files (.xml), or their names")

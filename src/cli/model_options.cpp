@@ -12,9 +12,11 @@ namespace traction::cli {
 
 void ModelOptions::add_to(CLI::App& app) {
   app.add_option("--model", model, "model name (e.g. model2) or file")->capture_default_str();
-  app.add_option("--scale", scales, "scale a parameter group, GROUP=FACTOR (rotational, axial, tension, "
-                                    "compression, shear, ligament, hip, all_disc); repeatable");
-  app.add_option("--set", sets, "set a named parameter in SI units, NAME=VALUE (e.g. hip.theta.k=3); repeatable");
+  app.add_option("--scale", scales,
+                 "scale a parameter group, GROUP=FACTOR (rotational, axial, tension, "
+                 "compression, shear, ligament, hip, all_disc); repeatable");
+  app.add_option("--set", sets,
+                 "set a named parameter in SI units, NAME=VALUE (e.g. hip.theta.k=3); repeatable");
 }
 
 std::pair<std::string, double> split_assignment(const std::string& text, const std::string& option) {
@@ -73,8 +75,8 @@ void ProgressLine::operator()(double fraction, double t_sim) {
   const double eta = fraction > 0 ? el * (1 - fraction) / fraction : 0;
   char sim[48] = "";
   if (t_sim >= 0) std::snprintf(sim, sizeof sim, "  simulated %.1f s,", t_sim);
-  std::fprintf(stderr, "%s%s: %3d%%%s elapsed %.1f s, remaining ~%.1f s%s", tty ? "\r" : "", label_.c_str(), pct,
-               sim, el, eta, tty ? "" : "\n");
+  std::fprintf(stderr, "%s%s: %3d%%%s elapsed %.1f s, remaining ~%.1f s%s", tty ? "\r" : "", label_.c_str(),
+               pct, sim, el, eta, tty ? "" : "\n");
   std::fflush(stderr);
 }
 

@@ -11,12 +11,16 @@ namespace traction::cli {
 template <class O>
 void add_study_options(CLI::App* s, O& o) {
   if constexpr (requires { o.model; }) s->add_option("--model", o.model, "model")->capture_default_str();
-  if constexpr (requires { o.engine; }) s->add_option("--engine", o.engine, "physics engine")->capture_default_str();
-  if constexpr (requires { o.protocol; }) s->add_option("--protocol", o.protocol, "protocol")->capture_default_str();
+  if constexpr (requires { o.engine; })
+    s->add_option("--engine", o.engine, "physics engine")->capture_default_str();
+  if constexpr (requires { o.protocol; })
+    s->add_option("--protocol", o.protocol, "protocol")->capture_default_str();
   if constexpr (requires { o.angles_deg; })
     s->add_option("--angles", o.angles_deg, "traction angles, deg")->capture_default_str();
-  if constexpr (requires { o.force; }) s->add_option("--force", o.force, "traction force, N")->capture_default_str();
-  if constexpr (requires { o.data; }) s->add_option("--data", o.data, "measured data CSV")->capture_default_str();
+  if constexpr (requires { o.force; })
+    s->add_option("--force", o.force, "traction force, N")->capture_default_str();
+  if constexpr (requires { o.data; })
+    s->add_option("--data", o.data, "measured data CSV")->capture_default_str();
   if constexpr (requires { o.out; }) s->add_option("--out", o.out, "report directory")->capture_default_str();
   if constexpr (requires { o.jobs; })
     s->add_option("--jobs", o.jobs, "worker threads (0: one per core; results do not depend on it)")

@@ -36,7 +36,8 @@ ForceModel::ForceModel(ModelPtr model, Scene scene) : model_(std::move(model)), 
     int plane = -1;
     for (std::size_t i = 0; i < scene_.planes.size(); ++i)
       if (scene_.planes[i].name == c.plane) plane = static_cast<int>(i);
-    if (plane < 0) throw std::invalid_argument("contact on a body names plane '" + c.plane + "', which the scene lacks");
+    if (plane < 0)
+      throw std::invalid_argument("contact on a body names plane '" + c.plane + "', which the scene lacks");
     contact_plane_.push_back(plane);
     const Vec2 p_W = scene_.initial_poses[c.body].to_world(c.point);
     anchor_.push_back(tangent_of(scene_.planes[plane].normal_W).dot(p_W));
@@ -164,12 +165,18 @@ namespace {
 
 /// Sling halter: the apex is where the rope pulls it furthest along `d` within
 /// both strap lengths (spec §6). Returns the strap tensions (chin, occiput).
-std::pair<double, double> sling_tensions(const Vec2& chin, const Vec2& occ, double L1, double L2, const Vec2& d,
-                                         double F, Vec2& apex) {
+std::pair<double, double> sling_tensions(const Vec2& chin, const Vec2& occ, double L1, double L2,
+                                         const Vec2& d, double F, Vec2& apex) {
   // Only the chin strap taut: apex = chin + L1 d, if within the occiput strap.
   const Vec2 x1 = chin + L1 * d, x2 = occ + L2 * d;
-  if ((x1 - occ).norm() <= L2) { apex = x1; return {F, 0.0}; }
-  if ((x2 - chin).norm() <= L1) { apex = x2; return {0.0, F}; }
+  if ((x1 - occ).norm() <= L2) {
+    apex = x1;
+    return {F, 0.0};
+  }
+  if ((x2 - chin).norm() <= L1) {
+    apex = x2;
+    return {0.0, F};
+  }
   // Both taut: the apex is an intersection of the two circles, the one further along d.
   const Vec2 e = occ - chin;
   const double D = e.norm();
@@ -217,8 +224,10 @@ double StiffnessEstimate::max_step(double safety) const {
   // (w^2 = k/m, g = c/m). The bound uses the largest w and g of the model,
   // each from its own matrix, which is conservative.
   double h;
-  if (omega_max <= 0) h = gamma_max > 0 ? 2.0 / gamma_max : 1e9;
-  else h = (-gamma_max + std::sqrt(gamma_max * gamma_max + 4 * omega_max * omega_max)) / (omega_max * omega_max);
+  if (omega_max <= 0)
+    h = gamma_max > 0 ? 2.0 / gamma_max : 1e9;
+  else
+    h = (-gamma_max + std::sqrt(gamma_max * gamma_max + 4 * omega_max * omega_max)) / (omega_max * omega_max);
   return safety * h;
 }
 

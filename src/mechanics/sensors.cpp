@@ -9,7 +9,8 @@ std::vector<SidePair> disc_heights(const Model& m, const SimState& s) {
   for (const auto& sn : m.sensors()) {
     const Pose2& u = s.bodies[sn.upper].pose;
     const Pose2& l = s.bodies[sn.lower].pose;
-    h.push_back({(u.to_world(sn.ai) - l.to_world(sn.as)).norm(), (u.to_world(sn.pi) - l.to_world(sn.ps)).norm()});
+    h.push_back(
+        {(u.to_world(sn.ai) - l.to_world(sn.as)).norm(), (u.to_world(sn.pi) - l.to_world(sn.ps)).norm()});
   }
   return h;
 }

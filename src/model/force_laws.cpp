@@ -49,13 +49,12 @@ struct Units {
 };
 
 Units units(bool rotational) {
-  if (rotational) return {kRadToDeg, 1.0 / kRadToDeg, 1.0 / kRadToDeg, 1.0, "deg", "Nm/deg", "Nm.s/deg", "Nm"};
+  if (rotational)
+    return {kRadToDeg, 1.0 / kRadToDeg, 1.0 / kRadToDeg, 1.0, "deg", "Nm/deg", "Nm.s/deg", "Nm"};
   return {1e3, 1e-3, 1e-3, 1.0, "mm", "N/mm", "N.s/mm", "N"};
 }
 
-std::string show(double si, double factor, const char* unit) {
-  return num(si * factor) + " " + unit;
-}
+std::string show(double si, double factor, const char* unit) { return num(si * factor) + " " + unit; }
 
 // Half of k (q - ref)^2: the energy of a linear side.
 double half_k_sq(double k, double d) { return 0.5 * k * d * d; }
@@ -120,9 +119,8 @@ double BilinearLaw::energy(double q) const {
 
 std::string BilinearLaw::describe(bool rotational) const {
   const Units u = units(rotational);
-  return "bilinear: k+ " + show(k_pos, u.k, u.k_unit) + " (q > q0), k- " +
-         show(k_neg, u.k, u.k_unit) + " (q <= q0), c " + show(c, u.c, u.c_unit) + ", q0 " +
-         show(q0, u.q, u.q_unit);
+  return "bilinear: k+ " + show(k_pos, u.k, u.k_unit) + " (q > q0), k- " + show(k_neg, u.k, u.k_unit) +
+         " (q <= q0), c " + show(c, u.c, u.c_unit) + ", q0 " + show(q0, u.q, u.q_unit);
 }
 
 ForceLawPtr BilinearLaw::scaled(double k_scale, double c_scale) const {
@@ -142,8 +140,8 @@ CurveLaw::CurveLaw(std::vector<double> q, std::vector<double> moment, double c_,
     : c(c_), scale(scale_), q_(std::move(q)), m_(std::move(moment)) {
   const char* law = "curve law";
   if (q_.size() != m_.size())
-    fail(law, "table has " + std::to_string(q_.size()) + " angles but " +
-                  std::to_string(m_.size()) + " moments");
+    fail(law,
+         "table has " + std::to_string(q_.size()) + " angles but " + std::to_string(m_.size()) + " moments");
   if (q_.size() < 2) fail(law, "table needs at least 2 points, got " + std::to_string(q_.size()));
   for (std::size_t i = 0; i < q_.size(); ++i) {
     const std::string at = " at point " + std::to_string(i);
@@ -151,12 +149,10 @@ CurveLaw::CurveLaw(std::vector<double> q, std::vector<double> moment, double c_,
     if (!std::isfinite(m_[i])) fail(law, "moment must be finite" + at + ", got " + num(m_[i]));
     if (i == 0) continue;
     if (!(q_[i] > q_[i - 1]))
-      fail(law, "q must be strictly increasing" + at + ": " + num(q_[i - 1]) + " then " +
-                    num(q_[i]));
+      fail(law, "q must be strictly increasing" + at + ": " + num(q_[i - 1]) + " then " + num(q_[i]));
     if (m_[i] < m_[i - 1])
-      fail(law, "moment must be non-decreasing in q (a restoring law)" + at + ": " +
-                    num(m_[i - 1]) + " at q " + num(q_[i - 1]) + ", then " + num(m_[i]) +
-                    " at q " + num(q_[i]));
+      fail(law, "moment must be non-decreasing in q (a restoring law)" + at + ": " + num(m_[i - 1]) +
+                    " at q " + num(q_[i - 1]) + ", then " + num(m_[i]) + " at q " + num(q_[i]));
   }
   require_nonneg(law, "damping c", c);
   require_nonneg(law, "scale", scale);
@@ -217,11 +213,11 @@ std::string CurveLaw::describe(bool rotational) const {
   const std::size_t n = q_.size();
   const double s_lo = scale * (m_[1] - m_[0]) / (q_[1] - q_[0]);
   const double s_hi = scale * (m_[n - 1] - m_[n - 2]) / (q_[n - 1] - q_[n - 2]);
-  return "curve: " + std::to_string(n) + " points, q " + show(q_.front(), u.q, u.q_unit) +
-         " .. " + show(q_.back(), u.q, u.q_unit) + ", M " + show(m_.front(), u.f, u.f_unit) +
-         " .. " + show(m_.back(), u.f, u.f_unit) + ", scale " + num(scale) +
-         ", end stiffness " + show(s_lo, u.k, u.k_unit) + " / " + show(s_hi, u.k, u.k_unit) +
-         " (scaled), c " + show(c, u.c, u.c_unit);
+  return "curve: " + std::to_string(n) + " points, q " + show(q_.front(), u.q, u.q_unit) + " .. " +
+         show(q_.back(), u.q, u.q_unit) + ", M " + show(m_.front(), u.f, u.f_unit) + " .. " +
+         show(m_.back(), u.f, u.f_unit) + ", scale " + num(scale) + ", end stiffness " +
+         show(s_lo, u.k, u.k_unit) + " / " + show(s_hi, u.k, u.k_unit) + " (scaled), c " +
+         show(c, u.c, u.c_unit);
 }
 
 ForceLawPtr CurveLaw::scaled(double k_scale, double c_scale) const {
@@ -231,8 +227,7 @@ ForceLawPtr CurveLaw::scaled(double k_scale, double c_scale) const {
 
 // ============================== RangeLimit ==================================
 
-RangeLimit::RangeLimit(double q_min_, double q_max_, double k_lo_, double k_hi_, double c_lo_,
-                       double c_hi_)
+RangeLimit::RangeLimit(double q_min_, double q_max_, double k_lo_, double k_hi_, double c_lo_, double c_hi_)
     : q_min(q_min_), q_max(q_max_), k_lo(k_lo_), k_hi(k_hi_), c_lo(c_lo_), c_hi(c_hi_) {
   const char* law = "range-of-motion limit";
   // Infinite bounds are allowed (no limit on that side); NaN is not.
@@ -270,15 +265,15 @@ double RangeLimit::energy(double q) const {
 
 std::string RangeLimit::describe(bool rotational) const {
   const Units u = units(rotational);
-  return "rom-limit: [" + show(q_min, u.q, u.q_unit) + ", " + show(q_max, u.q, u.q_unit) +
-         "], below k " + show(k_lo, u.k, u.k_unit) + " c " + show(c_lo, u.c, u.c_unit) +
-         ", above k " + show(k_hi, u.k, u.k_unit) + " c " + show(c_hi, u.c, u.c_unit);
+  return "rom-limit: [" + show(q_min, u.q, u.q_unit) + ", " + show(q_max, u.q, u.q_unit) + "], below k " +
+         show(k_lo, u.k, u.k_unit) + " c " + show(c_lo, u.c, u.c_unit) + ", above k " +
+         show(k_hi, u.k, u.k_unit) + " c " + show(c_hi, u.c, u.c_unit);
 }
 
 ForceLawPtr RangeLimit::scaled(double k_scale, double c_scale) const {
   require_scales("range-of-motion limit", k_scale, c_scale);
-  return std::make_shared<RangeLimit>(q_min, q_max, k_lo * k_scale, k_hi * k_scale,
-                                      c_lo * c_scale, c_hi * c_scale);
+  return std::make_shared<RangeLimit>(q_min, q_max, k_lo * k_scale, k_hi * k_scale, c_lo * c_scale,
+                                      c_hi * c_scale);
 }
 
 // ============================== SumLaw ======================================
@@ -325,8 +320,7 @@ ForceLawPtr SumLaw::scaled(double k_scale, double c_scale) const {
 // Ld, so damping = -df/dLd = 0. The elastic part stays -k (L - L0) so that
 // f_elastic = -dE/dL holds everywhere.
 
-TensionOnlyLaw::TensionOnlyLaw(double k_, double c_, double slack_length)
-    : k(k_), c(c_), L0(slack_length) {
+TensionOnlyLaw::TensionOnlyLaw(double k_, double c_, double slack_length) : k(k_), c(c_), L0(slack_length) {
   require_nonneg("tension-only law", "stiffness k", k);
   require_nonneg("tension-only law", "damping c", c);
   require_nonneg("tension-only law", "slack length L0", L0);

@@ -9,18 +9,24 @@ namespace traction {
 
 const char* dof_name(Dof d) {
   switch (d) {
-    case Dof::shear: return "shear";
-    case Dof::axial: return "axial";
-    case Dof::theta: return "theta";
+    case Dof::shear:
+      return "shear";
+    case Dof::axial:
+      return "axial";
+    case Dof::theta:
+      return "theta";
   }
   return "?";
 }
 
 const char* dof_mode_name(DofMode m) {
   switch (m) {
-    case DofMode::locked: return "locked";
-    case DofMode::free: return "free";
-    case DofMode::spring: return "spring";
+    case DofMode::locked:
+      return "locked";
+    case DofMode::free:
+      return "free";
+    case DofMode::spring:
+      return "spring";
   }
   return "?";
 }
@@ -80,8 +86,10 @@ Model::Model(ModelSpec spec) : spec_(std::move(spec)) {
       if (ds.mode == DofMode::spring && ds.law) parts.push_back(ds.law);
       if (ds.mode != DofMode::locked && ds.rom) parts.push_back(std::make_shared<RangeLimit>(*ds.rom));
       ForceLawPtr law;
-      if (parts.size() == 1) law = parts[0];
-      else if (parts.size() > 1) law = std::make_shared<SumLaw>(parts);
+      if (parts.size() == 1)
+        law = parts[0];
+      else if (parts.size() > 1)
+        law = std::make_shared<SumLaw>(parts);
       dof_law_[j][static_cast<int>(d)] = law;
     }
   for (const auto& l : spec_.ligaments) {
@@ -92,8 +100,8 @@ Model::Model(ModelSpec spec) : spec_(std::move(spec)) {
   }
   for (const auto& s : spec_.sensors) {
     const int u = body_index(s.upper), lo = body_index(s.lower);
-    sensors_.push_back({u, lo, to_body(u, s.ai_ref), to_body(u, s.pi_ref), to_body(lo, s.as_ref),
-                        to_body(lo, s.ps_ref)});
+    sensors_.push_back(
+        {u, lo, to_body(u, s.ai_ref), to_body(u, s.pi_ref), to_body(lo, s.as_ref), to_body(lo, s.ps_ref)});
   }
   for (const auto& c : spec_.contacts) {
     const int b = body_index(c.body);

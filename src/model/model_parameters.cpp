@@ -53,11 +53,16 @@ void scale_group(ModelSpec& spec, const std::string& group, double factor) {
     m << "scale factor for group '" << group << "' must be > 0, got " << factor;
     throw std::invalid_argument(m.str());
   }
-  if (group == "rotational") scale_spine_dof(spec, Dof::theta, factor);
-  else if (group == "axial") scale_spine_dof(spec, Dof::axial, factor);
-  else if (group == "tension") scale_spine_dof(spec, Dof::axial, factor, +1);
-  else if (group == "compression") scale_spine_dof(spec, Dof::axial, factor, -1);
-  else if (group == "shear") scale_spine_dof(spec, Dof::shear, factor);
+  if (group == "rotational")
+    scale_spine_dof(spec, Dof::theta, factor);
+  else if (group == "axial")
+    scale_spine_dof(spec, Dof::axial, factor);
+  else if (group == "tension")
+    scale_spine_dof(spec, Dof::axial, factor, +1);
+  else if (group == "compression")
+    scale_spine_dof(spec, Dof::axial, factor, -1);
+  else if (group == "shear")
+    scale_spine_dof(spec, Dof::shear, factor);
   else if (group == "all_disc") {
     for (Dof d : kAllDofs) scale_spine_dof(spec, d, factor);
   } else if (group == "ligament") {
@@ -82,35 +87,53 @@ namespace {
 void set_law_param(DofSpec& d, const std::string& full, const std::string& p, double v) {
   if (p.rfind("rom_", 0) == 0) {
     if (!d.rom) unknown(full, "this DOF has no range-of-motion limit");
-    if (p == "rom_min") d.rom->q_min = v;
-    else if (p == "rom_max") d.rom->q_max = v;
-    else if (p == "rom_k_lo") d.rom->k_lo = v;
-    else if (p == "rom_k_hi") d.rom->k_hi = v;
-    else unknown(full, "ROM parameters are rom_min, rom_max, rom_k_lo, rom_k_hi");
+    if (p == "rom_min")
+      d.rom->q_min = v;
+    else if (p == "rom_max")
+      d.rom->q_max = v;
+    else if (p == "rom_k_lo")
+      d.rom->k_lo = v;
+    else if (p == "rom_k_hi")
+      d.rom->k_hi = v;
+    else
+      unknown(full, "ROM parameters are rom_min, rom_max, rom_k_lo, rom_k_hi");
     return;
   }
   if (!d.law) unknown(full, "this DOF is not spring-loaded");
   if (auto* lin = dynamic_cast<const LinearLaw*>(d.law.get())) {
     LinearLaw l = *lin;
-    if (p == "k") l.k = v;
-    else if (p == "c") l.c = v;
-    else if (p == "q0") l.q0 = v;
-    else unknown(full, "a linear law has k, c, q0");
+    if (p == "k")
+      l.k = v;
+    else if (p == "c")
+      l.c = v;
+    else if (p == "q0")
+      l.q0 = v;
+    else
+      unknown(full, "a linear law has k, c, q0");
     d.law = std::make_shared<LinearLaw>(l.k, l.c, l.q0);
   } else if (auto* bl = dynamic_cast<const BilinearLaw*>(d.law.get())) {
     BilinearLaw l = *bl;
-    if (p == "k_pos") l.k_pos = v;
-    else if (p == "k_neg") l.k_neg = v;
-    else if (p == "k") l.k_pos = l.k_neg = v;
-    else if (p == "c") l.c = v;
-    else if (p == "q0") l.q0 = v;
-    else unknown(full, "a bilinear law has k_pos, k_neg, k, c, q0");
+    if (p == "k_pos")
+      l.k_pos = v;
+    else if (p == "k_neg")
+      l.k_neg = v;
+    else if (p == "k")
+      l.k_pos = l.k_neg = v;
+    else if (p == "c")
+      l.c = v;
+    else if (p == "q0")
+      l.q0 = v;
+    else
+      unknown(full, "a bilinear law has k_pos, k_neg, k, c, q0");
     d.law = std::make_shared<BilinearLaw>(l.k_pos, l.k_neg, l.c, l.q0);
   } else if (auto* cl = dynamic_cast<const CurveLaw*>(d.law.get())) {
     double scale = cl->scale, c = cl->c;
-    if (p == "scale") scale = v;
-    else if (p == "c") c = v;
-    else unknown(full, "a curve law has scale, c");
+    if (p == "scale")
+      scale = v;
+    else if (p == "c")
+      c = v;
+    else
+      unknown(full, "a curve law has scale, c");
     d.law = std::make_shared<CurveLaw>(cl->q_table(), cl->m_table(), c, scale);
   } else {
     unknown(full, "a '" + d.law->kind() + "' law has no settable parameters");
@@ -122,7 +145,8 @@ void set_law_param(DofSpec& d, const std::string& full, const std::string& p, do
 void set_parameter(ModelSpec& spec, const std::string& name, double value) {
   if (!std::isfinite(value)) throw std::invalid_argument("parameter '" + name + "' must be finite");
   const auto dot1 = name.find('.');
-  if (dot1 == std::string::npos) unknown(name, "expected JOINT.DOF.PARAM, ligament.NAME.PARAM or halter.PARAM");
+  if (dot1 == std::string::npos)
+    unknown(name, "expected JOINT.DOF.PARAM, ligament.NAME.PARAM or halter.PARAM");
   const std::string head = name.substr(0, dot1), rest = name.substr(dot1 + 1);
   if (head == "halter") {
     if (rest != "chin_fraction") unknown(name, "the halter has chin_fraction");
@@ -136,10 +160,14 @@ void set_parameter(ModelSpec& spec, const std::string& name, double value) {
   if (head == "ligament") {
     LigamentSpec* l = spec.find_ligament(mid);
     if (!l) unknown(name, "no ligament '" + mid + "'");
-    if (param == "k") l->stiffness = value;
-    else if (param == "c") l->damping = value;
-    else if (param == "slack") l->slack_length = value;
-    else unknown(name, "a ligament has k, c, slack");
+    if (param == "k")
+      l->stiffness = value;
+    else if (param == "c")
+      l->damping = value;
+    else if (param == "slack")
+      l->slack_length = value;
+    else
+      unknown(name, "a ligament has k, c, slack");
     return;
   }
   JointSpec* j = spec.find_joint(head);

@@ -23,9 +23,11 @@ template <class T>
 void check_unique(const std::vector<T>& v, const char* kind, Diagnostics& out) {
   std::map<std::string, const T*> seen;
   for (const auto& x : v) {
-    if (x.name.empty()) out.error(x.loc, kind, "name is empty");
+    if (x.name.empty())
+      out.error(x.loc, kind, "name is empty");
     else if (auto [it, fresh] = seen.emplace(x.name, &x); !fresh)
-      out.error(x.loc, std::string(kind) + " " + q(x.name), "name is used twice, first" + also_at(it->second->loc));
+      out.error(x.loc, std::string(kind) + " " + q(x.name),
+                "name is used twice, first" + also_at(it->second->loc));
   }
 }
 
@@ -40,11 +42,13 @@ void check_body_values(const BodySpec& b, Diagnostics& out) {
   const char* axes[] = {"Ixx", "Iyy", "Izz"};
   for (int i = 0; i < 3; ++i)
     if (!(std::isfinite(b.inertia[i]) && b.inertia[i] >= 0))
-      out.error(b.loc, el, std::string("inertia ") + axes[i] + " must be >= 0 and finite, got " +
-                               format_quantity(b.inertia[i], Dimension::inertia));
+      out.error(b.loc, el,
+                std::string("inertia ") + axes[i] + " must be >= 0 and finite, got " +
+                    format_quantity(b.inertia[i], Dimension::inertia));
   if (std::isfinite(b.inertia[0]) && !(b.inertia[0] > 0))
-    out.error(b.loc, el, "inertia Ixx (the planar one) must be > 0, got " +
-                             format_quantity(b.inertia[0], Dimension::inertia));
+    out.error(
+        b.loc, el,
+        "inertia Ixx (the planar one) must be > 0, got " + format_quantity(b.inertia[0], Dimension::inertia));
 }
 
 void check_base(const ModelSpec& s, Diagnostics& out) {
@@ -69,11 +73,13 @@ std::map<std::string, const JointSpec*> check_parents(const ModelSpec& s, Diagno
     if (!p) out.error(j.loc, el, "parent body " + q(j.parent) + " does not exist");
     if (!c) out.error(j.loc, el, "child body " + q(j.child) + " does not exist");
     if (j.parent == j.child) out.error(j.loc, el, "parent and child are the same body " + q(j.child));
-    if (c && c->is_base) out.error(j.loc, el, "child " + q(j.child) + " is the base body; the base has no parent");
+    if (c && c->is_base)
+      out.error(j.loc, el, "child " + q(j.child) + " is the base body; the base has no parent");
     if (!c) continue;
     if (auto [it, fresh] = parent_of.emplace(j.child, &j); !fresh)
-      out.error(j.loc, el, "body " + q(j.child) + " has two parents: joint " + q(it->second->name) +
-                               also_at(it->second->loc) + " and this one");
+      out.error(j.loc, el,
+                "body " + q(j.child) + " has two parents: joint " + q(it->second->name) +
+                    also_at(it->second->loc) + " and this one");
   }
   return parent_of;
 }
@@ -96,8 +102,14 @@ void check_connected(const ModelSpec& s, const std::map<std::string, const Joint
       cur = it->second->parent;
       const BodySpec* p = const_cast<ModelSpec&>(s).find_body(cur);
       if (!p) break;  // reported by check_parents
-      if (p->is_base || reported.count(cur)) { reached_base = true; break; }  // base, or a loop already reported
-      if (!visited.insert(cur).second) { loop = true; break; }
+      if (p->is_base || reported.count(cur)) {
+        reached_base = true;
+        break;
+      }  // base, or a loop already reported
+      if (!visited.insert(cur).second) {
+        loop = true;
+        break;
+      }
     }
     if (reached_base) continue;
     if (loop) {
@@ -134,10 +146,12 @@ struct LawCheck {
     const auto& qs = c.q_table();
     const auto& ms = c.m_table();
     for (std::size_t i = 1; i < qs.size() && i < ms.size(); ++i) {
-      if (!(qs[i] > qs[i - 1])) bad("curve angles must be strictly increasing (point " + std::to_string(i) + ")");
+      if (!(qs[i] > qs[i - 1]))
+        bad("curve angles must be strictly increasing (point " + std::to_string(i) + ")");
       if (ms[i] < ms[i - 1]) bad("curve moment must be non-decreasing (point " + std::to_string(i) + ")");
     }
-    if (!(std::isfinite(c.scale) && c.scale > 0)) bad("curve scale must be > 0, got " + std::to_string(c.scale));
+    if (!(std::isfinite(c.scale) && c.scale > 0))
+      bad("curve scale must be > 0, got " + std::to_string(c.scale));
     nonneg(c.c, "damping", c_dim);
   }
   void rom(const RangeLimit& r) {
@@ -167,7 +181,8 @@ struct LawCheck {
       for (const auto& p : s->parts()) law(*p);
     } else {
       const LawEval e = f.evaluate(0.0, 0.0);
-      if (!std::isfinite(e.force) || !std::isfinite(e.stiffness)) bad("law '" + f.kind() + "' is not finite at rest");
+      if (!std::isfinite(e.force) || !std::isfinite(e.stiffness))
+        bad("law '" + f.kind() + "' is not finite at rest");
     }
   }
 };
@@ -181,14 +196,19 @@ bool dof_exists(const std::string& kind, Dof d) {
 void check_dof(const JointSpec& j, Dof d, Diagnostics& out) {
   const DofSpec& ds = j.dof(d);
   const bool rot = d == Dof::theta;
-  LawCheck lc{out, ds.loc.line > 0 ? ds.loc : j.loc, "joint " + q(j.name), dof_name(d),
+  LawCheck lc{out,
+              ds.loc.line > 0 ? ds.loc : j.loc,
+              "joint " + q(j.name),
+              dof_name(d),
               rot ? Dimension::rot_stiffness : Dimension::lin_stiffness,
-              rot ? Dimension::rot_damping : Dimension::lin_damping, rot ? Dimension::angle : Dimension::length};
+              rot ? Dimension::rot_damping : Dimension::lin_damping,
+              rot ? Dimension::angle : Dimension::length};
   if (ds.mode != DofMode::locked && !dof_exists(j.kind, d))
     lc.bad("a " + j.kind + " joint has no " + dof_name(d) + " DOF; it must be locked");
   if (ds.mode == DofMode::spring && !ds.law) lc.bad("mode 'spring' needs a force law");
   if (ds.mode != DofMode::spring && ds.law)
-    out.warning(lc.loc, lc.el, "dof " + q(lc.dof) + ": mode '" + dof_mode_name(ds.mode) + "': its law is ignored");
+    out.warning(lc.loc, lc.el,
+                "dof " + q(lc.dof) + ": mode '" + dof_mode_name(ds.mode) + "': its law is ignored");
   if (ds.law) lc.law(*ds.law);
   if (ds.rom) lc.rom(*ds.rom);
 }
@@ -199,9 +219,11 @@ void check_joints(const ModelSpec& s, Diagnostics& out) {
     for (const char* g : kGroups) known = known || j.group == g;
     if (!known)
       out.warning(j.loc, "joint " + q(j.name),
-                  "group " + q(j.group) + " is not one of spine, hip, shoulder, elbow, fixed; parameter "
-                  "groups (--scale) will not include it");
-    if (!finite(j.anchor_ref)) out.error(j.loc, "joint " + q(j.name), "anchor (centre of rotation) must be finite");
+                  "group " + q(j.group) +
+                      " is not one of spine, hip, shoulder, elbow, fixed; parameter "
+                      "groups (--scale) will not include it");
+    if (!finite(j.anchor_ref))
+      out.error(j.loc, "joint " + q(j.name), "anchor (centre of rotation) must be finite");
     for (Dof d : kAllDofs) check_dof(j, d, out);
   }
 }
@@ -227,12 +249,15 @@ void check_ligaments(const ModelSpec& s, Diagnostics& out) {
     need_body(s, l.body_b, "body_b", l.loc, el, out);
     if (l.body_a == l.body_b) out.error(l.loc, el, "body_a and body_b are the same body " + q(l.body_a));
     if (!(std::isfinite(l.stiffness) && l.stiffness > 0))
-      out.error(l.loc, el, "stiffness must be > 0, got " + format_quantity(l.stiffness, Dimension::lin_stiffness));
+      out.error(l.loc, el,
+                "stiffness must be > 0, got " + format_quantity(l.stiffness, Dimension::lin_stiffness));
     if (!(std::isfinite(l.damping) && l.damping >= 0))
       out.error(l.loc, el, "damping must be >= 0, got " + format_quantity(l.damping, Dimension::lin_damping));
     if (l.slack_length && !(std::isfinite(*l.slack_length) && *l.slack_length > 0))
-      out.error(l.loc, el, "slack length must be > 0, got " + format_quantity(*l.slack_length, Dimension::length));
-    if (!finite(l.point_a_ref) || !finite(l.point_b_ref)) out.error(l.loc, el, "points must be finite");
+      out.error(l.loc, el,
+                "slack length must be > 0, got " + format_quantity(*l.slack_length, Dimension::length));
+    if (!finite(l.point_a_ref) || !finite(l.point_b_ref))
+      out.error(l.loc, el, "points must be finite");
     else if (!l.slack_length && (l.point_b_ref - l.point_a_ref).norm() < 1e-9)
       out.error(l.loc, el, "the two points coincide: the ligament has no direction");
   }

@@ -57,8 +57,15 @@ std::string canonical_unit(std::string_view u) {
     const unsigned char ch = static_cast<unsigned char>(u[i]);
     if (ch == 0xC2 && i + 1 < u.size()) {  // UTF-8 '·' (B7) and '²' (B2)
       const unsigned char next = static_cast<unsigned char>(u[i + 1]);
-      if (next == 0xB7) { ++i; continue; }
-      if (next == 0xB2) { out += '2'; ++i; continue; }
+      if (next == 0xB7) {
+        ++i;
+        continue;
+      }
+      if (next == 0xB2) {
+        out += '2';
+        ++i;
+        continue;
+      }
     }
     if (ch == '.' || ch == '*' || ch == '^' || ch == ' ' || ch == '\t') continue;
     out += static_cast<char>(ch);
@@ -102,54 +109,90 @@ std::string expected(Dimension dim) { return a_dim(dim) + " (e.g. " + display_un
 
 const char* dimension_name(Dimension d) {
   switch (d) {
-    case Dimension::length: return "length";
-    case Dimension::angle: return "angle";
-    case Dimension::mass: return "mass";
-    case Dimension::inertia: return "moment of inertia";
-    case Dimension::force: return "force";
-    case Dimension::moment: return "moment";
-    case Dimension::time: return "time";
-    case Dimension::lin_stiffness: return "linear stiffness";
-    case Dimension::rot_stiffness: return "rotational stiffness";
-    case Dimension::lin_damping: return "linear damping";
-    case Dimension::rot_damping: return "rotational damping";
-    case Dimension::dimensionless: return "dimensionless number";
+    case Dimension::length:
+      return "length";
+    case Dimension::angle:
+      return "angle";
+    case Dimension::mass:
+      return "mass";
+    case Dimension::inertia:
+      return "moment of inertia";
+    case Dimension::force:
+      return "force";
+    case Dimension::moment:
+      return "moment";
+    case Dimension::time:
+      return "time";
+    case Dimension::lin_stiffness:
+      return "linear stiffness";
+    case Dimension::rot_stiffness:
+      return "rotational stiffness";
+    case Dimension::lin_damping:
+      return "linear damping";
+    case Dimension::rot_damping:
+      return "rotational damping";
+    case Dimension::dimensionless:
+      return "dimensionless number";
   }
   return "?";
 }
 
 const char* si_unit(Dimension d) {
   switch (d) {
-    case Dimension::length: return "m";
-    case Dimension::angle: return "rad";
-    case Dimension::mass: return "kg";
-    case Dimension::inertia: return "kg.m2";
-    case Dimension::force: return "N";
-    case Dimension::moment: return "Nm";
-    case Dimension::time: return "s";
-    case Dimension::lin_stiffness: return "N/m";
-    case Dimension::rot_stiffness: return "Nm/rad";
-    case Dimension::lin_damping: return "N.s/m";
-    case Dimension::rot_damping: return "Nm.s/rad";
-    case Dimension::dimensionless: return "";
+    case Dimension::length:
+      return "m";
+    case Dimension::angle:
+      return "rad";
+    case Dimension::mass:
+      return "kg";
+    case Dimension::inertia:
+      return "kg.m2";
+    case Dimension::force:
+      return "N";
+    case Dimension::moment:
+      return "Nm";
+    case Dimension::time:
+      return "s";
+    case Dimension::lin_stiffness:
+      return "N/m";
+    case Dimension::rot_stiffness:
+      return "Nm/rad";
+    case Dimension::lin_damping:
+      return "N.s/m";
+    case Dimension::rot_damping:
+      return "Nm.s/rad";
+    case Dimension::dimensionless:
+      return "";
   }
   return "";
 }
 
 const char* display_unit(Dimension d) {
   switch (d) {
-    case Dimension::length: return "mm";
-    case Dimension::angle: return "deg";
-    case Dimension::mass: return "kg";
-    case Dimension::inertia: return "kg.cm2";
-    case Dimension::force: return "N";
-    case Dimension::moment: return "Nm";
-    case Dimension::time: return "s";
-    case Dimension::lin_stiffness: return "N/mm";
-    case Dimension::rot_stiffness: return "Nm/deg";
-    case Dimension::lin_damping: return "N.s/mm";
-    case Dimension::rot_damping: return "Nm.s/deg";
-    case Dimension::dimensionless: return "";
+    case Dimension::length:
+      return "mm";
+    case Dimension::angle:
+      return "deg";
+    case Dimension::mass:
+      return "kg";
+    case Dimension::inertia:
+      return "kg.cm2";
+    case Dimension::force:
+      return "N";
+    case Dimension::moment:
+      return "Nm";
+    case Dimension::time:
+      return "s";
+    case Dimension::lin_stiffness:
+      return "N/mm";
+    case Dimension::rot_stiffness:
+      return "Nm/deg";
+    case Dimension::lin_damping:
+      return "N.s/mm";
+    case Dimension::rot_damping:
+      return "Nm.s/deg";
+    case Dimension::dimensionless:
+      return "";
   }
   return "";
 }

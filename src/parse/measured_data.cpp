@@ -14,7 +14,8 @@ namespace traction {
 std::optional<double> MeasuredData::find(const std::string& position, const std::string& side,
                                          const std::string& segment, double angle_deg) const {
   for (const auto& v : values)
-    if (v.position == position && v.side == side && v.segment == segment && std::abs(v.angle_deg - angle_deg) < 1e-9)
+    if (v.position == position && v.side == side && v.segment == segment &&
+        std::abs(v.angle_deg - angle_deg) < 1e-9)
       return v.change;
   return std::nullopt;
 }

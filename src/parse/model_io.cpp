@@ -53,7 +53,8 @@ ModelSpec read_model_with_state(const std::string& path, Diagnostics& diags, con
   const std::string key = canonical(path);
   for (const auto& p : st.extends_stack)
     if (p == key) {
-      diags.error({path, 0}, "extends", "models extend each other in a cycle (" + join(st.extends_stack) + ")");
+      diags.error({path, 0}, "extends",
+                  "models extend each other in a cycle (" + join(st.extends_stack) + ")");
       return spec;
     }
   st.extends_stack.push_back(key);
@@ -62,11 +63,15 @@ ModelSpec read_model_with_state(const std::string& path, Diagnostics& diags, con
   if (load_xml(ctx, doc, path)) {
     const auto* root = doc.RootElement();
     const std::string r = root->Name();
-    if (r == "robot") read_robot(ctx, root, path, spec, st, opt);
-    else if (r == "traction") read_traction_element(ctx, root, true, spec, st, opt);
+    if (r == "robot")
+      read_robot(ctx, root, path, spec, st, opt);
+    else if (r == "traction")
+      read_traction_element(ctx, root, true, spec, st, opt);
     else
-      diags.error(ctx.loc(root), "", "root element is <" + r + ">; a model file has <robot> (URDF) or "
-                  "<traction> (a derived model)");
+      diags.error(ctx.loc(root), "",
+                  "root element is <" + r +
+                      ">; a model file has <robot> (URDF) or "
+                      "<traction> (a derived model)");
   }
   st.extends_stack.pop_back();
   return spec;

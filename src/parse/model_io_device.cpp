@@ -58,8 +58,9 @@ void validate_device(const DeviceSpec& d, Diagnostics& out) {
     bad("angle_min " + format_quantity(d.angle_min, Dimension::angle) + " is above angle_max " +
         format_quantity(d.angle_max, Dimension::angle));
   if (!(d.force_min >= 0 && d.force_min <= d.force_max))
-    bad("forces must satisfy 0 <= force_min <= force_max, got " + format_quantity(d.force_min, Dimension::force) +
-        " and " + format_quantity(d.force_max, Dimension::force));
+    bad("forces must satisfy 0 <= force_min <= force_max, got " +
+        format_quantity(d.force_min, Dimension::force) + " and " +
+        format_quantity(d.force_max, Dimension::force));
   if (!(std::isfinite(d.pulley_distance) && d.pulley_distance >= 0))
     bad("pulley_distance must be >= 0 (0 = fixed direction), got " +
         format_quantity(d.pulley_distance, Dimension::length));
@@ -70,16 +71,17 @@ void validate_device(const DeviceSpec& d, Diagnostics& out) {
     const std::string pl = "plane '" + p.name + "'";
     if (p.name.empty()) out.error(p.loc, pl, "name is empty");
     for (std::size_t k = 0; k < i; ++k)
-      if (d.planes[k].name == p.name) out.error(p.loc, pl, "name is used twice (also line " +
-                                                std::to_string(d.planes[k].loc.line) + ")");
+      if (d.planes[k].name == p.name)
+        out.error(p.loc, pl, "name is used twice (also line " + std::to_string(d.planes[k].loc.line) + ")");
     if (!(std::isfinite(p.stiffness) && p.stiffness > 0))
-      out.error(p.loc, pl, "stiffness must be > 0, got " + format_quantity(p.stiffness, Dimension::lin_stiffness));
+      out.error(p.loc, pl,
+                "stiffness must be > 0, got " + format_quantity(p.stiffness, Dimension::lin_stiffness));
     if (!(std::isfinite(p.damping) && p.damping >= 0))
       out.error(p.loc, pl, "damping must be >= 0, got " + format_quantity(p.damping, Dimension::lin_damping));
     if (!(std::isfinite(p.friction) && p.friction >= 0))
-      out.error(p.loc, pl, "friction must be >= 0, got " + format_quantity(p.friction, Dimension::dimensionless));
-    if (!(std::abs(p.normal.norm() - 1.0) < 1e-9))
-      out.error(p.loc, pl, "normal must be a unit vector");
+      out.error(p.loc, pl,
+                "friction must be >= 0, got " + format_quantity(p.friction, Dimension::dimensionless));
+    if (!(std::abs(p.normal.norm() - 1.0) < 1e-9)) out.error(p.loc, pl, "normal must be a unit vector");
   }
 }
 
@@ -106,17 +108,23 @@ DeviceSpec read_device_file(const std::string& path, Diagnostics& diags, const L
   io::check_children(ctx, root, label, {"description", "chair", "pull", "limits", "plane"});
   for (const char* once : {"chair", "pull", "limits"}) {
     const auto* e = root->FirstChildElement(once);
-    if (!e) diags.error(d.loc, label, std::string("missing required element <") + once + ">");
+    if (!e)
+      diags.error(d.loc, label, std::string("missing required element <") + once + ">");
     else if (const auto* again = e->NextSiblingElement(once))
       diags.error(ctx.loc(again), label, std::string("only one <") + once + "> is allowed");
   }
   for (const auto* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
     const std::string n = e->Name();
-    if (n == "description") d.description = e->GetText() ? e->GetText() : "";
-    else if (n == "chair") io::read_chair(ctx, e, d);
-    else if (n == "pull") io::read_pull(ctx, e, d);
-    else if (n == "limits") io::read_limits(ctx, e, d);
-    else if (n == "plane") io::read_plane(ctx, e, d);
+    if (n == "description")
+      d.description = e->GetText() ? e->GetText() : "";
+    else if (n == "chair")
+      io::read_chair(ctx, e, d);
+    else if (n == "pull")
+      io::read_pull(ctx, e, d);
+    else if (n == "limits")
+      io::read_limits(ctx, e, d);
+    else if (n == "plane")
+      io::read_plane(ctx, e, d);
   }
   return d;
 }

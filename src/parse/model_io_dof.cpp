@@ -18,9 +18,12 @@ Dimension c_dim(Dof d) { return is_rotational(d) ? Dimension::rot_damping : Dime
 /// What k_pos / k_neg mean for each DOF, for messages.
 std::string side_name(Dof d, bool pos) {
   switch (d) {
-    case Dof::axial: return pos ? "tension stiffness" : "compression stiffness";
-    case Dof::shear: return pos ? "anterior shear stiffness" : "posterior shear stiffness";
-    case Dof::theta: return pos ? "extension stiffness" : "flexion stiffness";
+    case Dof::axial:
+      return pos ? "tension stiffness" : "compression stiffness";
+    case Dof::shear:
+      return pos ? "anterior shear stiffness" : "posterior shear stiffness";
+    case Dof::theta:
+      return pos ? "extension stiffness" : "flexion stiffness";
   }
   return "stiffness";
 }
@@ -102,8 +105,8 @@ ForceLawPtr curve_law(Attrs& a, Dof d, const ReadState& st) {
   if (it == st.curves.end()) {
     std::vector<std::string> known;
     for (const auto& [n, _] : st.curves) known.push_back(n);
-    a.error("dof 'theta': curve '" + *name + "' is not defined (curves: " +
-            (known.empty() ? "none" : join(known)) + ")");
+    a.error("dof 'theta': curve '" + *name +
+            "' is not defined (curves: " + (known.empty() ? "none" : join(known)) + ")");
     return nullptr;
   }
   if (!it->second.ok) return nullptr;  // its problems were reported at the <curve>
@@ -170,12 +173,15 @@ void read_dof(const XmlContext& ctx, const tinyxml2::XMLElement* e, JointSpec& j
   }
   DofSpec ds;
   ds.loc = a.loc();
-  ds.mode = !mode ? DofMode::locked : *mode == "spring" ? DofMode::spring
-                                    : *mode == "free"   ? DofMode::free
-                                                        : DofMode::locked;
+  ds.mode = !mode               ? DofMode::locked
+            : *mode == "spring" ? DofMode::spring
+            : *mode == "free"   ? DofMode::free
+                                : DofMode::locked;
   if (ds.mode == DofMode::spring) ds.law = read_law(a, d, st);
   const auto* rom = e->FirstChildElement("rom");
-  if (rom && rom->NextSiblingElement("rom")) ctx.diags->error(ctx.loc(rom->NextSiblingElement("rom")), label, "more than one <rom> in dof '" + *name + "'");
+  if (rom && rom->NextSiblingElement("rom"))
+    ctx.diags->error(ctx.loc(rom->NextSiblingElement("rom")), label,
+                     "more than one <rom> in dof '" + *name + "'");
   if (rom && ds.mode == DofMode::locked)
     ctx.diags->warning(ctx.loc(rom), label, "dof '" + *name + "' is locked: its <rom> is ignored");
   else if (rom && (ds.law || ds.mode == DofMode::free))

@@ -23,15 +23,18 @@ void read_curve(const XmlContext& ctx, const tinyxml2::XMLElement* e, ReadState&
     Attrs pa(ctx, p, label);
     const auto q = pa.quantity("angle", Dimension::angle, true);
     const auto m = pa.quantity("moment", Dimension::moment, true);
-    if (!q || !m) { ok = false; continue; }
+    if (!q || !m) {
+      ok = false;
+      continue;
+    }
     if (!std::isfinite(*q) || !std::isfinite(*m)) {
       pa.error("point values must be finite");
       ok = false;
       continue;
     }
     if (!c.q.empty() && !(*q > c.q.back())) {
-      pa.error("angles must be strictly increasing: " + format_quantity(*q, Dimension::angle) +
-               " follows " + format_quantity(c.q.back(), Dimension::angle));
+      pa.error("angles must be strictly increasing: " + format_quantity(*q, Dimension::angle) + " follows " +
+               format_quantity(c.q.back(), Dimension::angle));
       ok = false;
     } else if (!c.m.empty() && *m < c.m.back()) {
       pa.error("moment must be non-decreasing (a restoring law): " + format_quantity(*m, Dimension::moment) +
@@ -58,8 +61,8 @@ void read_curve(const XmlContext& ctx, const tinyxml2::XMLElement* e, ReadState&
 
 /// A point given as `at_attr` (reference world) or `offset_attr` (from the
 /// body's centre of mass, world axes); exactly one is required.
-std::optional<Vec2> body_point(Attrs& a, const ModelSpec& spec, const std::string& body,
-                               const char* at_attr, const char* offset_attr) {
+std::optional<Vec2> body_point(Attrs& a, const ModelSpec& spec, const std::string& body, const char* at_attr,
+                               const char* offset_attr) {
   const bool has_at = a.has(at_attr), has_off = a.has(offset_attr);
   if (has_at == has_off) {
     a.text(at_attr, false);
@@ -79,7 +82,10 @@ std::optional<Vec2> body_point(Attrs& a, const ModelSpec& spec, const std::strin
 template <class T>
 void put_named(std::vector<T>& v, T x) {
   for (auto& old : v)
-    if (old.name == x.name) { old = std::move(x); return; }  // a derived model replaces
+    if (old.name == x.name) {
+      old = std::move(x);
+      return;
+    }  // a derived model replaces
   v.push_back(std::move(x));
 }
 
@@ -208,7 +214,8 @@ void read_extends(const XmlContext& ctx, const tinyxml2::XMLElement* t, ModelSpe
                   const LoadOptions& opt) {
   const auto* e = t->FirstChildElement("extends");
   if (!e) {
-    ctx.diags->error(ctx.loc(t), "traction", "a derived model (root <traction>) needs <extends model=\"...\"/>");
+    ctx.diags->error(ctx.loc(t), "traction",
+                     "a derived model (root <traction>) needs <extends model=\"...\"/>");
     return;
   }
   if (const auto* again = e->NextSiblingElement("extends"))
@@ -242,27 +249,33 @@ void read_traction_element(const XmlContext& ctx, const tinyxml2::XMLElement* t,
     spec.name = name;
     spec.loc = ctx.loc(t);
   }
-  check_children(ctx, t, "traction",
-                 derived ? std::initializer_list<const char*>{"description", "extends", "joint", "curve",
-                                                              "ligament", "sensor", "contact", "halter",
-                                                              "parameter", "scale", "set"}
-                         : std::initializer_list<const char*>{"description", "joint", "curve", "ligament",
-                                                              "sensor", "contact", "halter", "parameter"});
+  check_children(
+      ctx, t, "traction",
+      derived ? std::initializer_list<const char*>{"description", "extends", "joint", "curve", "ligament",
+                                                   "sensor", "contact", "halter", "parameter", "scale", "set"}
+              : std::initializer_list<const char*>{"description", "joint", "curve", "ligament", "sensor",
+                                                   "contact", "halter", "parameter"});
   // Curves first: a <dof> may name a curve defined further down.
   for (const auto* e = t->FirstChildElement("curve"); e; e = e->NextSiblingElement("curve"))
     read_curve(ctx, e, st);
   std::set<std::string> joints_seen;
   for (const auto* e = t->FirstChildElement(); e; e = e->NextSiblingElement()) {
     const std::string n = e->Name();
-    if (n == "description") spec.description = e->GetText() ? e->GetText() : "";
+    if (n == "description")
+      spec.description = e->GetText() ? e->GetText() : "";
     else if (n == "joint") {
       read_joint(ctx, e, spec, st, !derived);
       if (e->Attribute("name")) joints_seen.insert(e->Attribute("name"));
-    } else if (n == "ligament") read_ligament(ctx, e, spec);
-    else if (n == "sensor") read_sensor(ctx, e, spec);
-    else if (n == "contact") read_contact(ctx, e, spec);
-    else if (n == "halter") read_halter(ctx, e, spec);
-    else if (n == "parameter") read_parameter(ctx, e, spec);
+    } else if (n == "ligament")
+      read_ligament(ctx, e, spec);
+    else if (n == "sensor")
+      read_sensor(ctx, e, spec);
+    else if (n == "contact")
+      read_contact(ctx, e, spec);
+    else if (n == "halter")
+      read_halter(ctx, e, spec);
+    else if (n == "parameter")
+      read_parameter(ctx, e, spec);
   }
   if (!derived)
     for (const auto& j : spec.joints)
@@ -272,8 +285,10 @@ void read_traction_element(const XmlContext& ctx, const tinyxml2::XMLElement* t,
   // Scales and sets last, in document order, on the complete spec.
   for (const auto* e = t->FirstChildElement(); e; e = e->NextSiblingElement()) {
     const std::string n = e->Name();
-    if (n == "scale" && derived) apply_scale(ctx, e, spec);
-    else if (n == "set" && derived) apply_set(ctx, e, spec);
+    if (n == "scale" && derived)
+      apply_scale(ctx, e, spec);
+    else if (n == "set" && derived)
+      apply_set(ctx, e, spec);
   }
 }
 

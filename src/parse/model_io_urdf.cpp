@@ -62,7 +62,8 @@ urdf::ModelInterfaceSharedPtr parse_with_urdfdom(const std::string& xml, Capture
   try {
     model = urdf::parseURDF(xml);
   } catch (const std::exception& e) {
-    cap.messages.push_back({std::string("urdfdom threw: ") + e.what(), console_bridge::CONSOLE_BRIDGE_LOG_ERROR});
+    cap.messages.push_back(
+        {std::string("urdfdom threw: ") + e.what(), console_bridge::CONSOLE_BRIDGE_LOG_ERROR});
     model.reset();
   }
   console_bridge::restorePreviousOutputHandler();
@@ -71,13 +72,20 @@ urdf::ModelInterfaceSharedPtr parse_with_urdfdom(const std::string& xml, Capture
 
 std::string joint_type_name(int t) {
   switch (t) {
-    case urdf::Joint::REVOLUTE: return "revolute";
-    case urdf::Joint::CONTINUOUS: return "continuous";
-    case urdf::Joint::PRISMATIC: return "prismatic";
-    case urdf::Joint::FLOATING: return "floating";
-    case urdf::Joint::PLANAR: return "planar";
-    case urdf::Joint::FIXED: return "fixed";
-    default: return "unknown";
+    case urdf::Joint::REVOLUTE:
+      return "revolute";
+    case urdf::Joint::CONTINUOUS:
+      return "continuous";
+    case urdf::Joint::PRISMATIC:
+      return "prismatic";
+    case urdf::Joint::FLOATING:
+      return "floating";
+    case urdf::Joint::PLANAR:
+      return "planar";
+    case urdf::Joint::FIXED:
+      return "fixed";
+    default:
+      return "unknown";
   }
 }
 
@@ -247,14 +255,17 @@ JointSpec to_joint(const XmlContext& ctx, const RawJoint& r, const std::map<std:
     j.group = "fixed";
   } else if (j.kind == "revolute" || j.kind == "planar") {
     const V3 ax = r.axis.normalized();
-    const bool along_x = std::abs(ax.x() - 1.0) < 1e-9 || (j.kind == "planar" && std::abs(ax.x() + 1.0) < 1e-9);
+    const bool along_x =
+        std::abs(ax.x() - 1.0) < 1e-9 || (j.kind == "planar" && std::abs(ax.x() + 1.0) < 1e-9);
     if (!along_x)
       ctx.diags->error(r.loc, el, "axis must be '1 0 0' (the model is planar in y-z, rotating about +x)");
     for (Dof d : kAllDofs)
       if (j.kind == "planar" || d == Dof::theta) j.dof(d).mode = DofMode::free;
   } else {
-    ctx.diags->error(r.loc, el, "joint type '" + r.type + "' is not supported (allowed: fixed, "
-                     "revolute, continuous, planar)");
+    ctx.diags->error(r.loc, el,
+                     "joint type '" + r.type +
+                         "' is not supported (allowed: fixed, "
+                         "revolute, continuous, planar)");
   }
   for (auto& d : j.dofs) d.loc = r.loc;
   return j;
@@ -289,8 +300,10 @@ void read_urdf_part(const XmlContext& ctx, const tinyxml2::XMLElement* robot, co
   const RawTree t = model ? from_urdfdom(*model, ctx, robot) : from_tinyxml(ctx, robot);
   for (const auto& [msg, level] : cap.messages) {
     const SourceLoc l = locate_message(msg, t, ctx.loc(robot));
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR) ctx.diags->error(l, "urdf", msg);
-    else ctx.diags->warning(l, "urdf", msg);
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR)
+      ctx.diags->error(l, "urdf", msg);
+    else
+      ctx.diags->warning(l, "urdf", msg);
   }
   if (!model && cap.messages.empty())
     ctx.diags->error(ctx.loc(robot), "urdf", "urdfdom rejected the URDF part");

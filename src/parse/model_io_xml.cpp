@@ -14,8 +14,10 @@ std::string join(const std::vector<std::string>& v) {
 }
 
 void XmlContext::unknown(const SourceLoc& l, const std::string& element, const std::string& msg) const {
-  if (strict) diags->error(l, element, msg + " (strict mode)");
-  else diags->warning(l, element, msg + " (ignored)");
+  if (strict)
+    diags->error(l, element, msg + " (strict mode)");
+  else
+    diags->warning(l, element, msg + " (ignored)");
 }
 
 Attrs::Attrs(const XmlContext& ctx, const tinyxml2::XMLElement* e, std::string label)
@@ -89,13 +91,14 @@ std::optional<Vec2> Attrs::point(const char* name, bool required) {
   double y = 0, z = 0;
   std::string unit;
   if (!two_numbers(v, y, z, unit)) {
-    error("attribute '" + std::string(name) + "': expected 'y z unit' (e.g. '-0.260 1.050 m'), got '" +
-          v + "'");
+    error("attribute '" + std::string(name) + "': expected 'y z unit' (e.g. '-0.260 1.050 m'), got '" + v +
+          "'");
     return std::nullopt;
   }
   const ParsedQuantity q = parse_quantity("1 " + unit, Dimension::length);
   if (!q.error.empty()) {
-    error("attribute '" + std::string(name) + "': '" + v + "': expected 'y z unit' with a length unit (m, mm, cm)");
+    error("attribute '" + std::string(name) + "': '" + v +
+          "': expected 'y z unit' with a length unit (m, mm, cm)");
     return std::nullopt;
   }
   if (!std::isfinite(y) || !std::isfinite(z)) {
@@ -111,7 +114,8 @@ std::optional<Vec2> Attrs::direction(const char* name, bool required) {
   double y = 0, z = 0;
   std::string rest;
   if (!two_numbers(v, y, z, rest) || !rest.empty()) {
-    error("attribute '" + std::string(name) + "': expected a direction 'y z' (plain numbers), got '" + v + "'");
+    error("attribute '" + std::string(name) + "': expected a direction 'y z' (plain numbers), got '" + v +
+          "'");
     return std::nullopt;
   }
   const Vec2 n(y, z);

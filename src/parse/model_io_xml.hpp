@@ -13,8 +13,8 @@
 #include "traction/model/diagnostics.hpp"
 #include "traction/model/geometry.hpp"
 #include "traction/model/model.hpp"
-#include "traction/parse/model_io.hpp"
 #include "traction/model/units.hpp"
+#include "traction/parse/model_io.hpp"
 
 namespace traction::io {
 
@@ -98,8 +98,8 @@ struct ReadState {
 };
 
 /// Reads the URDF part (links and joints) of a <robot> document into `spec`.
-void read_urdf_part(const XmlContext& ctx, const tinyxml2::XMLElement* robot,
-                    const std::string& xml_text, ModelSpec& spec);
+void read_urdf_part(const XmlContext& ctx, const tinyxml2::XMLElement* robot, const std::string& xml_text,
+                    ModelSpec& spec);
 
 /// Reads a <traction> element into `spec` (which already holds the bodies and
 /// joints, from the URDF part or from the model it extends).
@@ -107,8 +107,8 @@ void read_traction_element(const XmlContext& ctx, const tinyxml2::XMLElement* t,
                            ModelSpec& spec, ReadState& st, const LoadOptions& opt);
 
 /// Reads a model file (either kind) into `spec`; used for <extends> too.
-ModelSpec read_model_with_state(const std::string& path, Diagnostics& diags,
-                                const LoadOptions& opt, ReadState& st);
+ModelSpec read_model_with_state(const std::string& path, Diagnostics& diags, const LoadOptions& opt,
+                                ReadState& st);
 
 /// Finds the file an <extends model="..."> names: next to `from_file`, then on
 /// the search path.

@@ -57,7 +57,8 @@ nlohmann::ordered_json calibration_json(const CalibrationProblem& pb, const Cali
     ps.push_back({{"name", r.names[i]},
                   {"initial", r.initial[i]},
                   {"value", r.values[i]},
-                  {"std_error", std::isfinite(r.std_errors[i]) ? nlohmann::ordered_json(r.std_errors[i]) : nlohmann::ordered_json()},
+                  {"std_error", std::isfinite(r.std_errors[i]) ? nlohmann::ordered_json(r.std_errors[i])
+                                                               : nlohmann::ordered_json()},
                   {"lower", r.lower[i]},
                   {"upper", r.upper[i]},
                   {"at_bound", bool(r.at_bound[i])},
@@ -72,22 +73,24 @@ nlohmann::ordered_json calibration_json(const CalibrationProblem& pb, const Cali
   return j;
 }
 
-std::string calibrated_model_xml(const std::string& name, const CalibrationProblem& pb, const CalibrationResult& r,
-                                 const CalibrationRunInfo& info) {
+std::string calibrated_model_xml(const std::string& name, const CalibrationProblem& pb,
+                                 const CalibrationResult& r, const CalibrationRunInfo& info) {
   std::ostringstream c, body;
-  c << "Calibrated against " << info.data << " (" << pb.points.size() << " values: every device, side, segment and "
-    << "angle; C2-C7 totals excluded as sums) on engine '" << info.engine << "', protocol " << info.protocol << ", "
-    << info.force << " N, by `traction calibrate` (NLopt " << r.algorithm << ", " << r.evaluations
+  c << "Calibrated against " << info.data << " (" << pb.points.size()
+    << " values: every device, side, segment and "
+    << "angle; C2-C7 totals excluded as sums) on engine '" << info.engine << "', protocol " << info.protocol
+    << ", " << info.force << " N, by `traction calibrate` (NLopt " << r.algorithm << ", " << r.evaluations
     << " evaluations, " << r.stop_reason << ").\n";
   for (std::size_t i = 0; i < r.names.size(); ++i)
     c << "     " << r.names[i] << " = " << num(r.values[i], 5) << " +- " << num(r.std_errors[i], 2)
       << " (standard error from the Jacobian at the optimum; start " << num(r.initial[i], 5) << ", bounds ["
       << num(r.lower[i]) << ", " << num(r.upper[i]) << "]" << (r.at_bound[i] ? ", AT A BOUND" : "") << ")\n";
-  c << "     RMSE per value before -> after: overall " << mm(r.rmse_before.overall) << " -> " << mm(r.rmse_after.overall)
-    << " mm";
+  c << "     RMSE per value before -> after: overall " << mm(r.rmse_before.overall) << " -> "
+    << mm(r.rmse_after.overall) << " mm";
   for (const char* g : {"inclined", "sitting"})
     if (r.rmse_before.by_group.count(g))
-      c << "; " << g << " " << mm(r.rmse_before.by_group.at(g)) << " -> " << mm(r.rmse_after.by_group.at(g)) << " mm";
+      c << "; " << g << " " << mm(r.rmse_before.by_group.at(g)) << " -> " << mm(r.rmse_after.by_group.at(g))
+        << " mm";
   c << ".\n     Command: " << (info.command_line.empty() ? "(library call)" : info.command_line);
   std::string desc = "Model '" + info.model + "' with parameters fitted to the measured data:";
   for (std::size_t i = 0; i < r.names.size(); ++i) desc += " " + r.names[i] + " " + num(r.values[i], 4);
@@ -113,8 +116,8 @@ std::string write_calibration_report(const std::string& dir, const CalibrationPr
   csv << "device,side,segment,angle_deg,measured_mm,before_mm,after_mm\n";
   for (std::size_t i = 0; i < pb.points.size(); ++i) {
     const auto& p = pb.points[i];
-    csv << p.device << "," << p.side << "," << p.segment << "," << p.angle_deg << "," << p.measured * kMm << ","
-        << r.predicted_before[i] * kMm << "," << r.predicted_after[i] * kMm << "\n";
+    csv << p.device << "," << p.side << "," << p.segment << "," << p.angle_deg << "," << p.measured * kMm
+        << "," << r.predicted_before[i] * kMm << "," << r.predicted_after[i] * kMm << "\n";
   }
   write_file_atomic(dir + "/fit.csv", csv.str());
 
@@ -151,10 +154,12 @@ std::string write_calibration_report(const std::string& dir, const CalibrationPr
 
   std::ostringstream md;
   md << "# Calibration of `" << info.model << "`\n\n"
-     << "Data `" << info.data << "`, " << pb.points.size() << " values (C2–C7 totals excluded: they are sums). Engine `"
-     << info.engine << "`, protocol `" << info.protocol << "`, " << info.force << " N. Bounded least squares with NLopt `"
-     << r.algorithm << "`: " << r.evaluations << " evaluations (each one trial per device × angle), stopped: "
-     << r.stop_reason << "; standard errors from the Jacobian at the optimum (" << r.jacobian_evaluations
+     << "Data `" << info.data << "`, " << pb.points.size()
+     << " values (C2–C7 totals excluded: they are sums). Engine `" << info.engine << "`, protocol `"
+     << info.protocol << "`, " << info.force << " N. Bounded least squares with NLopt `" << r.algorithm
+     << "`: " << r.evaluations
+     << " evaluations (each one trial per device × angle), stopped: " << r.stop_reason
+     << "; standard errors from the Jacobian at the optimum (" << r.jacobian_evaluations
      << " more evaluations), s² = S/(n − p).\n\n"
      << "| parameter | start | fitted | standard error | bounds | at bound |\n|---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < r.names.size(); ++i)
@@ -173,13 +178,14 @@ std::string write_calibration_report(const std::string& dir, const CalibrationPr
       md << "\n";
     }
   }
-  md << "\n## RMSE per value (mm)\n\n| group | before | after |\n|---|---|---|\n| all | " << mm(r.rmse_before.overall)
-     << " | " << mm(r.rmse_after.overall) << " |\n";
+  md << "\n## RMSE per value (mm)\n\n| group | before | after |\n|---|---|---|\n| all | "
+     << mm(r.rmse_before.overall) << " | " << mm(r.rmse_after.overall) << " |\n";
   for (const auto& [g, v] : r.rmse_before.by_group)
     md << "| " << g << " | " << mm(v) << " | " << mm(r.rmse_after.by_group.at(g)) << " |\n";
   md << "\n## Figures\n\n";
   for (const auto& f : figs) md << "![" << f << "](" << f << ")\n\n";
-  md << "## How this was made\n\n```\n" << (info.command_line.empty() ? "(library call)" : info.command_line)
+  md << "## How this was made\n\n```\n"
+     << (info.command_line.empty() ? "(library call)" : info.command_line)
      << "\n```\n\nAll values per point: `fit.csv`; everything else: `calibration.json`. Wall time "
      << num(info.wall_time_s, 3) << " s.\n";
   write_file_atomic(dir + "/report.md", md.str());

@@ -10,8 +10,8 @@
 namespace traction::report {
 
 struct CalibrationRunInfo {
-  std::string model;         ///< the base model's name or file, as given
-  std::string data;          ///< the data file
+  std::string model;  ///< the base model's name or file, as given
+  std::string data;   ///< the data file
   std::string engine, protocol;
   double force = 148;
   std::string command_line;  ///< recorded in the report and the model file
@@ -24,8 +24,8 @@ nlohmann::ordered_json calibration_json(const CalibrationProblem& pb, const Cali
 /// The derived model file: extends `info.model`, applies the fitted values, and
 /// says in a comment what was fitted, how well and how (values with their
 /// standard errors, RMSE before/after, the command, the engine).
-std::string calibrated_model_xml(const std::string& name, const CalibrationProblem& pb, const CalibrationResult& r,
-                                 const CalibrationRunInfo& info);
+std::string calibrated_model_xml(const std::string& name, const CalibrationProblem& pb,
+                                 const CalibrationResult& r, const CalibrationRunInfo& info);
 
 /// Writes calibration.json, fit.csv, report.md and fit_<device>_<side>.svg under
 /// `dir` (atomically). Returns the path of report.md.

@@ -18,8 +18,10 @@ std::string f(double v, int prec = 3) { return fixed(v, prec); }
 std::string fs(double v, int prec = 2) { return fmt(v, prec); }
 std::string pval(double p) {
   char b[48];
-  if (p < 1e-4) std::snprintf(b, sizeof b, "%.1e", p);
-  else std::snprintf(b, sizeof b, "%.4f", p);
+  if (p < 1e-4)
+    std::snprintf(b, sizeof b, "%.1e", p);
+  else
+    std::snprintf(b, sizeof b, "%.4f", p);
   return b;
 }
 
@@ -36,7 +38,8 @@ std::string values_text(const std::vector<std::string>& names, const std::vector
 std::vector<std::pair<std::string, std::string>> device_sides(const std::vector<FitPoint>& pts) {
   std::vector<std::pair<std::string, std::string>> ds;
   for (const auto& p : pts)
-    if (std::find(ds.begin(), ds.end(), std::make_pair(p.device, p.side)) == ds.end()) ds.emplace_back(p.device, p.side);
+    if (std::find(ds.begin(), ds.end(), std::make_pair(p.device, p.side)) == ds.end())
+      ds.emplace_back(p.device, p.side);
   return ds;
 }
 
@@ -65,8 +68,9 @@ nlohmann::ordered_json discovery_json(const DiscoveryResult& r, const DiscoveryR
     }
     x["parameters"] = ps;
     x["interval"] = iv;
-    x["interval_touches_bound"] = std::any_of(e.intervals.begin(), e.intervals.end(),
-                                              [](const Interval& i) { return i.touches_lower || i.touches_upper; });
+    x["interval_touches_bound"] = std::any_of(e.intervals.begin(), e.intervals.end(), [](const Interval& i) {
+      return i.touches_lower || i.touches_upper;
+    });
     x["bootstrap_frequency"] = e.bootstrap_frequency;
     x["round"] = e.round;
     named.push_back(x);
@@ -80,7 +84,8 @@ nlohmann::ordered_json discovery_json(const DiscoveryResult& r, const DiscoveryR
   j["rmse_after_mm"] = r.rmse_after.overall * kMm;
   nlohmann::ordered_json g;
   for (const auto& [k, v] : r.rmse_before.by_group)
-    g[k] = {{"before_mm", v * kMm}, {"after_mm", r.rmse_after.by_group.count(k) ? r.rmse_after.by_group.at(k) * kMm : NAN}};
+    g[k] = {{"before_mm", v * kMm},
+            {"after_mm", r.rmse_after.by_group.count(k) ? r.rmse_after.by_group.at(k) * kMm : NAN}};
   j["rmse_by_group"] = g;
   nlohmann::ordered_json ga;
   for (const auto& [a, v] : r.rmse_angle_before)
@@ -89,7 +94,8 @@ nlohmann::ordered_json discovery_json(const DiscoveryResult& r, const DiscoveryR
   j["chi2_before"] = r.chi2_before;
   j["chi2_after"] = r.chi2_after;
   j["recalibrated"] = nlohmann::ordered_json::object();
-  for (std::size_t i = 0; i < r.recalibrated.size(); ++i) j["recalibrated"][r.recalibrated[i]] = r.recalibrated_values[i];
+  for (std::size_t i = 0; i < r.recalibrated.size(); ++i)
+    j["recalibrated"][r.recalibrated[i]] = r.recalibrated_values[i];
   j["disagreement"] = r.disagreement_words;
   j["stop_reason"] = r.stop_reason;
   auto rounds = nlohmann::ordered_json::array();
@@ -104,7 +110,8 @@ nlohmann::ordered_json discovery_json(const DiscoveryResult& r, const DiscoveryR
     x["dropped"] = rd.dropped;
     x["decision"] = rd.decision;
     auto pairs = nlohmann::ordered_json::array();
-    for (const auto& p : rd.indistinguishable) pairs.push_back({{"a", p.a}, {"b", p.b}, {"cosine", p.cosine}});
+    for (const auto& p : rd.indistinguishable)
+      pairs.push_back({{"a", p.a}, {"b", p.b}, {"cosine", p.cosine}});
     x["indistinguishable"] = pairs;
     auto cs = nlohmann::ordered_json::array();
     for (const auto& c : rd.candidates) {
@@ -135,7 +142,8 @@ nlohmann::ordered_json discovery_json(const DiscoveryResult& r, const DiscoveryR
   return j;
 }
 
-std::string write_discovery_report(const DiscoveryResult& r, const DiscoveryReportInfo& info, const std::string& out) {
+std::string write_discovery_report(const DiscoveryResult& r, const DiscoveryReportInfo& info,
+                                   const std::string& out) {
   const auto& pts = r.points;
   const auto ds = device_sides(pts);
   // ---- CSV ---------------------------------------------------------------------
@@ -144,8 +152,9 @@ std::string write_discovery_report(const DiscoveryResult& r, const DiscoveryRepo
     c << "device,side,segment,angle_deg,measured_mm,before_mm,recalibrated_mm,after_mm,z_before,z_after\n";
     for (std::size_t i = 0; i < pts.size(); ++i)
       c << pts[i].device << "," << pts[i].side << "," << pts[i].segment << "," << pts[i].angle_deg << ","
-        << pts[i].measured * kMm << "," << r.predicted_before[i] * kMm << "," << r.predicted_recalibrated[i] * kMm
-        << "," << r.predicted_after[i] * kMm << "," << (pts[i].measured - r.predicted_before[i]) / pts[i].sigma << ","
+        << pts[i].measured * kMm << "," << r.predicted_before[i] * kMm << ","
+        << r.predicted_recalibrated[i] * kMm << "," << r.predicted_after[i] * kMm << ","
+        << (pts[i].measured - r.predicted_before[i]) / pts[i].sigma << ","
         << (pts[i].measured - r.predicted_after[i]) / pts[i].sigma << "\n";
     write_file_atomic(out + "/residuals.csv", c.str());
     std::ostringstream k;
@@ -154,9 +163,9 @@ std::string write_discovery_report(const DiscoveryResult& r, const DiscoveryRepo
       for (const auto& cd : rd.candidates) {
         k << rd.index << "," << cd.effect << ",";
         for (std::size_t i = 0; i < cd.values.size(); ++i) k << (i ? ";" : "") << cd.values[i];
-        k << "," << cd.score << "," << cd.chi2 << "," << cd.gain << "," << cd.lrt << "," << cd.p << "," << cd.p_holm
-          << "," << cd.aicc << "," << cd.bic << "," << cd.weight << "," << cd.passes << "," << cd.refined << ","
-          << cd.evaluations << "\n";
+        k << "," << cd.score << "," << cd.chi2 << "," << cd.gain << "," << cd.lrt << "," << cd.p << ","
+          << cd.p_holm << "," << cd.aicc << "," << cd.bic << "," << cd.weight << "," << cd.passes << ","
+          << cd.refined << "," << cd.evaluations << "\n";
       }
     write_file_atomic(out + "/candidates.csv", k.str());
   }
@@ -177,7 +186,8 @@ std::string write_discovery_report(const DiscoveryResult& r, const DiscoveryRepo
         b[pts[i].angle_deg] += r.predicted_before[i] * kMm;
         a[pts[i].angle_deg] += r.predicted_after[i] * kMm;
       }
-    auto series = [](const std::string& l, const std::map<double, double>& v, const std::string& col, bool dash) {
+    auto series = [](const std::string& l, const std::map<double, double>& v, const std::string& col,
+                     bool dash) {
       Series s{l, {}, {}, col, dash, true};
       for (auto& [x, y] : v) s.x.push_back(x), s.y.push_back(y);
       return s;
@@ -211,11 +221,13 @@ std::string write_discovery_report(const DiscoveryResult& r, const DiscoveryRepo
   // ---- report ----------------------------------------------------------------------
   std::ostringstream md;
   md << "# Discrepancy discovery: what is `" << info.base << "` missing?\n\n"
-     << "Base model `" << info.base << "`, data `" << info.data << "` (" << r.n << " per-segment values; C2–C7 totals "
+     << "Base model `" << info.base << "`, data `" << info.data << "` (" << r.n
+     << " per-segment values; C2–C7 totals "
      << "not used, they are sums), engine `" << info.engine << "`, protocol `" << info.protocol << "`. Noise "
      << f(r.noise_mm, 2) << " mm per value"
-     << (info.noise_given ? " (given)" : " (default: the seed's Tables 6/14 spread suggests 0.2–1.0 mm per C2–C7 "
-                                         "value, less per segment)")
+     << (info.noise_given ? " (given)"
+                          : " (default: the seed's Tables 6/14 spread suggests 0.2–1.0 mm per C2–C7 "
+                            "value, less per segment)")
      << ". Random seed " << r.seed << ". " << r.evaluations << " simulations of the data grid, "
      << f(r.wall_time_s, 0) << " s.\n\n";
   if (!info.command_line.empty()) md << "Command: `" << info.command_line << "`\n\n";
@@ -233,7 +245,9 @@ std::string write_discovery_report(const DiscoveryResult& r, const DiscoveryRepo
        << (e.bootstrap_frequency < 0.6 ? " (below 60%: tentative)" : "") << ".\n";
   }
   for (const auto& e : r.named)
-    if (e.dropped) md << "- " << e.effect << " was named in round " << e.round << " and later dropped by the backward check.\n";
+    if (e.dropped)
+      md << "- " << e.effect << " was named in round " << e.round
+         << " and later dropped by the backward check.\n";
   if (!any) md << "- Nothing named.\n";
   if (!r.ambiguous.empty()) {
     md << "- Ambiguity set (cannot be told apart by these data):";
@@ -242,8 +256,8 @@ std::string write_discovery_report(const DiscoveryResult& r, const DiscoveryRepo
   }
   md << "- Stopped: " << r.stop_reason << ".\n"
      << "- RMSE per segment value: **" << f(r.rmse_before.overall * kMm) << " mm before, "
-     << f(r.rmse_after.overall * kMm) << " mm after**; χ² " << f(r.chi2_before, 1) << " → " << f(r.chi2_after, 1)
-     << ".\n\n";
+     << f(r.rmse_after.overall * kMm) << " mm after**; χ² " << f(r.chi2_before, 1) << " → "
+     << f(r.chi2_after, 1) << ".\n\n";
   if (!r.recalibrated.empty()) {
     md << "Step 1 recalibrated the base's free parameters:";
     for (std::size_t i = 0; i < r.recalibrated.size(); ++i)
@@ -252,18 +266,20 @@ std::string write_discovery_report(const DiscoveryResult& r, const DiscoveryRepo
   }
   md << "## Where the model disagrees (before)\n\n";
   for (const auto& w : r.disagreement_words) md << "- " << w << "\n";
-  md << "\n| device | side | mean data − model (mm) | model slope (mm/deg) | data slope (mm/deg) | worst | χ² | n |\n"
+  md << "\n| device | side | mean data − model (mm) | model slope (mm/deg) | data slope (mm/deg) | worst | "
+        "χ² | n |\n"
         "|---|---|---|---|---|---|---|---|\n";
   auto rows = [&](const std::vector<DisagreementRow>& rs) {
     for (const auto& x : rs) {
-      md << "| " << x.device << " | " << x.side << " | " << fs(x.mean_residual_mm) << " | " << fs(x.slope_model, 4)
-         << " | " << fs(x.slope_data, 4) << " | ";
+      md << "| " << x.device << " | " << x.side << " | " << fs(x.mean_residual_mm) << " | "
+         << fs(x.slope_model, 4) << " | " << fs(x.slope_data, 4) << " | ";
       for (std::size_t i = 0; i < x.worst_segments.size(); ++i) md << (i ? ", " : "") << x.worst_segments[i];
       md << " | " << f(x.chi2, 1) << " | " << x.n << " |\n";
     }
   };
   rows(r.disagreement_before);
-  md << "\nAfter:\n\n| device | side | mean data − model (mm) | model slope (mm/deg) | data slope (mm/deg) | worst | χ² | n |\n"
+  md << "\nAfter:\n\n| device | side | mean data − model (mm) | model slope (mm/deg) | data slope (mm/deg) | "
+        "worst | χ² | n |\n"
         "|---|---|---|---|---|---|---|---|\n";
   rows(r.disagreement_after);
   md << "\n## RMSE before / after (mm)\n\n| group | before | after |\n|---|---|---|\n| all | "
@@ -276,36 +292,44 @@ std::string write_discovery_report(const DiscoveryResult& r, const DiscoveryRepo
   for (const auto& rd : r.rounds) {
     md << "\n## Round " << rd.index << "\n\nModel under test: base";
     for (const auto& e : rd.included) md << " + " << e;
-    md << " (χ² " << f(rd.chi2, 1) << ", " << rd.parameters << " free parameters, dispersion φ = " << f(rd.dispersion, 2)
-       << "). Decision: " << rd.decision << ".\n\n";
+    md << " (χ² " << f(rd.chi2, 1) << ", " << rd.parameters
+       << " free parameters, dispersion φ = " << f(rd.dispersion, 2) << "). Decision: " << rd.decision
+       << ".\n\n";
     if (!rd.dropped.empty()) {
       md << "Backward check dropped:";
       for (const auto& d : rd.dropped) md << " " << d;
       md << ".\n\n";
     }
-    md << "| rank | effect | fitted | score | Δχ² | LRT/φ | p | p (Holm) | AICc | BIC | weight | passes | fit |\n"
+    md << "| rank | effect | fitted | score | Δχ² | LRT/φ | p | p (Holm) | AICc | BIC | weight | passes | "
+          "fit |\n"
           "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     int k = 1;
     for (const auto& c : rd.candidates)
-      md << "| " << k++ << " | " << c.effect << " | " << values_text(c.parameters, c.values) << (c.on_bound ? " (bound)" : "")
-         << " | " << f(c.score, 1) << " | " << f(c.gain, 1) << " | " << f(c.lrt, 1) << " | " << pval(c.p) << " | "
-         << pval(c.p_holm) << " | " << f(c.aicc, 1) << " | " << f(c.bic, 1) << " | " << f(c.weight, 3) << " | "
-         << (c.passes ? "yes" : "no") << " | " << (c.refined ? std::to_string(c.evaluations) + " evals" : "linearised")
-         << " |\n";
+      md << "| " << k++ << " | " << c.effect << " | " << values_text(c.parameters, c.values)
+         << (c.on_bound ? " (bound)" : "") << " | " << f(c.score, 1) << " | " << f(c.gain, 1) << " | "
+         << f(c.lrt, 1) << " | " << pval(c.p) << " | " << pval(c.p_holm) << " | " << f(c.aicc, 1) << " | "
+         << f(c.bic, 1) << " | " << f(c.weight, 3) << " | " << (c.passes ? "yes" : "no") << " | "
+         << (c.refined ? std::to_string(c.evaluations) + " evals" : "linearised") << " |\n";
     if (!rd.indistinguishable.empty()) {
-      md << "\nSignature pairs these data cannot tell apart (|cosine| > 0.95 after projecting off the free parameters):";
-      for (const auto& p : rd.indistinguishable) md << " " << p.a << "/" << p.b << " (" << f(p.cosine, 3) << ")";
+      md << "\nSignature pairs these data cannot tell apart (|cosine| > 0.95 after projecting off the free "
+            "parameters):";
+      for (const auto& p : rd.indistinguishable)
+        md << " " << p.a << "/" << p.b << " (" << f(p.cosine, 3) << ")";
       md << ".\n";
     }
   }
   md << "\n## Figures\n\n";
   for (const auto& fg : figs) md << "![" << fg << "](" << fg << ")\n\n";
   md << "Files: `summary.json`, `candidates.csv`, `residuals.csv`.\n\n"
-     << "Method (docs/discovery.md): score statistics from one-sided finite-difference signatures (steps adapted "
-        "to the noise) projected off the free parameters; linearised fits, the top candidates refitted with real "
-        "simulations (one parameter: a root-find of the effect's amplitude; several: Gauss–Newton with Broyden "
+     << "Method (docs/discovery.md): score statistics from one-sided finite-difference signatures (steps "
+        "adapted "
+        "to the noise) projected off the free parameters; linearised fits, the top candidates refitted with "
+        "real "
+        "simulations (one parameter: a root-find of the effect's amplitude; several: Gauss–Newton with "
+        "Broyden "
         "secant steps), the others linearised; naming by the boundary-corrected LRT "
-        "(½χ²₀+½χ²₁) with Holm's correction and ΔAICc ≥ 2, on a quasi-likelihood scale φ = max(1, χ²/df) of the best "
+        "(½χ²₀+½χ²₁) with Holm's correction and ΔAICc ≥ 2, on a quasi-likelihood scale φ = max(1, χ²/df) of "
+        "the best "
         "fit; linearised parametric bootstrap; profile-likelihood intervals from real simulations.\n";
   const std::string path = out + "/report.md";
   write_file_atomic(path, md.str());

@@ -18,6 +18,7 @@ struct DiscoveryReportInfo {
 nlohmann::ordered_json discovery_json(const DiscoveryResult& r, const DiscoveryReportInfo& info);
 
 /// Writes everything under `out`; returns the path of report.md.
-std::string write_discovery_report(const DiscoveryResult& r, const DiscoveryReportInfo& info, const std::string& out);
+std::string write_discovery_report(const DiscoveryResult& r, const DiscoveryReportInfo& info,
+                                   const std::string& out);
 
 }  // namespace traction::report

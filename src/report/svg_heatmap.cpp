@@ -12,10 +12,14 @@ namespace {
 std::string esc(const std::string& s) {
   std::string o;
   for (char c : s) {
-    if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else if (c == '&') o += "&amp;";
-    else o += c;
+    if (c == '<')
+      o += "&lt;";
+    else if (c == '>')
+      o += "&gt;";
+    else if (c == '&')
+      o += "&amp;";
+    else
+      o += c;
   }
   return o;
 }
@@ -62,17 +66,19 @@ std::string HeatMap::svg() const {
   for (int pi = 0; pi < static_cast<int>(panels.size()); ++pi) {
     const auto& p = panels[pi];
     const double x0 = L + pi * (pw + gap);
-    o << "<text x='" << x0 + pw / 2 << "' y='" << T - 8 << "' text-anchor='middle' font-size='13'>" << esc(p.title)
-      << "</text>\n";
+    o << "<text x='" << x0 + pw / 2 << "' y='" << T - 8 << "' text-anchor='middle' font-size='13'>"
+      << esc(p.title) << "</text>\n";
     for (int r = 0; r < ny; ++r)
       for (int c = 0; c < nx; ++c) {
-        const double v = (r < static_cast<int>(p.z.size()) && c < static_cast<int>(p.z[r].size())) ? p.z[r][c] : NAN;
+        const double v =
+            (r < static_cast<int>(p.z.size()) && c < static_cast<int>(p.z[r].size())) ? p.z[r][c] : NAN;
         const double x = x0 + c * cw, y = T + (ny - 1 - r) * cell_h;  // first row at the bottom
         const bool ok = std::isfinite(v);
         o << "<rect x='" << x << "' y='" << y << "' width='" << cw << "' height='" << cell_h << "' fill='"
           << (ok ? diverging_colour(v / lim) : std::string("#ddd")) << "' stroke='white'/>\n";
         std::string label = ok ? num(v, decimals) : "–";
-        if (r < static_cast<int>(p.marks.size()) && c < static_cast<int>(p.marks[r].size())) label += p.marks[r][c];
+        if (r < static_cast<int>(p.marks.size()) && c < static_cast<int>(p.marks[r].size()))
+          label += p.marks[r][c];
         const bool dark = ok && std::abs(v / lim) > 0.6;
         o << "<text x='" << x + cw / 2.0 << "' y='" << y + cell_h / 2.0 + 4 << "' text-anchor='middle' "
           << "font-size='10' fill='" << (dark ? "white" : "black") << "'>" << esc(label) << "</text>\n";
@@ -86,7 +92,8 @@ std::string HeatMap::svg() const {
       for (int r = 0; r < ny; ++r)
         o << "<text x='" << x0 - 6 << "' y='" << T + (ny - 1 - r + 0.5) * cell_h + 4 << "' text-anchor='end'>"
           << esc(ycats[r]) << "</text>\n";
-    o << "<text x='" << x0 + pw / 2 << "' y='" << H - 14 << "' text-anchor='middle'>" << esc(xlabel) << "</text>\n";
+    o << "<text x='" << x0 + pw / 2 << "' y='" << H - 14 << "' text-anchor='middle'>" << esc(xlabel)
+      << "</text>\n";
   }
   o << "<text transform='translate(16," << T + ph / 2 << ") rotate(-90)' text-anchor='middle'>" << esc(ylabel)
     << "</text>\n";
@@ -95,15 +102,16 @@ std::string HeatMap::svg() const {
   const int steps = 40;
   for (int i = 0; i < steps; ++i) {
     const double v = 1.0 - 2.0 * (i + 0.5) / steps;
-    o << "<rect x='" << bx << "' y='" << T + i * ph / steps << "' width='" << barw << "' height='" << ph / steps + 0.5
-      << "' fill='" << diverging_colour(v) << "'/>\n";
+    o << "<rect x='" << bx << "' y='" << T + i * ph / steps << "' width='" << barw << "' height='"
+      << ph / steps + 0.5 << "' fill='" << diverging_colour(v) << "'/>\n";
   }
   o << "<rect x='" << bx << "' y='" << T << "' width='" << barw << "' height='" << ph
     << "' fill='none' stroke='black'/>\n";
   for (double f : {1.0, 0.0, -1.0})
     o << "<text x='" << bx + barw + 4 << "' y='" << T + (1 - f) / 2 * ph + 4 << "'>" << num(f * lim, decimals)
       << "</text>\n";
-  o << "<text x='" << bx + barw / 2 << "' y='" << T + ph + 16 << "' text-anchor='middle'>" << esc(unit) << "</text>\n";
+  o << "<text x='" << bx + barw / 2 << "' y='" << T + ph + 16 << "' text-anchor='middle'>" << esc(unit)
+    << "</text>\n";
   o << "</svg>\n";
   return o.str();
 }

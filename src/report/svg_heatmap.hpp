@@ -23,7 +23,7 @@ struct HeatMap {
   std::vector<HeatMapPanel> panels;
   /// Colour scale limit: |z| >= limit gets the full colour. <= 0: the largest |z|.
   double limit = 0.0;
-  int decimals = 2;      ///< digits of the annotated values
+  int decimals = 2;  ///< digits of the annotated values
   int cell_w = 46, cell_h = 34;
   std::string svg() const;
 };

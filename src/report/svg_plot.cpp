@@ -12,10 +12,14 @@ namespace {
 std::string esc(const std::string& s) {
   std::string o;
   for (char c : s) {
-    if (c == '<') o += "&lt;";
-    else if (c == '>') o += "&gt;";
-    else if (c == '&') o += "&amp;";
-    else o += c;
+    if (c == '<')
+      o += "&lt;";
+    else if (c == '>')
+      o += "&gt;";
+    else if (c == '&')
+      o += "&amp;";
+    else
+      o += c;
   }
   return o;
 }
@@ -41,15 +45,24 @@ std::string LinePlot::svg() const {
   double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
   for (const auto& s : series)
     for (std::size_t i = 0; i < s.x.size(); ++i) {
-      x0 = std::min(x0, s.x[i]); x1 = std::max(x1, s.x[i]);
-      y0 = std::min(y0, s.y[i]); y1 = std::max(y1, s.y[i]);
+      x0 = std::min(x0, s.x[i]);
+      x1 = std::max(x1, s.x[i]);
+      y0 = std::min(y0, s.y[i]);
+      y1 = std::max(y1, s.y[i]);
     }
-  if (x0 > x1) { x0 = 0; x1 = 1; y0 = 0; y1 = 1; }
-  y0 = std::min(y0, 0.0); y1 = std::max(y1, 0.0);
+  if (x0 > x1) {
+    x0 = 0;
+    x1 = 1;
+    y0 = 0;
+    y1 = 1;
+  }
+  y0 = std::min(y0, 0.0);
+  y1 = std::max(y1, 0.0);
   if (x1 - x0 < 1e-12) x1 = x0 + 1;
   if (y1 - y0 < 1e-12) y1 = y0 + 1;
   const double pad = 0.05 * (y1 - y0);
-  y0 -= pad; y1 += pad;
+  y0 -= pad;
+  y1 += pad;
   const double L = 70, R = 170, T = 40, B = 55;
   const double pw = width - L - R, ph = height - T - B;
   auto X = [&](double x) { return L + (x - x0) / (x1 - x0) * pw; };
@@ -57,7 +70,8 @@ std::string LinePlot::svg() const {
   std::ostringstream o;
   o << "<svg xmlns='http://www.w3.org/2000/svg' width='" << width << "' height='" << height
     << "' font-family='sans-serif' font-size='12'>\n<rect width='100%' height='100%' fill='white'/>\n";
-  o << "<text x='" << width / 2 << "' y='20' text-anchor='middle' font-size='14'>" << esc(title) << "</text>\n";
+  o << "<text x='" << width / 2 << "' y='20' text-anchor='middle' font-size='14'>" << esc(title)
+    << "</text>\n";
   const double xs = tick_step(x1 - x0), ys = tick_step(y1 - y0);
   for (double t = std::ceil(x0 / xs) * xs; t <= x1 + 1e-9; t += xs)
     o << "<line x1='" << X(t) << "' y1='" << T << "' x2='" << X(t) << "' y2='" << T + ph
@@ -67,10 +81,12 @@ std::string LinePlot::svg() const {
     o << "<line x1='" << L << "' y1='" << Y(t) << "' x2='" << L + pw << "' y2='" << Y(t)
       << "' stroke='#eee'/><text x='" << L - 6 << "' y='" << Y(t) + 4 << "' text-anchor='end'>" << num(t)
       << "</text>\n";
-  o << "<line x1='" << L << "' y1='" << Y(0) << "' x2='" << L + pw << "' y2='" << Y(0) << "' stroke='#999'/>\n";
+  o << "<line x1='" << L << "' y1='" << Y(0) << "' x2='" << L + pw << "' y2='" << Y(0)
+    << "' stroke='#999'/>\n";
   o << "<rect x='" << L << "' y='" << T << "' width='" << pw << "' height='" << ph
     << "' fill='none' stroke='black'/>\n";
-  o << "<text x='" << L + pw / 2 << "' y='" << height - 12 << "' text-anchor='middle'>" << esc(xlabel) << "</text>\n";
+  o << "<text x='" << L + pw / 2 << "' y='" << height - 12 << "' text-anchor='middle'>" << esc(xlabel)
+    << "</text>\n";
   o << "<text transform='translate(16," << T + ph / 2 << ") rotate(-90)' text-anchor='middle'>" << esc(ylabel)
     << "</text>\n";
   int li = 0;
@@ -83,36 +99,45 @@ std::string LinePlot::svg() const {
       for (std::size_t i = 0; i < s.x.size(); ++i)
         o << "<circle cx='" << X(s.x[i]) << "' cy='" << Y(s.y[i]) << "' r='3' fill='" << s.color << "'/>\n";
     const double ly = T + 10 + 18 * li++;
-    o << "<line x1='" << L + pw + 10 << "' y1='" << ly << "' x2='" << L + pw + 34 << "' y2='" << ly << "' stroke='"
-      << s.color << "' stroke-width='2'" << (s.dashed ? " stroke-dasharray='6,4'" : "") << "/><text x='"
-      << L + pw + 40 << "' y='" << ly + 4 << "'>" << esc(s.label) << "</text>\n";
+    o << "<line x1='" << L + pw + 10 << "' y1='" << ly << "' x2='" << L + pw + 34 << "' y2='" << ly
+      << "' stroke='" << s.color << "' stroke-width='2'" << (s.dashed ? " stroke-dasharray='6,4'" : "")
+      << "/><text x='" << L + pw + 40 << "' y='" << ly + 4 << "'>" << esc(s.label) << "</text>\n";
   }
   o << "</svg>\n";
   return o.str();
 }
 
 std::string palette(int i) {
-  static const char* c[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f"};
+  static const char* c[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728",
+                            "#9467bd", "#8c564b", "#e377c2", "#7f7f7f"};
   return c[((i % 8) + 8) % 8];
 }
 
 std::string BarChart::svg() const {
   double y0 = 0, y1 = 0;
   for (const auto& s : series) {
-    for (double v : s.values) { y0 = std::min(y0, v); y1 = std::max(y1, v); }
+    for (double v : s.values) {
+      y0 = std::min(y0, v);
+      y1 = std::max(y1, v);
+    }
     for (double v : s.reference)
-      if (std::isfinite(v)) { y0 = std::min(y0, v); y1 = std::max(y1, v); }
+      if (std::isfinite(v)) {
+        y0 = std::min(y0, v);
+        y1 = std::max(y1, v);
+      }
   }
   if (y1 - y0 < 1e-12) y1 = y0 + 1;
   const double pad = 0.08 * (y1 - y0);
-  y0 -= (y0 < 0 ? pad : 0); y1 += pad;
+  y0 -= (y0 < 0 ? pad : 0);
+  y1 += pad;
   const double L = 70, R = 150, T = 40, B = 45;
   const double pw = width - L - R, ph = height - T - B;
   auto Y = [&](double y) { return T + (y1 - y) / (y1 - y0) * ph; };
   std::ostringstream o;
   o << "<svg xmlns='http://www.w3.org/2000/svg' width='" << width << "' height='" << height
     << "' font-family='sans-serif' font-size='12'>\n<rect width='100%' height='100%' fill='white'/>\n";
-  o << "<text x='" << width / 2 << "' y='20' text-anchor='middle' font-size='14'>" << esc(title) << "</text>\n";
+  o << "<text x='" << width / 2 << "' y='20' text-anchor='middle' font-size='14'>" << esc(title)
+    << "</text>\n";
   const double ys = tick_step(y1 - y0);
   for (double t = std::ceil(y0 / ys) * ys; t <= y1 + 1e-9; t += ys)
     o << "<line x1='" << L << "' y1='" << Y(t) << "' x2='" << L + pw << "' y2='" << Y(t)
@@ -122,19 +147,20 @@ std::string BarChart::svg() const {
   const double gw = pw / std::max<std::size_t>(1, nc), bw = 0.8 * gw / ns;
   for (std::size_t c = 0; c < nc; ++c) {
     const double gx = L + c * gw + 0.1 * gw;
-    o << "<text x='" << gx + 0.4 * gw << "' y='" << T + ph + 16 << "' text-anchor='middle'>" << esc(categories[c])
-      << "</text>\n";
+    o << "<text x='" << gx + 0.4 * gw << "' y='" << T + ph + 16 << "' text-anchor='middle'>"
+      << esc(categories[c]) << "</text>\n";
     for (std::size_t s = 0; s < series.size(); ++s) {
       if (c >= series[s].values.size()) continue;
       const double v = series[s].values[c], x = gx + s * bw;
       o << "<rect x='" << x << "' y='" << std::min(Y(v), Y(0)) << "' width='" << bw * 0.92 << "' height='"
         << std::abs(Y(v) - Y(0)) << "' fill='" << series[s].color << "'/>\n";
       if (c < series[s].reference.size() && std::isfinite(series[s].reference[c]))
-        o << "<rect x='" << x + bw * 0.2 << "' y='" << Y(series[s].reference[c]) - 2 << "' width='" << bw * 0.52
-          << "' height='4' fill='black'/>\n";
+        o << "<rect x='" << x + bw * 0.2 << "' y='" << Y(series[s].reference[c]) - 2 << "' width='"
+          << bw * 0.52 << "' height='4' fill='black'/>\n";
     }
   }
-  o << "<line x1='" << L << "' y1='" << Y(0) << "' x2='" << L + pw << "' y2='" << Y(0) << "' stroke='black'/>\n";
+  o << "<line x1='" << L << "' y1='" << Y(0) << "' x2='" << L + pw << "' y2='" << Y(0)
+    << "' stroke='black'/>\n";
   o << "<rect x='" << L << "' y='" << T << "' width='" << pw << "' height='" << ph
     << "' fill='none' stroke='black'/>\n";
   o << "<text transform='translate(16," << T + ph / 2 << ") rotate(-90)' text-anchor='middle'>" << esc(ylabel)
@@ -165,18 +191,24 @@ std::string spine_picture_svg(const Model& m, const TrialResult& r, const std::s
   o << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H
     << "' font-family='sans-serif' font-size='12'>\n<rect width='100%' height='100%' fill='white'/>\n"
     << "<text x='" << W / 2 << "' y='20' text-anchor='middle' font-size='14'>" << esc(title) << "</text>\n";
-  struct Panel { double x0, y0, w, h, scale; Vec2 centre; const char* label; };
-  const Panel panels[2] = {{10, 40, 400, 540, 520, {-0.12, 1.02}, "whole subject (chair frame)"},
-                           {420, 40, 470, 540, 2600, {-0.185, 1.19}, "cervical spine, enlarged, C7 held in place"}};
+  struct Panel {
+    double x0, y0, w, h, scale;
+    Vec2 centre;
+    const char* label;
+  };
+  const Panel panels[2] = {
+      {10, 40, 400, 540, 520, {-0.12, 1.02}, "whole subject (chair frame)"},
+      {420, 40, 470, 540, 2600, {-0.185, 1.19}, "cervical spine, enlarged, C7 held in place"}};
   Vec2 shift{0, 0};  // added to chair coordinates (the enlarged panel follows C7)
   auto line = [&](const Panel& p, Vec2 a, Vec2 b, const char* col, double w, bool chair_frame = false) {
     auto P = [&](const Vec2& q_W) {
       const Vec2 c = (chair_frame ? q_W : r.scene.world_to_chair(q_W)) + shift;
-      return Vec2(p.x0 + p.w / 2 + (c[0] - p.centre[0]) * p.scale, p.y0 + p.h / 2 - (c[1] - p.centre[1]) * p.scale);
+      return Vec2(p.x0 + p.w / 2 + (c[0] - p.centre[0]) * p.scale,
+                  p.y0 + p.h / 2 - (c[1] - p.centre[1]) * p.scale);
     };
     const Vec2 A = P(a), B = P(b);
-    o << "<line x1='" << A[0] << "' y1='" << A[1] << "' x2='" << B[0] << "' y2='" << B[1] << "' stroke='" << col
-      << "' stroke-width='" << w << "' stroke-linecap='round'/>\n";
+    o << "<line x1='" << A[0] << "' y1='" << A[1] << "' x2='" << B[0] << "' y2='" << B[1] << "' stroke='"
+      << col << "' stroke-width='" << w << "' stroke-linecap='round'/>\n";
   };
   const int c7 = m.body_index("C7");
   auto draw = [&](const Panel& p, const std::vector<Pose2>& poses, const char* col, bool follow_c7) {
@@ -201,8 +233,8 @@ std::string spine_picture_svg(const Model& m, const TrialResult& r, const std::s
     o << "<rect x='" << p.x0 << "' y='" << p.y0 << "' width='" << p.w << "' height='" << p.h
       << "' fill='none' stroke='#ccc'/><text x='" << p.x0 + 6 << "' y='" << p.y0 + 16 << "'>" << p.label
       << "</text>\n";
-    o << "<svg x='" << p.x0 << "' y='" << p.y0 << "' width='" << p.w << "' height='" << p.h << "' viewBox='" << p.x0
-      << " " << p.y0 << " " << p.w << " " << p.h << "'>\n";
+    o << "<svg x='" << p.x0 << "' y='" << p.y0 << "' width='" << p.w << "' height='" << p.h << "' viewBox='"
+      << p.x0 << " " << p.y0 << " " << p.w << " " << p.h << "'>\n";
     for (const auto& pl : r.scene.planes) {  // the chair's planes, in chair coordinates
       const Vec2 c = r.scene.world_to_chair(pl.point_W);
       const Vec2 n = rotate(-r.scene.recline, pl.normal_W), t = rotate(kPi / 2, n);
@@ -216,7 +248,8 @@ std::string spine_picture_svg(const Model& m, const TrialResult& r, const std::s
     o << "</svg>\n";
   }
   o << "<text x='14' y='" << H - 24 << "' fill='#999'>grey: baseline (before traction)</text><text x='14' y='"
-    << H - 8 << "' fill='#1f77b4'>blue: end of traction; red: pull direction; brown: chair planes; anterior to "
+    << H - 8
+    << "' fill='#1f77b4'>blue: end of traction; red: pull direction; brown: chair planes; anterior to "
     << "the right</text>\n</svg>\n";
   return o.str();
 }

@@ -19,8 +19,9 @@ void add_sums_json(nlohmann::ordered_json& j, const SeparationSummary& changes) 
   j["lower_c4c7"] = sides_json(changes.lower);
 }
 
-nlohmann::ordered_json study_json(const std::string& study, const std::string& model, const std::string& engine,
-                                  const std::string& protocol, double ramp_s, double hold_s) {
+nlohmann::ordered_json study_json(const std::string& study, const std::string& model,
+                                  const std::string& engine, const std::string& protocol, double ramp_s,
+                                  double hold_s) {
   nlohmann::ordered_json js;
   js["study"] = study;
   js["model"] = model;
@@ -40,7 +41,8 @@ nlohmann::ordered_json summary_json(const TrialResult& r) {
   j["dt_s"] = r.dt;
   j["substeps"] = r.substeps;
   nlohmann::ordered_json seg;
-  for (std::size_t i = 0; i < r.changes.names.size(); ++i) seg[r.changes.names[i]] = sides_json(r.changes.segments[i]);
+  for (std::size_t i = 0; i < r.changes.names.size(); ++i)
+    seg[r.changes.names[i]] = sides_json(r.changes.segments[i]);
   j["segments"] = seg;
   add_sums_json(j, r.changes);
   j["movement"] = {{"head_displacement_mm", r.movement.head_displacement * kMm},
@@ -48,7 +50,8 @@ nlohmann::ordered_json summary_json(const TrialResult& r) {
                    {"c2_rotation_deg", rad2deg(r.movement.c2_rotation)},
                    {"trunk_lean_deg", rad2deg(r.movement.trunk_lean)},
                    {"left_backrest", r.movement.left_backrest}};
-  j["end_state"] = {{"max_body_speed_mm_s", r.max_body_speed_end * kMm}, {"fastest_body", r.fastest_body_end}};
+  j["end_state"] = {{"max_body_speed_mm_s", r.max_body_speed_end * kMm},
+                    {"fastest_body", r.fastest_body_end}};
   j["settle"] = {{"time_s", r.settle_time_s},
                  {"max_body_speed_mm_s", r.max_body_speed_settle * kMm},
                  {"fastest_body", r.fastest_body_settle},
@@ -85,7 +88,8 @@ void write_trial_outputs(const std::string& dir, const Model& m, const TrialResu
   write_file_atomic(dir + "/series.csv", series_csv(r));
   LinePlot p;
   std::ostringstream t;
-  t << r.model << ", " << r.device << " " << rad2deg(r.angle) << " deg, " << r.force << " N (" << r.engine << ")";
+  t << r.model << ", " << r.device << " " << rad2deg(r.angle) << " deg, " << r.force << " N (" << r.engine
+    << ")";
   p.title = "C2-C7 separation change: " + t.str();
   p.xlabel = "time since start of traction (s)";
   p.ylabel = "change of disc space, C2-C7 sum (mm)";

@@ -13,8 +13,9 @@ nlohmann::ordered_json sides_json(const SidePair& p);
 void add_sums_json(nlohmann::ordered_json& j, const SeparationSummary& changes);
 /// The head of a study's results.json: study, model, engine and
 /// protocol {name, ramp_s, hold_s}.
-nlohmann::ordered_json study_json(const std::string& study, const std::string& model, const std::string& engine,
-                                  const std::string& protocol, double ramp_s, double hold_s);
+nlohmann::ordered_json study_json(const std::string& study, const std::string& model,
+                                  const std::string& engine, const std::string& protocol, double ramp_s,
+                                  double hold_s);
 /// The summary of issue 3 in report units (mm, deg, N, s).
 nlohmann::ordered_json summary_json(const TrialResult& r);
 /// Time series: t_s, force_N, hip_deg, then <seg>_anterior_mm, <seg>_posterior_mm

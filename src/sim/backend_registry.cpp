@@ -40,8 +40,8 @@ std::unique_ptr<Backend> make_backend(const std::string& name) {
     if (it == registry().end()) {
       std::string known;
       for (const auto& [n, e] : registry()) known += (known.empty() ? "" : ", ") + n;
-      throw std::runtime_error("unknown engine '" + name + "' (known: " + (known.empty() ? "none registered" : known) +
-                               ")");
+      throw std::runtime_error("unknown engine '" + name +
+                               "' (known: " + (known.empty() ? "none registered" : known) + ")");
     }
     if (!it->second.factory) throw std::runtime_error(it->second.unavailable);
     f = it->second.factory;

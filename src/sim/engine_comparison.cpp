@@ -41,8 +41,8 @@ ConfigurationAgreement compare_engines(const TrialSpec& trial, const std::vector
   if (engines.size() < 2) throw std::invalid_argument("compare_engines needs at least two engines");
   ConfigurationAgreement c;
   std::ostringstream label;
-  label << trial.model->name() << " " << trial.device.name << " " << rad2deg(trial.angle) << " deg " << trial.force
-        << " N";
+  label << trial.model->name() << " " << trial.device.name << " " << rad2deg(trial.angle) << " deg "
+        << trial.force << " N";
   c.label = label.str();
   for (std::size_t e = 0; e < engines.size(); ++e) {
     TrialSpec t = trial;

@@ -17,9 +17,7 @@ double LoadProfile::fraction(double t) const {
   return ramp_s > 0 ? std::min(1.0, tc / ramp_s) : 1.0;
 }
 
-double LoadProfile::duration() const {
-  return kind == Kind::ramp_hold ? ramp_s + hold_s : cycles * period_s;
-}
+double LoadProfile::duration() const { return kind == Kind::ramp_hold ? ramp_s + hold_s : cycles * period_s; }
 
 Protocol protocol_by_name(const std::string& name) {
   Protocol p;
@@ -72,7 +70,8 @@ void check_ranges(const TrialSpec& t, std::vector<std::string>& warnings) {
     msg << (msg.tellp() > 0 ? "; " : "") << "traction force " << t.force << " N is outside device '" << d.name
         << "' range [" << d.force_min << ", " << d.force_max << "] N";
   if (msg.tellp() == 0) return;
-  if (!t.allow_out_of_range) throw std::invalid_argument(msg.str() + " (use allow_out_of_range / --allow-out-of-range)");
+  if (!t.allow_out_of_range)
+    throw std::invalid_argument(msg.str() + " (use allow_out_of_range / --allow-out-of-range)");
   warnings.push_back(msg.str());
 }
 
@@ -81,13 +80,14 @@ void check_ranges(const TrialSpec& t, std::vector<std::string>& warnings) {
 void check_state(const Model& m, const Scene& sc, const SimState& s) {
   for (int b = 0; b < m.body_count(); ++b) {
     const BodyState& B = s.bodies[b];
-    const bool finite = B.pose.p.allFinite() && std::isfinite(B.pose.theta) && B.v.allFinite() && std::isfinite(B.omega);
+    const bool finite =
+        B.pose.p.allFinite() && std::isfinite(B.pose.theta) && B.v.allFinite() && std::isfinite(B.omega);
     if (finite && (B.pose.p - sc.vertex_W).norm() < 2.0) continue;
     std::ostringstream e;
     e << "simulation diverged at t = " << s.t << " s: body '" << m.body(b).name << "' "
-      << (finite ? "left the 2 m box around the chair" : "has a non-finite state") << ": position (" << B.pose.p.x()
-      << ", " << B.pose.p.y() << ") m, angle " << B.pose.theta << " rad, velocity (" << B.v.x() << ", " << B.v.y()
-      << ") m/s, angular velocity " << B.omega << " rad/s";
+      << (finite ? "left the 2 m box around the chair" : "has a non-finite state") << ": position ("
+      << B.pose.p.x() << ", " << B.pose.p.y() << ") m, angle " << B.pose.theta << " rad, velocity ("
+      << B.v.x() << ", " << B.v.y() << ") m/s, angular velocity " << B.omega << " rad/s";
     throw DivergenceError(e.str());
   }
 }
@@ -102,14 +102,18 @@ struct Averager {
   }
   std::vector<SidePair> mean() const {
     std::vector<SidePair> m = sum;
-    for (auto& x : m) { x.anterior /= n; x.posterior /= n; }
+    for (auto& x : m) {
+      x.anterior /= n;
+      x.posterior /= n;
+    }
     return m;
   }
 };
 
 std::vector<SidePair> difference(const std::vector<SidePair>& a, const std::vector<SidePair>& b) {
   std::vector<SidePair> d(a.size());
-  for (std::size_t i = 0; i < a.size(); ++i) d[i] = {a[i].anterior - b[i].anterior, a[i].posterior - b[i].posterior};
+  for (std::size_t i = 0; i < a.size(); ++i)
+    d[i] = {a[i].anterior - b[i].anterior, a[i].posterior - b[i].posterior};
   return d;
 }
 
@@ -153,7 +157,8 @@ TrialResult run_trial(const TrialSpec& spec, const ProgressFn& progress) {
 
   const double dt = spec.protocol.dt;
   const int n_settle_min = static_cast<int>(std::lround(spec.protocol.settle_s / dt));
-  const int n_settle_max = std::max(n_settle_min, static_cast<int>(std::lround(spec.protocol.settle_max_s / dt)));
+  const int n_settle_max =
+      std::max(n_settle_min, static_cast<int>(std::lround(spec.protocol.settle_max_s / dt)));
   const int n_base = std::max(1, static_cast<int>(std::lround(spec.protocol.baseline_window_s / dt)));
   const int n_trial = static_cast<int>(std::lround(spec.protocol.profile.duration() / dt));
   const int n_meas = std::max(1, static_cast<int>(std::lround(spec.protocol.measure_window_s / dt)));
@@ -177,7 +182,8 @@ TrialResult run_trial(const TrialSpec& spec, const ProgressFn& progress) {
     ring[k % n_base] = disc_heights(m, sim->state());
     ring_speed[k % n_base] = fastest(m, sim->state());
     if (ring_speed[k % n_base].second > spec.protocol.rest_speed) last_fast = k;
-    if (progress && k % report_every == 0) progress(std::min(double(k) / n_total, double(n_settle_min) / n_total), sim->state().t);
+    if (progress && k % report_every == 0)
+      progress(std::min(double(k) / n_total, double(n_settle_min) / n_total), sim->state().t);
     ++k;
     if (k >= n_settle_max || (k >= n_settle_min && k - 1 - last_fast >= n_base)) break;
   }
@@ -195,9 +201,9 @@ TrialResult run_trial(const TrialSpec& spec, const ProgressFn& progress) {
   r.settled = r.max_body_speed_settle <= spec.protocol.rest_speed;
   if (!r.settled && n_settle_max > n_settle_min) {
     std::ostringstream w;
-    w << "not at rest after settling for " << r.settle_time_s << " s (settle_max_s): body '" << r.fastest_body_settle
-      << "' moved at " << r.max_body_speed_settle * 1e3 << " mm/s in the baseline window (rest_speed "
-      << spec.protocol.rest_speed * 1e3 << " mm/s)";
+    w << "not at rest after settling for " << r.settle_time_s << " s (settle_max_s): body '"
+      << r.fastest_body_settle << "' moved at " << r.max_body_speed_settle * 1e3
+      << " mm/s in the baseline window (rest_speed " << spec.protocol.rest_speed * 1e3 << " mm/s)";
     r.warnings.push_back(w.str());
   }
   r.baseline = base.mean();

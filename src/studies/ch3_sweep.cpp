@@ -7,12 +7,12 @@
 
 #include "report/atomic_file.hpp"
 #include "report/report_format.hpp"
-#include "studies/study_batch.hpp"
 #include "report/svg_heatmap.hpp"
 #include "report/svg_plot.hpp"
 #include "report/trial_output.hpp"
-#include "traction/sim/batch.hpp"
+#include "studies/study_batch.hpp"
 #include "traction/parse/model_io.hpp"
+#include "traction/sim/batch.hpp"
 
 namespace traction::report {
 
@@ -98,7 +98,9 @@ std::string write_ch3_sweep_report(const Ch3SweepOptions& o, const Ch3SweepResul
     const auto* c = r.find(dev, a, f);
     return c ? side_of(c->changes.c2c7, side) * kMm : NAN;
   };
-  auto diff = [&](int side, double a, double f) { return value("inclined", side, a, f) - value("sitting", side, a, f); };
+  auto diff = [&](int side, double a, double f) {
+    return value("inclined", side, a, f) - value("sitting", side, a, f);
+  };
 
   // ---- numbers --------------------------------------------------------------
   std::ostringstream csv;
@@ -106,8 +108,8 @@ std::string write_ch3_sweep_report(const Ch3SweepOptions& o, const Ch3SweepResul
   for (const auto& c : r.cells)
     for (int side = 0; side < 2; ++side) {
       for (std::size_t i = 0; i < c.changes.names.size(); ++i)
-        csv << c.device << "," << c.angle_deg << "," << c.force << "," << kSides[side] << "," << c.changes.names[i]
-            << "," << side_of(c.changes.segments[i], side) * kMm << "\n";
+        csv << c.device << "," << c.angle_deg << "," << c.force << "," << kSides[side] << ","
+            << c.changes.names[i] << "," << side_of(c.changes.segments[i], side) * kMm << "\n";
       csv << c.device << "," << c.angle_deg << "," << c.force << "," << kSides[side] << ",C27,"
           << side_of(c.changes.c2c7, side) * kMm << "\n";
     }
@@ -115,8 +117,8 @@ std::string write_ch3_sweep_report(const Ch3SweepOptions& o, const Ch3SweepResul
   std::ostringstream ccsv;
   ccsv << "angle_deg,force_N,inclined_posterior_mm,sitting_posterior_mm,difference_mm,pass\n";
   for (const auto& k : r.check1)
-    ccsv << k.angle_deg << "," << k.force << "," << k.inclined_posterior * kMm << "," << k.sitting_posterior * kMm
-         << "," << k.difference() * kMm << "," << (k.pass() ? 1 : 0) << "\n";
+    ccsv << k.angle_deg << "," << k.force << "," << k.inclined_posterior * kMm << ","
+         << k.sitting_posterior * kMm << "," << k.difference() * kMm << "," << (k.pass() ? 1 : 0) << "\n";
   write_file_atomic(o.out + "/check1.csv", ccsv.str());
   nlohmann::ordered_json js = study_json("ch3-sweep", r.model, r.engine, r.protocol, r.ramp_s, r.hold_s);
   js["angles_deg"] = r.angles_deg;
@@ -142,11 +144,12 @@ std::string write_ch3_sweep_report(const Ch3SweepOptions& o, const Ch3SweepResul
                    {"sitting_posterior_mm", k.sitting_posterior * kMm},
                    {"difference_mm", k.difference() * kMm},
                    {"pass", k.pass()}});
-  js["check1"] = {{"statement", "inclined posterior C2-C7 > sitting at every angle and force (spec §9 check 1)"},
-                  {"passed_cells", r.check1_passed},
-                  {"cells", static_cast<int>(r.check1.size())},
-                  {"pass", r.check1_pass()},
-                  {"per_cell", chk}};
+  js["check1"] = {
+      {"statement", "inclined posterior C2-C7 > sitting at every angle and force (spec §9 check 1)"},
+      {"passed_cells", r.check1_passed},
+      {"cells", static_cast<int>(r.check1.size())},
+      {"pass", r.check1_pass()},
+      {"per_cell", chk}};
   js["total_wall_time_s"] = r.total_wall_time_s;
   write_file_atomic(o.out + "/results.json", js.dump(2) + "\n");
 
@@ -179,8 +182,10 @@ std::string write_ch3_sweep_report(const Ch3SweepOptions& o, const Ch3SweepResul
       h.panels.push_back(p);
     }
     fig(std::string("heatmap_") + kSides[side] + ".svg", h.svg(),
-        std::string("C2–C7 ") + kSides[side] + " change over angle × force, inclined (left) and sitting (right), "
-            "one colour scale (seed Fig. " + (side ? "28" : "27") + ").");
+        std::string("C2–C7 ") + kSides[side] +
+            " change over angle × force, inclined (left) and sitting (right), "
+            "one colour scale (seed Fig. " +
+            (side ? "28" : "27") + ").");
   }
   {
     HeatMap h;
@@ -249,8 +254,8 @@ std::string write_ch3_sweep_report(const Ch3SweepOptions& o, const Ch3SweepResul
   // ---- report -------------------------------------------------------------------
   std::ostringstream md;
   md << "# Chapter 3 sweep: traction angle × force, inclined vs sitting\n\n"
-     << "Model `" << r.model << "` on engine `" << r.engine << "`, protocol `" << r.protocol << "` (" << plain(r.ramp_s)
-     << " s linear ramp, " << plain(r.hold_s) << " s hold), traction angles";
+     << "Model `" << r.model << "` on engine `" << r.engine << "`, protocol `" << r.protocol << "` ("
+     << plain(r.ramp_s) << " s linear ramp, " << plain(r.hold_s) << " s hold), traction angles";
   for (double a : r.angles_deg) md << " " << angle_label(a);
   md << ", forces";
   for (double f : r.forces) md << " " << plain(f);
@@ -258,13 +263,14 @@ std::string write_ch3_sweep_report(const Ch3SweepOptions& o, const Ch3SweepResul
      << "(ΔC23 + … + ΔC67) of during − before traction, mm; + opens the disc space.\n\n";
   md << "## Summary\n\n";
   md << "- **Spec §9 check 1** (inclined posterior C2–C7 > sitting at every angle and force): **"
-     << (r.check1_pass() ? "PASS" : "FAIL") << "**, " << r.check1_passed << " of " << r.check1.size() << " cells.";
+     << (r.check1_pass() ? "PASS" : "FAIL") << "**, " << r.check1_passed << " of " << r.check1.size()
+     << " cells.";
   if (!r.check1.empty()) {
     const Ch3CheckCell* worst = &r.check1.front();
     for (const auto& k : r.check1)
       if (k.difference() < worst->difference()) worst = &k;
-    md << " Smallest margin " << fmt(worst->difference() * kMm, 3) << " mm at " << angle_label(worst->angle_deg)
-       << ", " << force_label(worst->force) << ".";
+    md << " Smallest margin " << fmt(worst->difference() * kMm, 3) << " mm at "
+       << angle_label(worst->angle_deg) << ", " << force_label(worst->force) << ".";
     if (!r.check1_pass()) {
       md << " Failing cells:";
       for (const auto& k : r.check1)
@@ -277,7 +283,8 @@ std::string write_ch3_sweep_report(const Ch3SweepOptions& o, const Ch3SweepResul
     int ant_more = 0;
     for (double a : r.angles_deg)
       for (double f : r.forces) ant_more += diff(0, a, f) > 0;
-    md << "- Anterior C2–C7: inclined − sitting > 0 (the sitting position ends more closed anteriorly; the seed: "
+    md << "- Anterior C2–C7: inclined − sitting > 0 (the sitting position ends more closed anteriorly; the "
+          "seed: "
           "\"always compressed further in the sitting position\") at "
        << ant_more << " of " << r.check1.size() << " cells.\n";
   }
@@ -292,8 +299,8 @@ std::string write_ch3_sweep_report(const Ch3SweepOptions& o, const Ch3SweepResul
           hi = std::max(hi, v);
           neg += v < 0;
         }
-      md << "- " << dev << ", " << kSides[side] << ": " << fmt(lo) << " to " << fmt(hi) << " mm; negative (closing) at "
-         << neg << " of " << r.check1.size() << " cells.\n";
+      md << "- " << dev << ", " << kSides[side] << ": " << fmt(lo) << " to " << fmt(hi)
+         << " mm; negative (closing) at " << neg << " of " << r.check1.size() << " cells.\n";
     }
   md << "\n## Check 1 per cell (inclined − sitting posterior C2–C7, mm; ✗ = fails)\n\n| angle |";
   for (double f : r.forces) md << " " << force_label(f) << " |";
@@ -341,16 +348,21 @@ std::string write_ch3_sweep_report(const Ch3SweepOptions& o, const Ch3SweepResul
       md << "| " << angle_label(a) << " |";
       for (double f : r.forces) {
         const auto* c = r.find(dev, a, f);
-        md << " " << fmt(rad2deg(c->movement.trunk_lean), 1) << (c->movement.left_backrest ? "*" : "") << " |";
+        md << " " << fmt(rad2deg(c->movement.trunk_lean), 1) << (c->movement.left_backrest ? "*" : "")
+           << " |";
       }
       md << "\n";
     }
   }
-  md << "\n## Figures\n\nHow to read the heat maps: rows are traction angles (10° at the bottom), columns forces; each "
-        "cell is coloured on one scale shared by its panels (blue closing, white zero, red opening) and carries its "
+  md << "\n## Figures\n\nHow to read the heat maps: rows are traction angles (10° at the bottom), columns "
+        "forces; each "
+        "cell is coloured on one scale shared by its panels (blue closing, white zero, red opening) and "
+        "carries its "
         "value in mm. The line families show the same numbers against force, one line per angle.\n\n";
   md << figure_list(figs);
-  md << how_made_section(o.command_line, "`results.csv` (per segment and C2–C7), `check1.csv` and `results.json`", o.write_trials, r.total_wall_time_s, wall_times(r.cells));
+  md << how_made_section(o.command_line,
+                         "`results.csv` (per segment and C2–C7), `check1.csv` and `results.json`",
+                         o.write_trials, r.total_wall_time_s, wall_times(r.cells));
   write_file_atomic(o.out + "/report.md", md.str());
   return o.out + "/report.md";
 }

@@ -9,11 +9,11 @@
 // the trials and returns the numbers; write_ch3_sweep_report writes the report
 // directory; run_ch3_sweep_study does both.
 #pragma once
-#include "studies/study_batch.hpp"
 #include <functional>
 #include <optional>
 #include <string>
 #include <vector>
+#include "studies/study_batch.hpp"
 
 #include "traction/sim/trial.hpp"
 
@@ -65,8 +65,6 @@ struct Ch3SweepResult {
   /// The cell of a device/angle/force; nullptr if none.
   const Ch3SweepCell* find(const std::string& device, double angle_deg, double force) const;
 };
-
-
 
 /// Runs the trials (run_trials with o.jobs threads; progress after each trial)
 /// and, if o.write_trials, writes each trial's outputs under o.out/trials/.

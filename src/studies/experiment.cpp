@@ -6,11 +6,11 @@
 
 #include "report/atomic_file.hpp"
 #include "report/report_format.hpp"
-#include "studies/study_batch.hpp"
 #include "report/svg_plot.hpp"
 #include "report/trial_output.hpp"
-#include "traction/sim/batch.hpp"
+#include "studies/study_batch.hpp"
 #include "traction/parse/model_io.hpp"
+#include "traction/sim/batch.hpp"
 
 namespace traction::report {
 
@@ -26,7 +26,8 @@ std::string fmt_u(double v, int prec = 3) {
 
 }  // namespace
 
-const GridCell* ExperimentResults::find(const std::string& model, const std::string& device, double angle) const {
+const GridCell* ExperimentResults::find(const std::string& model, const std::string& device,
+                                        double angle) const {
   for (const auto& c : cells)
     if (c.model == model && c.device == device && std::abs(c.angle_deg - angle) < 1e-9) return &c;
   return nullptr;
@@ -87,11 +88,12 @@ std::string write_experiment_report(const ExperimentStudyOptions& o, const Exper
   for (const auto& c : res.cells) {
     for (int side = 0; side < 2; ++side) {
       for (std::size_t i = 0; i < names.size(); ++i)
-        csv << c.model << "," << c.device << "," << c.angle_deg << "," << kSides[side] << "," << names[i] << ","
-            << side_of(c.r.changes.segments[i], side) * kMm << "," << measured(c.device, side, names[i], c.angle_deg)
-            << "\n";
+        csv << c.model << "," << c.device << "," << c.angle_deg << "," << kSides[side] << "," << names[i]
+            << "," << side_of(c.r.changes.segments[i], side) * kMm << ","
+            << measured(c.device, side, names[i], c.angle_deg) << "\n";
       csv << c.model << "," << c.device << "," << c.angle_deg << "," << kSides[side] << ",C27,"
-          << side_of(c.r.changes.c2c7, side) * kMm << "," << measured(c.device, side, "C27", c.angle_deg) << "\n";
+          << side_of(c.r.changes.c2c7, side) * kMm << "," << measured(c.device, side, "C27", c.angle_deg)
+          << "\n";
     }
     jt.push_back(summary_json(c.r));
   }
@@ -124,10 +126,10 @@ std::string write_experiment_report(const ExperimentStudyOptions& o, const Exper
     std::vector<std::string> segs;
     SidePair SeparationSummary::*field;
   };
-  const std::vector<Measure> measures = {{"c2c7", "C2-C7", {"C27"}, &SeparationSummary::c2c7},
-                                         {"upper_c2c4", "upper spine C2-C4", {"C23", "C34"}, &SeparationSummary::upper},
-                                         {"lower_c4c7", "lower spine C4-C7", {"C45", "C56", "C67"},
-                                          &SeparationSummary::lower}};
+  const std::vector<Measure> measures = {
+      {"c2c7", "C2-C7", {"C27"}, &SeparationSummary::c2c7},
+      {"upper_c2c4", "upper spine C2-C4", {"C23", "C34"}, &SeparationSummary::upper},
+      {"lower_c4c7", "lower spine C4-C7", {"C45", "C56", "C67"}, &SeparationSummary::lower}};
   for (const auto& dev : o.devices)
     for (const auto& ms : measures)
       for (int side = 0; side < 2; ++side) {
@@ -181,10 +183,13 @@ std::string write_experiment_report(const ExperimentStudyOptions& o, const Exper
   // ---- report -------------------------------------------------------------------
   std::ostringstream md;
   md << "# Experiment vs Model 1, Model 1 modified and Model 2 (seed Figs. 67–69)\n\n"
-     << "Engine `" << o.engine << "`, protocol `" << (o.use_override ? o.protocol_override.name + " (shortened)" : o.protocol)
-     << "`, " << o.force << " N. Measured: `" << data.file << "` (seed Tables 7/8: means of 4 inclined and 5 sitting "
-     << "subjects pulled at 100–160 N). Changes are during − before traction, mm; + opens the disc space. RMSE is "
-     << "over the per-segment values (C23…C67, both sides, every angle; the C2–C7 totals are sums and left out).\n\n"
+     << "Engine `" << o.engine << "`, protocol `"
+     << (o.use_override ? o.protocol_override.name + " (shortened)" : o.protocol) << "`, " << o.force
+     << " N. Measured: `" << data.file << "` (seed Tables 7/8: means of 4 inclined and 5 sitting "
+     << "subjects pulled at 100–160 N). Changes are during − before traction, mm; + opens the disc space. "
+        "RMSE is "
+     << "over the per-segment values (C23…C67, both sides, every angle; the C2–C7 totals are sums and left "
+        "out).\n\n"
      << "## RMSE per segment value (mm)\n\n| model | all |";
   std::vector<std::string> groups;
   for (const auto& dev : o.devices) groups.push_back(dev);
@@ -198,12 +203,14 @@ std::string write_experiment_report(const ExperimentStudyOptions& o, const Exper
   for (const auto& m : o.models) {
     const RmseTable& t = res.rmse.at(m);
     md << "| `" << m << "` | " << fmt_u(t.overall * kMm) << " |";
-    for (const auto& g : groups) md << " " << (t.by_group.count(g) ? fmt_u(t.by_group.at(g) * kMm) : "–") << " |";
+    for (const auto& g : groups)
+      md << " " << (t.by_group.count(g) ? fmt_u(t.by_group.at(g) * kMm) : "–") << " |";
     md << "\n";
   }
   md << "\n## C2–C7 and upper/lower spine (simulated; measured in the last rows)\n\n";
   for (const auto& dev : o.devices) {
-    md << "**" << dev << "**\n\n| model | angle | C2–C7 ant | C2–C7 post | C2–C4 post | C4–C7 post | trunk lean ° | "
+    md << "**" << dev
+       << "**\n\n| model | angle | C2–C7 ant | C2–C7 post | C2–C4 post | C4–C7 post | trunk lean ° | "
        << "left backrest | head moved mm | C2 rot ° |\n|---|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& m : o.models)
       for (double a : o.angles_deg) {
@@ -211,13 +218,14 @@ std::string write_experiment_report(const ExperimentStudyOptions& o, const Exper
         md << "| `" << m << "` | " << angle_label(a) << " | " << fmt(r.changes.c2c7.anterior * kMm) << " | "
            << fmt(r.changes.c2c7.posterior * kMm) << " | " << fmt(r.changes.upper.posterior * kMm) << " | "
            << fmt(r.changes.lower.posterior * kMm) << " | " << fmt(rad2deg(r.movement.trunk_lean), 1) << " | "
-           << (r.movement.left_backrest ? "yes" : "no") << " | " << fmt_u(r.movement.head_displacement * kMm, 1)
-           << " | " << fmt(rad2deg(r.movement.c2_rotation), 1) << " |\n";
+           << (r.movement.left_backrest ? "yes" : "no") << " | "
+           << fmt_u(r.movement.head_displacement * kMm, 1) << " | " << fmt(rad2deg(r.movement.c2_rotation), 1)
+           << " |\n";
       }
     for (double a : o.angles_deg)
       md << "| measured | " << angle_label(a) << " | " << fmt(measured(dev, 0, "C27", a)) << " | "
-         << fmt(measured(dev, 1, "C27", a)) << " | " << fmt(measured(dev, 1, "C23", a) + measured(dev, 1, "C34", a))
-         << " | "
+         << fmt(measured(dev, 1, "C27", a)) << " | "
+         << fmt(measured(dev, 1, "C23", a) + measured(dev, 1, "C34", a)) << " | "
          << fmt(measured(dev, 1, "C45", a) + measured(dev, 1, "C56", a) + measured(dev, 1, "C67", a))
          << " | | | | |\n";
     md << "\n";
@@ -243,7 +251,8 @@ std::string write_experiment_report(const ExperimentStudyOptions& o, const Exper
       }
   md << "## Figures\n\n";
   for (const auto& f : figs) md << "![" << f << "](" << f << ")\n\n";
-  md << "## How this was made\n\n```\n" << (o.command_line.empty() ? "(library call)" : o.command_line)
+  md << "## How this was made\n\n```\n"
+     << (o.command_line.empty() ? "(library call)" : o.command_line)
      << "\n```\n\nAll numbers: `results.csv`, `rmse.csv`, `results.json`.\n";
   write_file_atomic(o.out + "/report.md", md.str());
   return o.out + "/report.md";

@@ -16,7 +16,7 @@ struct ExperimentStudyOptions {
   std::vector<std::string> models{"model1-ch5", "model1-modified", "model2", "model2-calibrated"};
   std::string engine = "ode";
   std::string protocol = "ch45";
-  Protocol protocol_override;      ///< used instead of `protocol` when use_override (tests: a short protocol)
+  Protocol protocol_override;  ///< used instead of `protocol` when use_override (tests: a short protocol)
   bool use_override = false;
   std::vector<double> angles_deg{10, 20, 30, 40};
   std::vector<std::string> devices{"inclined", "sitting"};
@@ -37,9 +37,9 @@ struct GridCell {
 /// Every model in every device at every angle (one batch, run in parallel).
 struct ExperimentResults {
   std::vector<GridCell> cells;
-  std::vector<FitPoint> points;                        ///< the data's per-segment values (no C27)
+  std::vector<FitPoint> points;                          ///< the data's per-segment values (no C27)
   std::map<std::string, std::vector<double>> predicted;  ///< per model, per point, m
-  std::map<std::string, RmseTable> rmse;               ///< per model
+  std::map<std::string, RmseTable> rmse;                 ///< per model
   const GridCell* find(const std::string& model, const std::string& device, double angle) const;
 };
 

@@ -8,10 +8,10 @@
 
 #include "report/atomic_file.hpp"
 #include "report/report_format.hpp"
+#include "report/svg_plot.hpp"
 #include "studies/ch3_sweep.hpp"
 #include "studies/hip_stiffness.hpp"
 #include "studies/stiffness_sensitivity.hpp"
-#include "report/svg_plot.hpp"
 #include "traction/parse/model_io.hpp"
 
 namespace traction::report {
@@ -36,7 +36,8 @@ double slope(const std::vector<double>& x, const std::vector<double>& y) {
   mx /= x.size();
   my /= y.size();
   double sxy = 0, sxx = 0;
-  for (std::size_t i = 0; i < x.size(); ++i) sxy += (x[i] - mx) * (y[i] - my), sxx += (x[i] - mx) * (x[i] - mx);
+  for (std::size_t i = 0; i < x.size(); ++i)
+    sxy += (x[i] - mx) * (y[i] - my), sxx += (x[i] - mx) * (x[i] - mx);
   return sxx > 0 ? sxy / sxx : 0.0;
 }
 
@@ -70,7 +71,11 @@ nlohmann::ordered_json findings_json(const FindingsResult& r) {
   j["all_pass"] = r.all_pass();
   auto& a = j["findings"] = nlohmann::ordered_json::array();
   for (const auto& f : r.findings)
-    a.push_back({{"check", f.number}, {"title", f.title}, {"pass", f.pass}, {"numbers", f.numbers}, {"detail", f.detail}});
+    a.push_back({{"check", f.number},
+                 {"title", f.title},
+                 {"pass", f.pass},
+                 {"numbers", f.numbers},
+                 {"detail", f.detail}});
   return j;
 }
 
@@ -80,12 +85,15 @@ FindingsResult run_findings_study(const FindingsOptions& o,
   const char* devs[] = {"inclined", "sitting"};
   const auto& A = o.angles_deg;
   // Progress over the four batches, weighted by their number of trials.
-  const double n_all = double(2 * A.size() * 2 + o.ch3_angles_deg.size() * o.ch3_forces.size() * 2 +
-                              2 * 3 * o.hip_angles_deg.size() + 2 * (1 + 8) * o.sensitivity_angles_deg.size());
+  const double n_all =
+      double(2 * A.size() * 2 + o.ch3_angles_deg.size() * o.ch3_forces.size() * 2 +
+             2 * 3 * o.hip_angles_deg.size() + 2 * (1 + 8) * o.sensitivity_angles_deg.size());
   double done_before = 0;
   auto stage = [&](const std::string& what) {
     return [&, what](int done, int total) {
-      if (progress) progress((done_before + done) / n_all, what + " " + std::to_string(done) + "/" + std::to_string(total));
+      if (progress)
+        progress((done_before + done) / n_all,
+                 what + " " + std::to_string(done) + "/" + std::to_string(total));
       if (done == total) done_before += total;
     };
   };
@@ -114,19 +122,27 @@ FindingsResult run_findings_study(const FindingsOptions& o,
   // ---- 1. Model 1, Chapter 3: inclined > sitting posterior at every angle and force
   // (the ch3-sweep study's computation, at this study's grid size)
   {
-    Finding f{1, "Model 1 (" + o.model1 + ", Chapter 3 protocol): inclined gives larger posterior C2-C7 separation "
-                 "than sitting at every angle 10-40 deg and force 60-200 N [seed §3.3.3]", false, "", {}};
+    Finding f{1,
+              "Model 1 (" + o.model1 +
+                  ", Chapter 3 protocol): inclined gives larger posterior C2-C7 separation "
+                  "than sitting at every angle 10-40 deg and force 60-200 N [seed §3.3.3]",
+              false,
+              "",
+              {}};
     auto so = substudy_options<Ch3SweepOptions>(o, o.model1);
     so.angles_deg = o.ch3_angles_deg;
     so.forces = o.ch3_forces;
     auto st1 = stage("chapter 3 grid");
     const int total = int(2 * so.angles_deg.size() * so.forces.size());
-    const Ch3SweepResult r = compute_ch3_sweep(so, [&](double fr, const std::string&) { st1(int(std::lround(fr * total)), total); });
+    const Ch3SweepResult r = compute_ch3_sweep(
+        so, [&](double fr, const std::string&) { st1(int(std::lround(fr * total)), total); });
     double worst = 1e9;
     auto& det = f.detail["cells"] = nlohmann::ordered_json::array();
     for (const auto& c : r.check1) {
       worst = std::min(worst, c.difference() * kMm);
-      det.push_back({{"force_N", c.force}, {"angle_deg", c.angle_deg}, {"inclined_mm", c.inclined_posterior * kMm},
+      det.push_back({{"force_N", c.force},
+                     {"angle_deg", c.angle_deg},
+                     {"inclined_mm", c.inclined_posterior * kMm},
                      {"sitting_mm", c.sitting_posterior * kMm}});
     }
     f.pass = r.check1_pass();
@@ -139,15 +155,20 @@ FindingsResult run_findings_study(const FindingsOptions& o,
 
   // ---- 2. Model 1, Chapter 4–5: posterior decreases with angle in both devices
   {
-    Finding f{2, "Model 1 (" + o.model1_ch45 + ", Chapter 4-5 protocol, " + f2(o.force, 0).substr(1) +
-                 " N): posterior C2-C7 separation decreases with traction angle in both devices [seed §4.4.4, §5.3.5.1]",
-              true, "", {}};
+    Finding f{2,
+              "Model 1 (" + o.model1_ch45 + ", Chapter 4-5 protocol, " + f2(o.force, 0).substr(1) +
+                  " N): posterior C2-C7 separation decreases with traction angle in both devices [seed "
+                  "§4.4.4, §5.3.5.1]",
+              true,
+              "",
+              {}};
     std::ostringstream s;
     for (const char* d : devs) {
       const auto v = post(o.model1_ch45, d);
       const bool ok = trend(A, v, -1);
       f.pass = f.pass && ok;
-      s << d << ": " << list(v) << " mm (slope " << f2(slope(A, v), 4) << " mm/deg) " << (ok ? "decreases" : "does not decrease") << "; ";
+      s << d << ": " << list(v) << " mm (slope " << f2(slope(A, v), 4) << " mm/deg) "
+        << (ok ? "decreases" : "does not decrease") << "; ";
       f.detail[d] = v;
     }
     f.numbers = s.str();
@@ -156,14 +177,20 @@ FindingsResult run_findings_study(const FindingsOptions& o,
 
   // ---- 3. Model 2: posterior increases with angle in both devices
   {
-    Finding f{3, "Model 2 (" + o.model2 + "): posterior C2-C7 separation increases with angle in both devices "
-                 "[seed §5.3.1, §5.3.3]", true, "", {}};
+    Finding f{3,
+              "Model 2 (" + o.model2 +
+                  "): posterior C2-C7 separation increases with angle in both devices "
+                  "[seed §5.3.1, §5.3.3]",
+              true,
+              "",
+              {}};
     std::ostringstream s;
     for (const char* d : devs) {
       const auto v = post(o.model2, d);
       const bool ok = trend(A, v, +1);
       f.pass = f.pass && ok;
-      s << d << ": " << list(v) << " mm (slope " << f2(slope(A, v), 4) << " mm/deg) " << (ok ? "increases" : "does not increase") << "; ";
+      s << d << ": " << list(v) << " mm (slope " << f2(slope(A, v), 4) << " mm/deg) "
+        << (ok ? "increases" : "does not increase") << "; ";
       f.detail[d] = v;
     }
     f.numbers = s.str();
@@ -172,22 +199,27 @@ FindingsResult run_findings_study(const FindingsOptions& o,
 
   // ---- 4. Model 2: inclined > sitting at all angles
   {
-    Finding f{4, "Model 2: inclined > sitting posterior C2-C7 at all four angles [seed §5.3.3]", true, "", {}};
+    Finding f{
+        4, "Model 2: inclined > sitting posterior C2-C7 at all four angles [seed §5.3.3]", true, "", {}};
     const auto vi = post(o.model2, "inclined"), vs = post(o.model2, "sitting");
     int ok = 0;
     for (std::size_t i = 0; i < A.size(); ++i) ok += vi[i] > vs[i];
     f.pass = ok == int(A.size());
-    f.numbers = "inclined " + list(vi) + " mm, sitting " + list(vs) + " mm: inclined larger at " + std::to_string(ok) +
-                " of " + std::to_string(A.size()) + " angles";
+    f.numbers = "inclined " + list(vi) + " mm, sitting " + list(vs) + " mm: inclined larger at " +
+                std::to_string(ok) + " of " + std::to_string(A.size()) + " angles";
     f.detail = {{"inclined", vi}, {"sitting", vs}};
     out.findings.push_back(f);
   }
 
   // ---- 5. Model 2 inclined: lower spine rises 20->40, upper stays within 0.3 mm of 10°
   {
-    Finding f{5, "Model 2, inclined: lower spine (C4-C7) posterior separation increases with angle from 20 to 40 deg "
-                 "while the upper spine (C2-C4) stays within +-0.3 mm of its 10 deg value [seed §5.3.4, Table 7]",
-              true, "", {}};
+    Finding f{
+        5,
+        "Model 2, inclined: lower spine (C4-C7) posterior separation increases with angle from 20 to 40 deg "
+        "while the upper spine (C2-C4) stays within +-0.3 mm of its 10 deg value [seed §5.3.4, Table 7]",
+        true,
+        "",
+        {}};
     std::vector<double> lo, up, a20;
     for (double a : A) {
       const auto& r = grid.find(o.model2, "inclined", a)->r;
@@ -204,16 +236,22 @@ FindingsResult run_findings_study(const FindingsOptions& o,
     double dev_up = 0;
     for (double u : up) dev_up = std::max(dev_up, std::abs(u - up.front()));
     f.pass = rising && dev_up <= 0.3;
-    f.numbers = "lower C4-C7 " + list(lo) + " mm (" + (rising ? "rises" : "does not rise") + " from 20 deg); upper C2-C4 " +
-                list(up) + " mm, largest departure from its 10 deg value " + f2(dev_up) + " mm";
+    f.numbers = "lower C4-C7 " + list(lo) + " mm (" + (rising ? "rises" : "does not rise") +
+                " from 20 deg); upper C2-C4 " + list(up) + " mm, largest departure from its 10 deg value " +
+                f2(dev_up) + " mm";
     f.detail = {{"lower", lo}, {"upper", up}};
     out.findings.push_back(f);
   }
 
   // ---- 6. spine movement smaller inclined than sitting, both models
   {
-    Finding f{6, "Spine movement (head displacement relative to the chair) is smaller in the inclined device than "
-                 "in sitting at every angle, for both models [seed §3.3.1, §5.3.2]", true, "", {}};
+    Finding f{
+        6,
+        "Spine movement (head displacement relative to the chair) is smaller in the inclined device than "
+        "in sitting at every angle, for both models [seed §3.3.1, §5.3.2]",
+        true,
+        "",
+        {}};
     std::ostringstream s;
     for (const auto& m : eo.models) {
       std::vector<double> hi, hs;
@@ -224,8 +262,8 @@ FindingsResult run_findings_study(const FindingsOptions& o,
         ok += hi.back() < hs.back();
       }
       f.pass = f.pass && ok == int(A.size());
-      s << m << ": head moved inclined " << list(hi, 1) << " mm, sitting " << list(hs, 1) << " mm (smaller inclined at "
-        << ok << " of " << A.size() << "); ";
+      s << m << ": head moved inclined " << list(hi, 1) << " mm, sitting " << list(hs, 1)
+        << " mm (smaller inclined at " << ok << " of " << A.size() << "); ";
       f.detail[m] = {{"inclined_mm", hi}, {"sitting_mm", hs}};
     }
     f.numbers = s.str();
@@ -234,21 +272,26 @@ FindingsResult run_findings_study(const FindingsOptions& o,
 
   // ---- 7. hip stiffness sensitivity (30/50/100 %): the hip-stiffness study's computation
   {
-    Finding f{7, "Model 2: sitting is more sensitive to hip stiffness (30/50/100% of the model's) than inclined "
-                 "[seed §5.4.1]", false, "", {}};
+    Finding f{7,
+              "Model 2: sitting is more sensitive to hip stiffness (30/50/100% of the model's) than inclined "
+              "[seed §5.4.1]",
+              false,
+              "",
+              {}};
     auto ho = substudy_options<HipStiffnessOptions>(o, o.model2);
     ho.angles_deg = o.hip_angles_deg;
     ho.force = o.force;
     auto st7 = stage("hip stiffness");
     const int total = int(2 * ho.angles_deg.size() * ho.hip_percent.size());
-    const HipStiffnessResult r =
-        compute_hip_stiffness(ho, [&](double fr, const std::string&) { st7(int(std::lround(fr * total)), total); });
+    const HipStiffnessResult r = compute_hip_stiffness(
+        ho, [&](double fr, const std::string&) { st7(int(std::lround(fr * total)), total); });
     std::ostringstream s;
     for (const auto& hs : r.sensitivity) {
       s << hs.device << ": max |post C2-C7(30%) - (100%)| " << f2(hs.sensitivity * kMm, 3) << " mm at "
         << int(hs.at_angle_deg) << " deg (mean over angles " << f2(hs.mean_abs_change * kMm, 3)
         << " mm, trunk lean change up to " << f2(rad2deg(hs.max_trunk_lean_change), 1) << " deg); ";
-      f.detail[hs.device] = {{"sensitivity_mm", hs.sensitivity * kMm}, {"mean_abs_change_mm", hs.mean_abs_change * kMm},
+      f.detail[hs.device] = {{"sensitivity_mm", hs.sensitivity * kMm},
+                             {"mean_abs_change_mm", hs.mean_abs_change * kMm},
                              {"at_angle_deg", hs.at_angle_deg}};
     }
     f.pass = r.check7_pass;
@@ -258,8 +301,12 @@ FindingsResult run_findings_study(const FindingsOptions& o,
 
   // ---- 8. +-30 % stiffness groups: the stiffness-sensitivity study's computation
   {
-    Finding f{8, "Model 2: of the +-30% stiffness groups (rotational, tension/compression, shear, all), "
-                 "tension/compression changes posterior C2-C7 the most, in both devices [seed §5.4.2]", false, "", {}};
+    Finding f{8,
+              "Model 2: of the +-30% stiffness groups (rotational, tension/compression, shear, all), "
+              "tension/compression changes posterior C2-C7 the most, in both devices [seed §5.4.2]",
+              false,
+              "",
+              {}};
     auto so = substudy_options<StiffnessSensitivityOptions>(o, o.model2);
     so.angles_deg = o.sensitivity_angles_deg;
     so.force = o.force;
@@ -278,24 +325,29 @@ FindingsResult run_findings_study(const FindingsOptions& o,
       s << " mm; ";
     }
     f.pass = r.check8_pass;
-    s << "(without the combined group: " << (r.check8_single_pass ? "axial largest in both" : "axial not largest in both")
-      << ")";
+    s << "(without the combined group: "
+      << (r.check8_single_pass ? "axial largest in both" : "axial not largest in both") << ")";
     f.numbers = s.str();
     out.findings.push_back(f);
   }
 
   // ---- 9. RMSE against Tables 7/8
   {
-    Finding f{9, "Model 2 against Tables 7/8: per-segment RMSE of the 40 inclined and 40 sitting values; the inclined "
-                 "RMSE should be below 0.3 mm", false, "", {}};
+    Finding f{
+        9,
+        "Model 2 against Tables 7/8: per-segment RMSE of the 40 inclined and 40 sitting values; the inclined "
+        "RMSE should be below 0.3 mm",
+        false,
+        "",
+        {}};
     const RmseTable& t = grid.rmse.at(o.model2);
     const double inc = t.by_group.count("inclined") ? t.by_group.at("inclined") * kMm : NAN;
     const double sit = t.by_group.count("sitting") ? t.by_group.at("sitting") * kMm : NAN;
     int n_inc = 0;
     for (const auto& p : grid.points) n_inc += p.device == "inclined";
     f.pass = inc < 0.3;
-    f.numbers = "inclined RMSE " + f2(inc, 3).substr(1) + " mm (" + std::to_string(n_inc) + " values), sitting " +
-                f2(sit, 3).substr(1) + " mm; " + o.model1_ch45 + ": inclined " +
+    f.numbers = "inclined RMSE " + f2(inc, 3).substr(1) + " mm (" + std::to_string(n_inc) +
+                " values), sitting " + f2(sit, 3).substr(1) + " mm; " + o.model1_ch45 + ": inclined " +
                 f2(grid.rmse.at(o.model1_ch45).by_group.at("inclined") * kMm, 3).substr(1) + ", sitting " +
                 f2(grid.rmse.at(o.model1_ch45).by_group.at("sitting") * kMm, 3).substr(1) + " mm";
     f.detail = {{"inclined_mm", inc}, {"sitting_mm", sit}};
@@ -307,12 +359,13 @@ FindingsResult run_findings_study(const FindingsOptions& o,
   md << "# Findings: the checks of model-spec §9\n\n"
      << "Engine `" << o.engine << "`; Model 1 `" << o.model1 << "` (check 1) and `" << o.model1_ch45
      << "` (checks 2, 6); Model 2 `" << o.model2 << "`; " << o.force << " N; protocols "
-     << (o.use_override ? "shortened (" + o.protocol_override.name + ", test size)" : std::string("ch3 (check 1), ch45 (the rest)"))
+     << (o.use_override ? "shortened (" + o.protocol_override.name + ", test size)"
+                        : std::string("ch3 (check 1), ch45 (the rest)"))
      << ". Result: **" << (out.all_pass() ? "all checks pass" : "some checks fail") << "**.\n\n"
      << "| # | check | result | numbers |\n|---|---|---|---|\n";
   for (const auto& f : out.findings)
-    md << "| " << f.number << " | " << f.title << " | " << (f.pass ? "**pass**" : "**FAIL**") << " | " << f.numbers
-       << " |\n";
+    md << "| " << f.number << " | " << f.title << " | " << (f.pass ? "**pass**" : "**FAIL**") << " | "
+       << f.numbers << " |\n";
   md << "\nCheck 1 grid: angles";
   for (double a : o.ch3_angles_deg) md << " " << a;
   md << " deg, forces";
@@ -321,8 +374,10 @@ FindingsResult run_findings_study(const FindingsOptions& o,
   for (double a : o.hip_angles_deg) md << " " << a;
   md << " deg. Check 8 angles:";
   for (double a : o.sensitivity_angles_deg) md << " " << a;
-  md << " deg. \"Increases with angle\" = positive least-squares slope and the last angle above the first.\n\n"
-     << "## How this was made\n\n```\n" << (o.command_line.empty() ? "(library call)" : o.command_line)
+  md << " deg. \"Increases with angle\" = positive least-squares slope and the last angle above the "
+        "first.\n\n"
+     << "## How this was made\n\n```\n"
+     << (o.command_line.empty() ? "(library call)" : o.command_line)
      << "\n```\n\nAll numbers: `findings.json`.\n";
   write_file_atomic(o.out + "/findings.json", findings_json(out).dump(2) + "\n");
   write_file_atomic(o.out + "/report.md", md.str());

@@ -11,8 +11,8 @@
 namespace traction::report {
 
 struct FindingsOptions {
-  std::string model1 = "model1";          ///< check 1 (Chapter 3 parameters)
-  std::string model1_ch45 = "model1-ch5"; ///< checks 2 and 6 (the Chapter 5 comparison, seed Fig. 67)
+  std::string model1 = "model1";           ///< check 1 (Chapter 3 parameters)
+  std::string model1_ch45 = "model1-ch5";  ///< checks 2 and 6 (the Chapter 5 comparison, seed Fig. 67)
   std::string model2 = "model2-calibrated";
   std::string engine = "ode";
   std::vector<double> angles_deg{10, 20, 30, 40};
@@ -34,9 +34,9 @@ struct FindingsOptions {
 
 struct Finding {
   int number = 0;
-  std::string title;      ///< what the check asks (spec §9)
+  std::string title;  ///< what the check asks (spec §9)
   bool pass = false;
-  std::string numbers;    ///< the measured numbers, in words
+  std::string numbers;  ///< the measured numbers, in words
   nlohmann::ordered_json detail;
 };
 

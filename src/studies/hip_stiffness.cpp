@@ -9,11 +9,11 @@
 
 #include "report/atomic_file.hpp"
 #include "report/report_format.hpp"
-#include "studies/study_batch.hpp"
 #include "report/svg_plot.hpp"
 #include "report/trial_output.hpp"
-#include "traction/sim/batch.hpp"
+#include "studies/study_batch.hpp"
 #include "traction/parse/model_io.hpp"
+#include "traction/sim/batch.hpp"
 
 namespace traction::report {
 
@@ -44,7 +44,8 @@ const HipSensitivity* HipStiffnessResult::sensitivity_of(const std::string& devi
 }
 
 HipStiffnessResult compute_hip_stiffness(const HipStiffnessOptions& o, const StudyProgress& progress) {
-  if (o.hip_percent.size() < 2) throw std::invalid_argument("hip-stiffness: give at least two hip percentages");
+  if (o.hip_percent.size() < 2)
+    throw std::invalid_argument("hip-stiffness: give at least two hip percentages");
   const Protocol protocol = o.protocol_override ? *o.protocol_override : protocol_by_name(o.protocol);
   Diagnostics d;
   const ModelSpec base = read_model_file(resolve_model_path(o.model), d);
@@ -112,8 +113,10 @@ HipStiffnessResult compute_hip_stiffness(const HipStiffnessOptions& o, const Stu
         s.sensitivity = dc;
         s.at_angle_deg = a;
       }
-      s.upper_sensitivity = std::max(s.upper_sensitivity, std::abs(cl->changes.upper.posterior - ch->changes.upper.posterior));
-      s.lower_sensitivity = std::max(s.lower_sensitivity, std::abs(cl->changes.lower.posterior - ch->changes.lower.posterior));
+      s.upper_sensitivity =
+          std::max(s.upper_sensitivity, std::abs(cl->changes.upper.posterior - ch->changes.upper.posterior));
+      s.lower_sensitivity =
+          std::max(s.lower_sensitivity, std::abs(cl->changes.lower.posterior - ch->changes.lower.posterior));
       s.max_trunk_lean_change =
           std::max(s.max_trunk_lean_change, std::abs(cl->movement.trunk_lean - ch->movement.trunk_lean));
       double mn = INFINITY, mx = -INFINITY;
@@ -135,8 +138,8 @@ std::string write_hip_stiffness_report(const HipStiffnessOptions& o, const HipSt
   const double lo = *std::min_element(r.hip_percent.begin(), r.hip_percent.end());
   const double hi = *std::max_element(r.hip_percent.begin(), r.hip_percent.end());
   const std::string who = r.model + " (" + r.engine + ")";
-  const std::string k_text =
-      std::isfinite(r.hip_k_base) ? plain(r.hip_k_base) + " Nm/rad" : std::string("the model's hip stiffness");
+  const std::string k_text = std::isfinite(r.hip_k_base) ? plain(r.hip_k_base) + " Nm/rad"
+                                                         : std::string("the model's hip stiffness");
 
   // ---- numbers --------------------------------------------------------------
   std::ostringstream csv;
@@ -144,10 +147,11 @@ std::string write_hip_stiffness_report(const HipStiffnessOptions& o, const HipSt
   for (const auto& c : r.cells)
     for (int side = 0; side < 2; ++side) {
       auto row = [&](const std::string& seg, double v) {
-        csv << c.device << "," << c.hip_percent << "," << r.hip_k_base * c.hip_percent / 100 << "," << c.angle_deg
-            << "," << kSides[side] << "," << seg << "," << v * kMm << "\n";
+        csv << c.device << "," << c.hip_percent << "," << r.hip_k_base * c.hip_percent / 100 << ","
+            << c.angle_deg << "," << kSides[side] << "," << seg << "," << v * kMm << "\n";
       };
-      for (std::size_t i = 0; i < c.changes.names.size(); ++i) row(c.changes.names[i], side_of(c.changes.segments[i], side));
+      for (std::size_t i = 0; i < c.changes.names.size(); ++i)
+        row(c.changes.names[i], side_of(c.changes.segments[i], side));
       row("C27", side_of(c.changes.c2c7, side));
       row("C24", side_of(c.changes.upper, side));
       row("C47", side_of(c.changes.lower, side));
@@ -181,8 +185,8 @@ std::string write_hip_stiffness_report(const HipStiffnessOptions& o, const HipSt
                     {"sensitivity_posterior_c2c4_mm", s.upper_sensitivity * kMm},
                     {"sensitivity_posterior_c4c7_mm", s.lower_sensitivity * kMm},
                     {"max_trunk_lean_change_deg", rad2deg(s.max_trunk_lean_change)}});
-  js["sensitivity"] = {{"definition", "max over angles of |posterior C2-C7 change at " + pct_label(lo) + " - at " +
-                                          pct_label(hi) + " hip stiffness|, mm"},
+  js["sensitivity"] = {{"definition", "max over angles of |posterior C2-C7 change at " + pct_label(lo) +
+                                          " - at " + pct_label(hi) + " hip stiffness|, mm"},
                        {"per_device", sens}};
   js["check7"] = {{"statement", "sitting more sensitive to hip stiffness than inclined (spec §9 check 7)"},
                   {"pass", r.check7_pass}};
@@ -212,7 +216,8 @@ std::string write_hip_stiffness_report(const HipStiffnessOptions& o, const HipSt
       }
       fig(std::string("hip_") + dev + "_c2c7_" + kSides[side] + ".svg", p.svg(),
           std::string("C2–C7 ") + kSides[side] + ", " + dev + ", one line per hip stiffness" +
-              (side ? std::string(" (seed Fig. ") + (std::string(dev) == "sitting" ? "70" : "71") + ")." : "."));
+              (side ? std::string(" (seed Fig. ") + (std::string(dev) == "sitting" ? "70" : "71") + ")."
+                    : "."));
     }
     LinePlot p;
     p.title = std::string("Hip stiffness, ") + dev + ", upper/lower posterior, " + who;
@@ -244,8 +249,12 @@ std::string write_hip_stiffness_report(const HipStiffnessOptions& o, const HipSt
     p.ylabel = "trunk lean during traction (deg, + = backward)";
     for (const char* dev : kDevices) {
       for (std::size_t pi = 0; pi < r.hip_percent.size(); ++pi) {
-        Series s{std::string(dev) + " hip " + pct_label(r.hip_percent[pi]), {}, {}, palette(int(pi)),
-                 std::string(dev) == "sitting", true};
+        Series s{std::string(dev) + " hip " + pct_label(r.hip_percent[pi]),
+                 {},
+                 {},
+                 palette(int(pi)),
+                 std::string(dev) == "sitting",
+                 true};
         for (double a : r.angles_deg) {
           s.x.push_back(a);
           s.y.push_back(rad2deg(r.find(dev, r.hip_percent[pi], a)->movement.trunk_lean));
@@ -253,7 +262,8 @@ std::string write_hip_stiffness_report(const HipStiffnessOptions& o, const HipSt
         p.series.push_back(s);
       }
     }
-    fig("trunk_lean.svg", p.svg(), "Change of the hip angle during traction (solid inclined, dashed sitting).");
+    fig("trunk_lean.svg", p.svg(),
+        "Change of the hip angle during traction (solid inclined, dashed sitting).");
   }
   {
     BarChart b;
@@ -262,24 +272,33 @@ std::string write_hip_stiffness_report(const HipStiffnessOptions& o, const HipSt
     b.categories = {"post C2-C7", "post C2-C4", "post C4-C7"};
     int k = 0;
     for (const auto& s : r.sensitivity)
-      b.series.push_back({s.device, {s.sensitivity * kMm, s.upper_sensitivity * kMm, s.lower_sensitivity * kMm},
-                          palette(k++), {}});
-    fig("sensitivity.svg", b.svg(), "Spec §9 check 7: the sitting bars should be taller than the inclined ones (C2–C7).");
+      b.series.push_back({s.device,
+                          {s.sensitivity * kMm, s.upper_sensitivity * kMm, s.lower_sensitivity * kMm},
+                          palette(k++),
+                          {}});
+    fig("sensitivity.svg", b.svg(),
+        "Spec §9 check 7: the sitting bars should be taller than the inclined ones (C2–C7).");
   }
 
   // ---- report -------------------------------------------------------------------
   std::ostringstream md;
   md << "# Hip stiffness: inclined vs sitting\n\n"
-     << "Model `" << r.model << "` on engine `" << r.engine << "`, protocol `" << r.protocol << "` (" << plain(r.ramp_s)
-     << " s ramp, " << plain(r.hold_s) << " s hold), " << plain(r.force) << " N, traction angles";
+     << "Model `" << r.model << "` on engine `" << r.engine << "`, protocol `" << r.protocol << "` ("
+     << plain(r.ramp_s) << " s ramp, " << plain(r.hold_s) << " s hold), " << plain(r.force)
+     << " N, traction angles";
   for (double a : r.angles_deg) md << " " << angle_label(a);
   md << "; hip rotational stiffness at";
   for (double p : r.hip_percent) md << " " << pct_label(p);
-  md << " of " << k_text << " (`scale_group(\"hip\", %/100)`; the hip's ROM-limit stiffness scales with it, its "
-     << "damping does not) (seed §5.4.1, Figs. 70/71). Changes are during − before traction, mm; + opens.\n\n";
-  md << "**Sensitivity** of a device, as used here: the largest over the traction angles of |Δ posterior C2–C7 at "
-     << pct_label(lo) << " − Δ posterior C2–C7 at " << pct_label(hi) << "| (mm). Also shown: the mean of that "
-     << "difference over the angles, the largest range over all stiffnesses at one angle, and the same difference "
+  md << " of " << k_text
+     << " (`scale_group(\"hip\", %/100)`; the hip's ROM-limit stiffness scales with it, its "
+     << "damping does not) (seed §5.4.1, Figs. 70/71). Changes are during − before traction, mm; + "
+        "opens.\n\n";
+  md << "**Sensitivity** of a device, as used here: the largest over the traction angles of |Δ posterior "
+        "C2–C7 at "
+     << pct_label(lo) << " − Δ posterior C2–C7 at " << pct_label(hi)
+     << "| (mm). Also shown: the mean of that "
+     << "difference over the angles, the largest range over all stiffnesses at one angle, and the same "
+        "difference "
      << "for the upper (C2–C4) and lower (C4–C7) spine.\n\n";
   md << "## Summary\n\n";
   const auto* si = r.sensitivity_of("inclined");
@@ -292,52 +311,64 @@ std::string write_hip_stiffness_report(const HipStiffnessOptions& o, const HipSt
     md << ", ratio " << plain(std::round(ss->sensitivity / si->sensitivity * 100) / 100);
   else
     md << "; the inclined result hardly depends on the hip stiffness (below 0.001 mm)";
-  md << ". (Δ = posterior C2–C7 change at " << pct_label(lo) << " − at " << pct_label(hi) << ", abs = its size.)\n";
+  md << ". (Δ = posterior C2–C7 change at " << pct_label(lo) << " − at " << pct_label(hi)
+     << ", abs = its size.)\n";
   for (const char* dev : kDevices) {
     const auto* c_lo = r.find(dev, lo, r.sensitivity_of(dev)->at_angle_deg);
     const auto* c_hi = r.find(dev, hi, r.sensitivity_of(dev)->at_angle_deg);
-    md << "- " << dev << " at " << angle_label(c_lo->angle_deg) << ": posterior C2–C7 " << fmt(c_hi->changes.c2c7.posterior * kMm)
-       << " mm at " << pct_label(hi) << " → " << fmt(c_lo->changes.c2c7.posterior * kMm) << " mm at " << pct_label(lo)
-       << "; upper C2–C4 " << fmt(c_hi->changes.upper.posterior * kMm) << " → " << fmt(c_lo->changes.upper.posterior * kMm)
-       << ", lower C4–C7 " << fmt(c_hi->changes.lower.posterior * kMm) << " → " << fmt(c_lo->changes.lower.posterior * kMm)
-       << " mm; trunk lean " << fmt(rad2deg(c_hi->movement.trunk_lean), 1) << "° → "
-       << fmt(rad2deg(c_lo->movement.trunk_lean), 1) << "°.\n";
+    md << "- " << dev << " at " << angle_label(c_lo->angle_deg) << ": posterior C2–C7 "
+       << fmt(c_hi->changes.c2c7.posterior * kMm) << " mm at " << pct_label(hi) << " → "
+       << fmt(c_lo->changes.c2c7.posterior * kMm) << " mm at " << pct_label(lo) << "; upper C2–C4 "
+       << fmt(c_hi->changes.upper.posterior * kMm) << " → " << fmt(c_lo->changes.upper.posterior * kMm)
+       << ", lower C4–C7 " << fmt(c_hi->changes.lower.posterior * kMm) << " → "
+       << fmt(c_lo->changes.lower.posterior * kMm) << " mm; trunk lean "
+       << fmt(rad2deg(c_hi->movement.trunk_lean), 1) << "° → " << fmt(rad2deg(c_lo->movement.trunk_lean), 1)
+       << "°.\n";
   }
   for (const char* dev : kDevices) {  // which way a looser hip moves the result
     int more = 0, less = 0;
     for (double a : r.angles_deg) {
-      const double d = r.find(dev, lo, a)->changes.c2c7.posterior - r.find(dev, hi, a)->changes.c2c7.posterior;
+      const double d =
+          r.find(dev, lo, a)->changes.c2c7.posterior - r.find(dev, hi, a)->changes.c2c7.posterior;
       more += d > 1e-6;
       less += d < -1e-6;
     }
-    md << "- " << dev << ": the looser hip (" << pct_label(lo) << ") gives more posterior C2–C7 separation at " << more
-       << " and less at " << less << " of " << r.angles_deg.size() << " angles (differences below 0.001 mm not counted)"
-       << (std::string(dev) == "sitting" ? "; the seed (§5.4.1) reports that a loose hip reduces the separation.\n"
-                                         : ".\n");
+    md << "- " << dev << ": the looser hip (" << pct_label(lo)
+       << ") gives more posterior C2–C7 separation at " << more << " and less at " << less << " of "
+       << r.angles_deg.size() << " angles (differences below 0.001 mm not counted)"
+       << (std::string(dev) == "sitting"
+               ? "; the seed (§5.4.1) reports that a loose hip reduces the separation.\n"
+               : ".\n");
   }
-  md << "\n## Sensitivity per device (mm)\n\n| device | max abs Δ post C2–C7 | at angle | mean abs Δ post C2–C7 | "
-        "max range post C2–C7 | max abs Δ post C2–C4 | max abs Δ post C4–C7 | max abs Δ trunk lean ° |\n|---|---|---|---|---|---|---|---|\n";
+  md << "\n## Sensitivity per device (mm)\n\n| device | max abs Δ post C2–C7 | at angle | mean abs Δ post "
+        "C2–C7 | "
+        "max range post C2–C7 | max abs Δ post C2–C4 | max abs Δ post C4–C7 | max abs Δ trunk lean ° "
+        "|\n|---|---|---|---|---|---|---|---|\n";
   for (const auto& s : r.sensitivity)
-    md << "| " << s.device << " | " << fmt(s.sensitivity * kMm, 3) << " | " << angle_label(s.at_angle_deg) << " | "
-       << fmt(s.mean_abs_change * kMm, 3) << " | " << fmt(s.max_range * kMm, 3) << " | "
+    md << "| " << s.device << " | " << fmt(s.sensitivity * kMm, 3) << " | " << angle_label(s.at_angle_deg)
+       << " | " << fmt(s.mean_abs_change * kMm, 3) << " | " << fmt(s.max_range * kMm, 3) << " | "
        << fmt(s.upper_sensitivity * kMm, 3) << " | " << fmt(s.lower_sensitivity * kMm, 3) << " | "
        << fmt(rad2deg(s.max_trunk_lean_change), 2) << " |\n";
   for (const char* dev : kDevices) {
-    md << "\n## " << dev << " (mm)\n\n| hip | angle | C2–C7 ant | C2–C7 post | C2–C4 post | C4–C7 post | trunk lean ° | "
+    md << "\n## " << dev
+       << " (mm)\n\n| hip | angle | C2–C7 ant | C2–C7 post | C2–C4 post | C4–C7 post | trunk lean ° | "
           "left backrest | end speed mm/s |\n|---|---|---|---|---|---|---|---|---|\n";
     for (double p : r.hip_percent)
       for (double a : r.angles_deg) {
         const auto* c = r.find(dev, p, a);
-        md << "| " << pct_label(p) << " | " << angle_label(a) << " | " << fmt(c->changes.c2c7.anterior * kMm) << " | "
-           << fmt(c->changes.c2c7.posterior * kMm) << " | " << fmt(c->changes.upper.posterior * kMm) << " | "
-           << fmt(c->changes.lower.posterior * kMm) << " | " << fmt(rad2deg(c->movement.trunk_lean), 1) << " | "
-           << (c->movement.left_backrest ? "yes" : "no") << " | " << fmt(c->max_body_speed_end * kMm, 3) << " |\n";
+        md << "| " << pct_label(p) << " | " << angle_label(a) << " | " << fmt(c->changes.c2c7.anterior * kMm)
+           << " | " << fmt(c->changes.c2c7.posterior * kMm) << " | " << fmt(c->changes.upper.posterior * kMm)
+           << " | " << fmt(c->changes.lower.posterior * kMm) << " | "
+           << fmt(rad2deg(c->movement.trunk_lean), 1) << " | " << (c->movement.left_backrest ? "yes" : "no")
+           << " | " << fmt(c->max_body_speed_end * kMm, 3) << " |\n";
       }
   }
-  md << "\n## Figures\n\nEach line plot has one line per hip stiffness against the traction angle; the farther the "
+  md << "\n## Figures\n\nEach line plot has one line per hip stiffness against the traction angle; the "
+        "farther the "
         "lines lie apart, the more the device depends on how stiffly the subject holds the hip.\n\n";
   md << figure_list(figs);
-  md << how_made_section(o.command_line, "`results.csv` and `results.json`", o.write_trials, r.total_wall_time_s, wall_times(r.cells));
+  md << how_made_section(o.command_line, "`results.csv` and `results.json`", o.write_trials,
+                         r.total_wall_time_s, wall_times(r.cells));
   write_file_atomic(o.out + "/report.md", md.str());
   return o.out + "/report.md";
 }

@@ -9,11 +9,11 @@
 // i.e. with the default percentages max over angles of
 // |change(30%) − change(100%)| of the posterior C2–C7 separation, mm.
 #pragma once
-#include "studies/study_batch.hpp"
 #include <functional>
 #include <optional>
 #include <string>
 #include <vector>
+#include "studies/study_batch.hpp"
 
 #include "traction/sim/trial.hpp"
 
@@ -26,7 +26,7 @@ struct HipStiffnessOptions {
   /// Replaces the named protocol when set (tests, quick looks); the report says so.
   std::optional<Protocol> protocol_override;
   std::vector<double> angles_deg{10, 20, 30, 40};
-  double force = 148;                          ///< N
+  double force = 148;                            ///< N
   std::vector<double> hip_percent{30, 50, 100};  ///< of the model's hip stiffness
   std::string out = "results/hip-stiffness";
   std::string command_line;  ///< recorded in the report
@@ -45,13 +45,13 @@ struct HipStiffnessCell {
 /// A device's sensitivity to the hip stiffness (see the file comment), m.
 struct HipSensitivity {
   std::string device;
-  double sensitivity = 0;           ///< max over angles of |post C2–C7(lowest %) − (highest %)|
-  double at_angle_deg = 0;          ///< the angle where it is largest
-  double mean_abs_change = 0;       ///< the same difference, mean over the angles
-  double max_range = 0;             ///< max over angles of (max − min over all percentages)
-  double upper_sensitivity = 0;     ///< as `sensitivity`, for posterior C2–C4
-  double lower_sensitivity = 0;     ///< as `sensitivity`, for posterior C4–C7
-  double max_trunk_lean_change = 0; ///< max over angles of |lean(lowest %) − lean(highest %)|, rad
+  double sensitivity = 0;            ///< max over angles of |post C2–C7(lowest %) − (highest %)|
+  double at_angle_deg = 0;           ///< the angle where it is largest
+  double mean_abs_change = 0;        ///< the same difference, mean over the angles
+  double max_range = 0;              ///< max over angles of (max − min over all percentages)
+  double upper_sensitivity = 0;      ///< as `sensitivity`, for posterior C2–C4
+  double lower_sensitivity = 0;      ///< as `sensitivity`, for posterior C4–C7
+  double max_trunk_lean_change = 0;  ///< max over angles of |lean(lowest %) − lean(highest %)|, rad
 };
 
 struct HipStiffnessResult {
@@ -69,8 +69,6 @@ struct HipStiffnessResult {
   const HipStiffnessCell* find(const std::string& device, double hip_percent, double angle_deg) const;
   const HipSensitivity* sensitivity_of(const std::string& device) const;
 };
-
-
 
 /// Runs the trials; throws std::runtime_error naming the first failed trial.
 /// Needs at least two hip percentages.

@@ -6,12 +6,12 @@
 
 #include "report/atomic_file.hpp"
 #include "report/report_format.hpp"
-#include "studies/study_batch.hpp"
 #include "report/svg_plot.hpp"
 #include "report/trial_output.hpp"
-#include "traction/sim/batch.hpp"
+#include "studies/study_batch.hpp"
 #include "traction/parse/measured_data.hpp"
 #include "traction/parse/model_io.hpp"
+#include "traction/sim/batch.hpp"
 
 namespace traction::report {
 
@@ -48,8 +48,8 @@ std::string run_positions_study(const PositionsStudyOptions& o,
   auto results = run_study_trials(trials, o.jobs, progress);
   std::vector<Cell> cells;
   for (std::size_t i = 0; i < results.size(); ++i) {
-    write_trial_outputs(o.out + "/trials/" + where[i].first + "_" + std::to_string(int(where[i].second)), *model,
-                        results[i]);
+    write_trial_outputs(o.out + "/trials/" + where[i].first + "_" + std::to_string(int(where[i].second)),
+                        *model, results[i]);
     cells.push_back({where[i].first, where[i].second, std::move(results[i])});
   }
   const auto& names = cells.front().r.changes.names;
@@ -66,10 +66,10 @@ std::string run_positions_study(const PositionsStudyOptions& o,
     for (int side = 0; side < 2; ++side) {
       for (std::size_t i = 0; i < names.size(); ++i)
         csv << c.device << "," << c.angle << "," << kSides[side] << "," << names[i] << ","
-            << side_of(c.r.changes.segments[i], side) * kMm << "," << measured(c.device, side, names[i], c.angle)
-            << "\n";
-      csv << c.device << "," << c.angle << "," << kSides[side] << ",C27," << side_of(c.r.changes.c2c7, side) * kMm
-          << "," << measured(c.device, side, "C27", c.angle) << "\n";
+            << side_of(c.r.changes.segments[i], side) * kMm << ","
+            << measured(c.device, side, names[i], c.angle) << "\n";
+      csv << c.device << "," << c.angle << "," << kSides[side] << ",C27,"
+          << side_of(c.r.changes.c2c7, side) * kMm << "," << measured(c.device, side, "C27", c.angle) << "\n";
     }
     js.push_back(summary_json(c.r));
   }
@@ -107,7 +107,8 @@ std::string run_positions_study(const PositionsStudyOptions& o,
   for (const char* dev : kDevices)  // per-segment bars, seed Figs. 25/26, 40
     for (int side = 0; side < 2; ++side) {
       BarChart b;
-      b.title = std::string("Per segment, ") + dev + ", " + kSides[side] + " (bars: simulated, black: measured)";
+      b.title =
+          std::string("Per segment, ") + dev + ", " + kSides[side] + " (bars: simulated, black: measured)";
       b.ylabel = "change of disc space (mm)";
       b.categories = names;
       int k = 0;
@@ -127,10 +128,10 @@ std::string run_positions_study(const PositionsStudyOptions& o,
     std::vector<std::string> segs;
     SidePair SeparationSummary::*field;
   };
-  const std::vector<Measure> measures = {{"c2c7", "C2-C7", {"C27"}, &SeparationSummary::c2c7},
-                                         {"upper_c2c4", "upper spine C2-C4", {"C23", "C34"}, &SeparationSummary::upper},
-                                         {"lower_c4c7", "lower spine C4-C7", {"C45", "C56", "C67"},
-                                          &SeparationSummary::lower}};
+  const std::vector<Measure> measures = {
+      {"c2c7", "C2-C7", {"C27"}, &SeparationSummary::c2c7},
+      {"upper_c2c4", "upper spine C2-C4", {"C23", "C34"}, &SeparationSummary::upper},
+      {"lower_c4c7", "lower spine C4-C7", {"C45", "C56", "C67"}, &SeparationSummary::lower}};
   for (const auto& ms : measures)  // vs angle with the measured data, seed Figs. 63–66
     for (int side = 0; side < 2; ++side) {
       LinePlot p;
@@ -161,7 +162,8 @@ std::string run_positions_study(const PositionsStudyOptions& o,
   for (const auto& c : cells)  // spine pictures, seed Figs. 61/62
     if (std::abs(c.angle - 30) < 1e-9)
       fig("spine_" + c.device + "_30.svg",
-          spine_picture_svg(*model, c.r, "Spine, " + c.device + " 30°, " + std::to_string(int(o.force)) + " N"));
+          spine_picture_svg(*model, c.r,
+                            "Spine, " + c.device + " 30°, " + std::to_string(int(o.force)) + " N"));
 
   // ---- report -------------------------------------------------------------------
   std::ostringstream md;
@@ -178,17 +180,20 @@ std::string run_positions_study(const PositionsStudyOptions& o,
     for (double a : o.angles_deg) {
       double vi = 0, vs = 0;
       for (const auto& c : cells)
-        if (std::abs(c.angle - a) < 1e-9) (c.device == "inclined" ? vi : vs) = side_of(c.r.changes.c2c7, side);
+        if (std::abs(c.angle - a) < 1e-9)
+          (c.device == "inclined" ? vi : vs) = side_of(c.r.changes.c2c7, side);
       inclined_more += vi > vs;
       ++n;
     }
-    md << "- " << (side ? "Posterior" : "Anterior") << " C2–C7: the inclined position gives the larger change at "
-       << inclined_more << " of " << n << " angles.\n";
+    md << "- " << (side ? "Posterior" : "Anterior")
+       << " C2–C7: the inclined position gives the larger change at " << inclined_more << " of " << n
+       << " angles.\n";
   }
   for (const char* dev : kDevices) {
     const Cell* best = nullptr;
     for (const auto& c : cells)
-      if (c.device == dev && (!best || c.r.changes.c2c7.posterior > best->r.changes.c2c7.posterior)) best = &c;
+      if (c.device == dev && (!best || c.r.changes.c2c7.posterior > best->r.changes.c2c7.posterior))
+        best = &c;
     std::size_t top = 0;
     for (std::size_t i = 1; i < names.size(); ++i)
       if (best->r.changes.segments[i].posterior > best->r.changes.segments[top].posterior) top = i;
@@ -201,7 +206,8 @@ std::string run_positions_study(const PositionsStudyOptions& o,
        << (best->r.movement.left_backrest ? "left" : "stayed on") << " the backrest.\n";
   }
   // RMSE against the measured per-segment values.
-  md << "\n## Against the measured data\n\n| device | side | RMSE per segment (mm) | n |\n|---|---|---|---|\n";
+  md << "\n## Against the measured data\n\n| device | side | RMSE per segment (mm) | n "
+        "|\n|---|---|---|---|\n";
   for (const char* dev : kDevices)
     for (int side = 0; side < 2; ++side) {
       double ss = 0;
@@ -214,17 +220,21 @@ std::string run_positions_study(const PositionsStudyOptions& o,
             ss += std::pow(side_of(c.r.changes.segments[i], side) * kMm - m, 2);
             ++n;
           }
-      md << "| " << dev << " | " << kSides[side] << " | " << (n ? fixed(std::sqrt(ss / n), 3) : "–") << " | " << n
-         << " |\n";
+      md << "| " << dev << " | " << kSides[side] << " | " << (n ? fixed(std::sqrt(ss / n), 3) : "–") << " | "
+         << n << " |\n";
     }
-  md << "\n## C2–C7, upper and lower spine\n\n| device | angle | C2–C7 ant sim | meas | C2–C7 post sim | meas | "
-        "C2–C4 post | C4–C7 post | trunk lean ° | left backrest | end speed mm/s |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  md << "\n## C2–C7, upper and lower spine\n\n| device | angle | C2–C7 ant sim | meas | C2–C7 post sim | "
+        "meas | "
+        "C2–C4 post | C4–C7 post | trunk lean ° | left backrest | end speed mm/s "
+        "|\n|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& c : cells)
-    md << "| " << c.device << " | " << angle_label(c.angle) << " | " << fmt(c.r.changes.c2c7.anterior * kMm) << " | "
-       << fmt(measured(c.device, 0, "C27", c.angle)) << " | " << fmt(c.r.changes.c2c7.posterior * kMm) << " | "
-       << fmt(measured(c.device, 1, "C27", c.angle)) << " | " << fmt(c.r.changes.upper.posterior * kMm) << " | "
-       << fmt(c.r.changes.lower.posterior * kMm) << " | " << fmt(rad2deg(c.r.movement.trunk_lean), 1) << " | "
-       << (c.r.movement.left_backrest ? "yes" : "no") << " | " << fixed(c.r.max_body_speed_end * kMm, 3) << " |\n";
+    md << "| " << c.device << " | " << angle_label(c.angle) << " | " << fmt(c.r.changes.c2c7.anterior * kMm)
+       << " | " << fmt(measured(c.device, 0, "C27", c.angle)) << " | "
+       << fmt(c.r.changes.c2c7.posterior * kMm) << " | " << fmt(measured(c.device, 1, "C27", c.angle))
+       << " | " << fmt(c.r.changes.upper.posterior * kMm) << " | " << fmt(c.r.changes.lower.posterior * kMm)
+       << " | " << fmt(rad2deg(c.r.movement.trunk_lean), 1) << " | "
+       << (c.r.movement.left_backrest ? "yes" : "no") << " | " << fixed(c.r.max_body_speed_end * kMm, 3)
+       << " |\n";
   md << "\n## Per segment (simulated / measured, mm)\n\n";
   for (const char* dev : kDevices)
     for (int side = 0; side < 2; ++side) {
@@ -245,7 +255,8 @@ std::string run_positions_study(const PositionsStudyOptions& o,
     }
   md << "## Figures\n\n";
   for (const auto& f : figs) md << "![" << f << "](" << f << ")\n\n";
-  md << "## How this was made\n\n```\n" << (o.command_line.empty() ? "(library call)" : o.command_line)
+  md << "## How this was made\n\n```\n"
+     << (o.command_line.empty() ? "(library call)" : o.command_line)
      << "\n```\n\nEach trial's summary, time series and pictures are under `trials/`; all numbers are in "
         "`results.csv` and `results.json`. Wall time per trial:";
   for (const auto& c : cells) md << " " << fixed(c.r.wall_time_s, 2) << " s";

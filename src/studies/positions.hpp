@@ -17,8 +17,8 @@ struct PositionsStudyOptions {
   double force = 148;
   std::string data = "segment_changes.csv";  ///< measured data (Tables 7/8)
   std::string out = "results/positions";
-  std::string command_line;                   ///< recorded in the report
-  int jobs = 0;                               ///< worker threads (0: one per core); results do not depend on it
+  std::string command_line;  ///< recorded in the report
+  int jobs = 0;              ///< worker threads (0: one per core); results do not depend on it
 };
 
 /// Runs the study, writes report.md, figures (SVG), results.csv/json and every

@@ -9,11 +9,11 @@
 
 #include "report/atomic_file.hpp"
 #include "report/report_format.hpp"
-#include "studies/study_batch.hpp"
 #include "report/svg_plot.hpp"
 #include "report/trial_output.hpp"
-#include "traction/sim/batch.hpp"
+#include "studies/study_batch.hpp"
 #include "traction/parse/model_io.hpp"
+#include "traction/sim/batch.hpp"
 
 namespace traction::report {
 
@@ -47,10 +47,14 @@ std::string row_dir(const StiffnessSensitivityRow& r) {
 
 double SensitivityMeasures::operator[](int i) const {
   switch (i) {
-    case 0: return anterior_c2c7;
-    case 1: return posterior_c2c7;
-    case 2: return posterior_c2c4;
-    default: return posterior_c4c7;
+    case 0:
+      return anterior_c2c7;
+    case 1:
+      return posterior_c2c7;
+    case 2:
+      return posterior_c2c4;
+    default:
+      return posterior_c4c7;
   }
 }
 const char* SensitivityMeasures::name(int i) {
@@ -63,9 +67,11 @@ const char* SensitivityMeasures::key(int i) {
 }
 
 const StiffnessSensitivityRow* StiffnessSensitivityResult::find(const std::string& device, double angle_deg,
-                                                                const std::string& group, double factor) const {
+                                                                const std::string& group,
+                                                                double factor) const {
   for (const auto& r : rows)
-    if (r.device == device && same(r.angle_deg, angle_deg) && r.group == group && (group.empty() || same(r.factor, factor)))
+    if (r.device == device && same(r.angle_deg, angle_deg) && r.group == group &&
+        (group.empty() || same(r.factor, factor)))
       return &r;
   return nullptr;
 }
@@ -87,7 +93,11 @@ StiffnessSensitivityResult compute_stiffness_sensitivity(const StiffnessSensitiv
   res.factors = o.factors;
   res.groups = o.groups;
   // The variants: unscaled first, then group × factor.
-  struct Variant { std::string group; double factor; ModelPtr model; };
+  struct Variant {
+    std::string group;
+    double factor;
+    ModelPtr model;
+  };
   std::vector<Variant> variants{{"", 1.0, Model::compile(base)}};
   for (const auto& g : o.groups)
     for (double f : o.factors) {
@@ -140,10 +150,12 @@ StiffnessSensitivityResult compute_stiffness_sensitivity(const StiffnessSensitiv
     for (const auto& g : o.groups) {
       GroupEffect ge{dev, g, 0};
       for (double a : o.angles_deg)
-        for (double f : o.factors) ge.effect = std::max(ge.effect, std::abs(res.find(dev, a, g, f)->change.posterior_c2c7));
+        for (double f : o.factors)
+          ge.effect = std::max(ge.effect, std::abs(res.find(dev, a, g, f)->change.posterior_c2c7));
       e.push_back(ge);
     }
-    std::stable_sort(e.begin(), e.end(), [](const GroupEffect& x, const GroupEffect& y) { return x.effect > y.effect; });
+    std::stable_sort(e.begin(), e.end(),
+                     [](const GroupEffect& x, const GroupEffect& y) { return x.effect > y.effect; });
     if (!e.empty()) res.top_group.emplace_back(dev, e.front().group);
     for (const auto& ge : e)
       if (ge.group != "all_disc") {
@@ -175,7 +187,8 @@ std::string write_stiffness_sensitivity_report(const StiffnessSensitivityOptions
           << row.factor << "," << SensitivityMeasures::key(i) << "," << row.value[i] * kMm << ","
           << row.change[i] * kMm << "," << row.percent[i] << "\n";
   write_file_atomic(o.out + "/results.csv", csv.str());
-  nlohmann::ordered_json js = study_json("stiffness-sensitivity", r.model, r.engine, r.protocol, r.ramp_s, r.hold_s);
+  nlohmann::ordered_json js =
+      study_json("stiffness-sensitivity", r.model, r.engine, r.protocol, r.ramp_s, r.hold_s);
   js["force_N"] = r.force;
   js["angles_deg"] = r.angles_deg;
   js["groups"] = r.groups;
@@ -190,7 +203,8 @@ std::string write_stiffness_sensitivity_report(const StiffnessSensitivityOptions
     for (int i = 0; i < SensitivityMeasures::size; ++i) {
       v[std::string(SensitivityMeasures::key(i)) + "_mm"] = row.value[i] * kMm;
       c[std::string(SensitivityMeasures::key(i)) + "_mm"] = row.change[i] * kMm;
-      p[SensitivityMeasures::key(i)] = std::isfinite(row.percent[i]) ? nlohmann::ordered_json(row.percent[i]) : nullptr;
+      p[SensitivityMeasures::key(i)] =
+          std::isfinite(row.percent[i]) ? nlohmann::ordered_json(row.percent[i]) : nullptr;
     }
     j["value"] = v;
     j["change"] = c;
@@ -208,8 +222,9 @@ std::string write_stiffness_sensitivity_report(const StiffnessSensitivityOptions
   nlohmann::ordered_json top = nlohmann::ordered_json::object(), tops = nlohmann::ordered_json::object();
   for (const auto& [dev, g] : r.top_group) top[dev] = g;
   for (const auto& [dev, g] : r.top_single_group) tops[dev] = g;
-  js["check8"] = {{"statement", "tension/compression (axial) changes posterior C2-C7 the most, both devices "
-                                "(spec §9 check 8)"},
+  js["check8"] = {{"statement",
+                   "tension/compression (axial) changes posterior C2-C7 the most, both devices "
+                   "(spec §9 check 8)"},
                   {"top_group", top},
                   {"pass", r.check8_pass},
                   {"top_single_direction_group", tops},
@@ -237,12 +252,13 @@ std::string write_stiffness_sensitivity_report(const StiffnessSensitivityOptions
         b.series.push_back(s);
       }
       fig("posterior_c2c7_change_" + suffix + ".svg", b.svg(),
-          std::string("Change of posterior C2–C7 (mm) when one group is scaled, ") + dev + " " + angle_label(a) +
-              " (seed Fig. 72).");
+          std::string("Change of posterior C2–C7 (mm) when one group is scaled, ") + dev + " " +
+              angle_label(a) + " (seed Fig. 72).");
       BarChart p;
       p.title = std::string("% change vs unscaled, ") + dev + " " + angle_label(a) + ", " + who;
       p.ylabel = "% change";
-      for (int i = 0; i < SensitivityMeasures::size; ++i) p.categories.push_back(SensitivityMeasures::name(i));
+      for (int i = 0; i < SensitivityMeasures::size; ++i)
+        p.categories.push_back(SensitivityMeasures::name(i));
       k = 0;
       for (const auto& g : r.groups)
         for (double f : r.factors) {
@@ -260,16 +276,20 @@ std::string write_stiffness_sensitivity_report(const StiffnessSensitivityOptions
   // ---- report -------------------------------------------------------------------
   std::ostringstream md;
   md << "# Stiffness sensitivity: ±30% disc stiffness groups\n\n"
-     << "Model `" << r.model << "` on engine `" << r.engine << "`, protocol `" << r.protocol << "` (" << plain(r.ramp_s)
-     << " s ramp, " << plain(r.hold_s) << " s hold), " << plain(r.force) << " N, traction angle";
+     << "Model `" << r.model << "` on engine `" << r.engine << "`, protocol `" << r.protocol << "` ("
+     << plain(r.ramp_s) << " s ramp, " << plain(r.hold_s) << " s hold), " << plain(r.force)
+     << " N, traction angle";
   for (double a : r.angles_deg) md << " " << angle_label(a);
   md << "; each group of the C2–C7 intervertebral joints' stiffness scaled by";
   for (double f : r.factors) md << " " << plain(f);
-  md << " (`scale_group`; the ROM limits' stiffness scales with it, damping does not) (seed §5.4.2, Tables 16/17). "
+  md << " (`scale_group`; the ROM limits' stiffness scales with it, damping does not) (seed §5.4.2, Tables "
+        "16/17). "
         "Groups: ";
-  for (std::size_t i = 0; i < r.groups.size(); ++i) md << (i ? ", " : "") << "`" << r.groups[i] << "` = " << group_label(r.groups[i]);
+  for (std::size_t i = 0; i < r.groups.size(); ++i)
+    md << (i ? ", " : "") << "`" << r.groups[i] << "` = " << group_label(r.groups[i]);
   md << ".\n\n% change = 100 × (scaled − unscaled) / |unscaled|, so + means the separation grew (or the "
-        "compression shrank). C2–C4 and C4–C7 are posterior. A group's **effect** (used for check 8) is the larger "
+        "compression shrank). C2–C4 and C4–C7 are posterior. A group's **effect** (used for check 8) is the "
+        "larger "
         "of its |scaled − unscaled| posterior C2–C7 changes in mm over the factors";
   if (r.angles_deg.size() > 1) md << " and angles";
   md << ".\n\n## Summary\n\n";
@@ -279,10 +299,12 @@ std::string write_stiffness_sensitivity_report(const StiffnessSensitivityOptions
     return std::string("–");
   };
   md << "- **Spec §9 check 8** (tension/compression changes posterior C2–C7 the most, both devices): **"
-     << (r.check8_pass ? "PASS" : "FAIL") << "** over all groups (largest: inclined `" << top_of(r.top_group, "inclined")
-     << "`, sitting `" << top_of(r.top_group, "sitting") << "`); over the single-direction groups (without "
-     << "`all_disc`, which contains `axial`): **" << (r.check8_single_pass ? "PASS" : "FAIL") << "** (inclined `"
-     << top_of(r.top_single_group, "inclined") << "`, sitting `" << top_of(r.top_single_group, "sitting") << "`).\n";
+     << (r.check8_pass ? "PASS" : "FAIL") << "** over all groups (largest: inclined `"
+     << top_of(r.top_group, "inclined") << "`, sitting `" << top_of(r.top_group, "sitting")
+     << "`); over the single-direction groups (without "
+     << "`all_disc`, which contains `axial`): **" << (r.check8_single_pass ? "PASS" : "FAIL")
+     << "** (inclined `" << top_of(r.top_single_group, "inclined") << "`, sitting `"
+     << top_of(r.top_single_group, "sitting") << "`).\n";
   for (const char* dev : kDevices) {
     md << "- " << dev << ", effect on posterior C2–C7 (mm):";
     for (const auto& e : r.effects)
@@ -293,10 +315,12 @@ std::string write_stiffness_sensitivity_report(const StiffnessSensitivityOptions
   for (const char* dev : kDevices) {
     for (double a : r.angles_deg) {
       const auto* b = r.baseline(dev, a);
-      md << "\n## Table " << table << ": " << dev << ", " << angle_label(a) << " — % change relative to the unscaled "
+      md << "\n## Table " << table << ": " << dev << ", " << angle_label(a)
+         << " — % change relative to the unscaled "
          << "model\n\nUnscaled model:";
       for (int i = 0; i < SensitivityMeasures::size; ++i)
-        md << " " << SensitivityMeasures::name(i) << " " << fmt(b->value[i] * kMm, 3) << " mm" << (i < 3 ? ";" : ".");
+        md << " " << SensitivityMeasures::name(i) << " " << fmt(b->value[i] * kMm, 3) << " mm"
+           << (i < 3 ? ";" : ".");
       md << "\n\n| group | scale |";
       for (int i = 0; i < SensitivityMeasures::size; ++i) md << " " << SensitivityMeasures::name(i) << " |";
       md << "\n|---|---|---|---|---|---|\n";
@@ -311,16 +335,20 @@ std::string write_stiffness_sensitivity_report(const StiffnessSensitivityOptions
     }
     ++table;
   }
-  md << "\nIn brackets: the change in mm (scaled − unscaled). Tables 16 (inclined) and 17 (sitting) are the seed's "
-        "numbering; the seed's own values are withheld from our copy, so there is nothing to compare against here.\n";
+  md << "\nIn brackets: the change in mm (scaled − unscaled). Tables 16 (inclined) and 17 (sitting) are the "
+        "seed's "
+        "numbering; the seed's own values are withheld from our copy, so there is nothing to compare against "
+        "here.\n";
   md << "\n## Figures\n\n";
   md << figure_list(figs);
-  md << how_made_section(o.command_line, "`results.csv` and `results.json`", o.write_trials, r.total_wall_time_s, wall_times(r.rows));
+  md << how_made_section(o.command_line, "`results.csv` and `results.json`", o.write_trials,
+                         r.total_wall_time_s, wall_times(r.rows));
   write_file_atomic(o.out + "/report.md", md.str());
   return o.out + "/report.md";
 }
 
-std::string run_stiffness_sensitivity_study(const StiffnessSensitivityOptions& o, const StudyProgress& progress) {
+std::string run_stiffness_sensitivity_study(const StiffnessSensitivityOptions& o,
+                                            const StudyProgress& progress) {
   return write_stiffness_sensitivity_report(o, compute_stiffness_sensitivity(o, progress));
 }
 

@@ -11,11 +11,11 @@
 // grew; the "effect" of a group that ranks them is the larger of its two
 // |v − v0| of posterior C2–C7 (mm), taken over the angles.
 #pragma once
-#include "studies/study_batch.hpp"
 #include <functional>
 #include <optional>
 #include <string>
 #include <vector>
+#include "studies/study_batch.hpp"
 
 #include "traction/sim/trial.hpp"
 
@@ -49,12 +49,12 @@ struct SensitivityMeasures {
 struct StiffnessSensitivityRow {
   std::string device;
   double angle_deg = 0;
-  std::string group;    ///< "" for the unscaled model
+  std::string group;  ///< "" for the unscaled model
   double factor = 1.0;
-  SensitivityMeasures value;   ///< m
-  SensitivityMeasures change;  ///< value − unscaled value, m
-  SensitivityMeasures percent; ///< 100 change / |unscaled value| (NaN if the unscaled value is 0)
-  double axial_mean_c2c7 = 0;  ///< (anterior + posterior) / 2 of C2–C7, m: the axial separation
+  SensitivityMeasures value;    ///< m
+  SensitivityMeasures change;   ///< value − unscaled value, m
+  SensitivityMeasures percent;  ///< 100 change / |unscaled value| (NaN if the unscaled value is 0)
+  double axial_mean_c2c7 = 0;   ///< (anterior + posterior) / 2 of C2–C7, m: the axial separation
   Movement movement;
   double wall_time_s = 0;
 };
@@ -89,8 +89,6 @@ struct StiffnessSensitivityResult {
   }
 };
 
-
-
 /// Runs the trials; throws std::runtime_error naming the first failed trial,
 /// std::invalid_argument for an unknown group or a factor <= 0.
 StiffnessSensitivityResult compute_stiffness_sensitivity(const StiffnessSensitivityOptions& o,
@@ -99,6 +97,7 @@ StiffnessSensitivityResult compute_stiffness_sensitivity(const StiffnessSensitiv
 std::string write_stiffness_sensitivity_report(const StiffnessSensitivityOptions& o,
                                                const StiffnessSensitivityResult& r);
 /// Both; returns the path of report.md.
-std::string run_stiffness_sensitivity_study(const StiffnessSensitivityOptions& o, const StudyProgress& progress = {});
+std::string run_stiffness_sensitivity_study(const StiffnessSensitivityOptions& o,
+                                            const StudyProgress& progress = {});
 
 }  // namespace traction::report

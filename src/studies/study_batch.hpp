@@ -23,7 +23,8 @@ inline std::vector<TrialResult> run_study_trials(const std::vector<TrialSpec>& t
   BatchOptions batch;
   batch.jobs = jobs;
   batch.progress = [&](int done, int total) {
-    if (progress) progress(double(done) / total, std::to_string(done) + "/" + std::to_string(total) + " trials");
+    if (progress)
+      progress(double(done) / total, std::to_string(done) + "/" + std::to_string(total) + " trials");
   };
   const auto t0 = std::chrono::steady_clock::now();
   auto results = run_trials_or_throw(trials, batch);
@@ -48,14 +49,16 @@ std::vector<double> wall_times(const Rows& rows) {
 
 /// The closing "How this was made" section of a study's report.md: the exact
 /// command, where the numbers are (`files`), and the wall time of the batch.
-inline std::string how_made_section(const std::string& command_line, const std::string& files, bool trials_written,
-                                    double total_wall_s, const std::vector<double>& trial_wall_s) {
+inline std::string how_made_section(const std::string& command_line, const std::string& files,
+                                    bool trials_written, double total_wall_s,
+                                    const std::vector<double>& trial_wall_s) {
   double sum = 0;
   for (double w : trial_wall_s) sum += w;
   char b[160];
-  std::snprintf(b, sizeof b, ". Wall time: %.1f s for %zu trials, %.2f s per trial on average.\n", total_wall_s,
-                trial_wall_s.size(), trial_wall_s.empty() ? 0.0 : sum / trial_wall_s.size());
-  return "## How this was made\n\n```\n" + (command_line.empty() ? std::string("(library call)") : command_line) +
+  std::snprintf(b, sizeof b, ". Wall time: %.1f s for %zu trials, %.2f s per trial on average.\n",
+                total_wall_s, trial_wall_s.size(), trial_wall_s.empty() ? 0.0 : sum / trial_wall_s.size());
+  return "## How this was made\n\n```\n" +
+         (command_line.empty() ? std::string("(library call)") : command_line) +
          "\n```\n\nAll numbers are in " + files +
          (trials_written ? "; each trial's summary, time series and pictures are under `trials/`" : "") + b;
 }

@@ -165,8 +165,8 @@ SweepSummary run_sweep(const std::vector<SweepTrial>& trials, const SweepOptions
     }
     if (exists) {
       ++sum.corrupted;
-      log("recomputing " + keys[i] + " (" + label(trials[i].spec) + "): its result file is invalid: " +
-          (why.empty() ? std::string("inputs differ") : why));
+      log("recomputing " + keys[i] + " (" + label(trials[i].spec) +
+          "): its result file is invalid: " + (why.empty() ? std::string("inputs differ") : why));
     }
     pending.push_back(i);
   }
@@ -229,7 +229,8 @@ SweepSummary run_sweep(const std::vector<SweepTrial>& trials, const SweepOptions
         if (write) {
           write_durable(tdir, keys[i] + ".json", format_sweep_record(rec));
           char line[512];
-          std::snprintf(line, sizeof line, "%s,%s,%.6f,%d\n", keys[i].c_str(), label(spec).c_str(), wall, jobs);
+          std::snprintf(line, sizeof line, "%s,%s,%.6f,%d\n", keys[i].c_str(), label(spec).c_str(), wall,
+                        jobs);
           append_line(dir + "/timing.csv", "key,trial,wall_time_s,jobs\n", line);
         }
       } catch (...) {

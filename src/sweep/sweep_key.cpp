@@ -25,11 +25,21 @@ std::string json_quote(const std::string& s) {
   std::string o = "\"";
   for (const unsigned char c : s) {
     switch (c) {
-      case '"': o += "\\\""; break;
-      case '\\': o += "\\\\"; break;
-      case '\n': o += "\\n"; break;
-      case '\t': o += "\\t"; break;
-      case '\r': o += "\\r"; break;
+      case '"':
+        o += "\\\"";
+        break;
+      case '\\':
+        o += "\\\\";
+        break;
+      case '\n':
+        o += "\\n";
+        break;
+      case '\t':
+        o += "\\t";
+        break;
+      case '\r':
+        o += "\\r";
+        break;
       default:
         if (c < 0x20) {
           char b[8];
@@ -73,12 +83,13 @@ void put_law(std::ostringstream& o, const ForceLaw* law) {
     return;
   }
   o << "law " << law->kind() << " [" << law->describe(false) << "]";
-  static const double qs[] = {-0.3, -0.1, -0.03, -0.01, -0.003, -0.001, -1e-4, 0.0,
-                              1e-4, 0.001, 0.003, 0.01, 0.03, 0.1, 0.3};
+  static const double qs[] = {-0.3, -0.1,  -0.03, -0.01, -0.003, -0.001, -1e-4, 0.0,
+                              1e-4, 0.001, 0.003, 0.01,  0.03,   0.1,    0.3};
   for (const double q : qs)
     for (const double qd : {0.0, 0.1}) {
       const LawEval e = law->evaluate(q, qd);
-      o << ' ' << exact(e.force) << ' ' << exact(e.elastic) << ' ' << exact(e.stiffness) << ' ' << exact(e.damping);
+      o << ' ' << exact(e.force) << ' ' << exact(e.elastic) << ' ' << exact(e.stiffness) << ' '
+        << exact(e.damping);
     }
   for (const double q : qs) o << ' ' << exact(law->energy(q));
   o << '\n';
@@ -91,8 +102,8 @@ std::string model_fingerprint(const Model& m) {
   std::ostringstream o;
   o << "model " << s.name << " v" << s.version << '\n';
   for (const auto& b : s.bodies) {
-    o << "body " << b.name << ' ' << exact(b.mass) << ' ' << exact(b.inertia[0]) << ' ' << exact(b.inertia[1]) << ' '
-      << exact(b.inertia[2]) << ' ';
+    o << "body " << b.name << ' ' << exact(b.mass) << ' ' << exact(b.inertia[0]) << ' ' << exact(b.inertia[1])
+      << ' ' << exact(b.inertia[2]) << ' ';
     put(o, b.com_ref);
     o << exact(b.x_ref) << ' ' << b.is_base << '\n';
   }
@@ -112,8 +123,8 @@ std::string model_fingerprint(const Model& m) {
     o << "ligament " << l.name << ' ' << l.body_a << ' ' << l.body_b << ' ';
     put(o, l.point_a_ref);
     put(o, l.point_b_ref);
-    o << exact(l.stiffness) << ' ' << exact(l.damping) << ' ' << (l.slack_length ? exact(*l.slack_length) : "ref")
-      << '\n';
+    o << exact(l.stiffness) << ' ' << exact(l.damping) << ' '
+      << (l.slack_length ? exact(*l.slack_length) : "ref") << '\n';
   }
   for (const auto& x : s.sensors) {
     o << "sensor " << x.name << ' ' << x.upper << ' ' << x.lower << ' ';
@@ -134,17 +145,19 @@ std::string model_fingerprint(const Model& m) {
   put(o, h.occiput_ref);
   put(o, h.apex_ref);
   o << (h.mode == HalterMode::split ? "split" : "sling") << ' ' << exact(h.chin_fraction) << '\n';
-  for (const auto& p : s.parameters) o << "parameter " << p.name << ' ' << exact(p.value) << ' ' << p.unit << '\n';
+  for (const auto& p : s.parameters)
+    o << "parameter " << p.name << ' ' << exact(p.value) << ' ' << p.unit << '\n';
   return hex64(fnv1a64(o.str()));
 }
 
 std::string device_fingerprint(const DeviceSpec& d) {
   std::ostringstream o;
   o << "device " << d.name << ' ' << d.recline_by_angle << ' ' << exact(d.extra_recline) << ' '
-    << (d.pull == PullMode::vertical ? "vertical" : "rotated_forward") << ' ' << exact(d.pull_extra_rotation) << ' ';
+    << (d.pull == PullMode::vertical ? "vertical" : "rotated_forward") << ' ' << exact(d.pull_extra_rotation)
+    << ' ';
   put(o, d.vertex_ref);
-  o << exact(d.pulley_distance) << ' ' << exact(d.angle_min) << ' ' << exact(d.angle_max) << ' ' << exact(d.force_min)
-    << ' ' << exact(d.force_max) << '\n';
+  o << exact(d.pulley_distance) << ' ' << exact(d.angle_min) << ' ' << exact(d.angle_max) << ' '
+    << exact(d.force_min) << ' ' << exact(d.force_max) << '\n';
   for (const auto& p : d.planes) {
     o << "plane " << p.name << ' ';
     put(o, p.point);

@@ -58,14 +58,30 @@ bool parse_string(const std::string& s, std::size_t& i, std::string& out) {
     if (i >= s.size()) return false;
     c = s[i++];
     switch (c) {
-      case '"': out += '"'; break;
-      case '\\': out += '\\'; break;
-      case '/': out += '/'; break;
-      case 'n': out += '\n'; break;
-      case 't': out += '\t'; break;
-      case 'r': out += '\r'; break;
-      case 'b': out += '\b'; break;
-      case 'f': out += '\f'; break;
+      case '"':
+        out += '"';
+        break;
+      case '\\':
+        out += '\\';
+        break;
+      case '/':
+        out += '/';
+        break;
+      case 'n':
+        out += '\n';
+        break;
+      case 't':
+        out += '\t';
+        break;
+      case 'r':
+        out += '\r';
+        break;
+      case 'b':
+        out += '\b';
+        break;
+      case 'f':
+        out += '\f';
+        break;
       case 'u': {
         if (i + 4 > s.size()) return false;
         unsigned v = 0;
@@ -76,7 +92,8 @@ bool parse_string(const std::string& s, std::size_t& i, std::string& out) {
         out += static_cast<char>(v);
         break;
       }
-      default: return false;
+      default:
+        return false;
     }
   }
   if (i >= s.size()) return false;
@@ -179,7 +196,8 @@ bool parse_sweep_record(const std::string& content, SweepRecord& out, std::strin
   static const std::size_t tail_len = tail_head.size() + 16 + std::string("\"\n}\n").size();
   if (content.size() < tail_len + 2) return fail(why, "truncated (too short)");
   const std::size_t t = content.size() - tail_len;
-  if (content.compare(t, tail_head.size(), tail_head) != 0 || content.compare(content.size() - 4, 4, "\"\n}\n") != 0)
+  if (content.compare(t, tail_head.size(), tail_head) != 0 ||
+      content.compare(content.size() - 4, 4, "\"\n}\n") != 0)
     return fail(why, "truncated (no checksum at the end)");
   const std::string body = content.substr(0, t);
   if (content.substr(t + tail_head.size(), 16) != hex64(fnv1a64(body))) return fail(why, "checksum mismatch");
@@ -235,7 +253,8 @@ bool parse_sweep_record(const std::string& content, SweepRecord& out, std::strin
     x.angle = deg2rad(x.angle);
     x.substeps = static_cast<int>(substeps);
     const auto seg = f.find("segments");
-    if (!good || seg == f.end() || seg->second.kind != Value::strings) return fail(why, "missing result fields");
+    if (!good || seg == f.end() || seg->second.kind != Value::strings)
+      return fail(why, "missing result fields");
     c.names = seg->second.list;
     auto side = [&](const std::string& p, SidePair& s) {
       return num(p + ".anterior_mm", s.anterior, kMm) && num(p + ".posterior_mm", s.posterior, kMm);
@@ -243,7 +262,8 @@ bool parse_sweep_record(const std::string& content, SweepRecord& out, std::strin
     c.segments.resize(c.names.size());
     x.baseline.resize(c.names.size());
     for (std::size_t i = 0; i < c.names.size(); ++i)
-      good = good && side("change." + c.names[i], c.segments[i]) && side("baseline." + c.names[i], x.baseline[i]);
+      good = good && side("change." + c.names[i], c.segments[i]) &&
+             side("baseline." + c.names[i], x.baseline[i]);
     good = good && side("change.c2c7", c.c2c7) && side("change.upper_c2c4", c.upper) &&
            side("change.lower_c4c7", c.lower);
     good = good && num("movement.head_displacement_mm", x.movement.head_displacement, kMm) &&
@@ -310,7 +330,8 @@ std::string sweep_results_csv(const std::vector<SweepRecord>& records) {
   std::set<std::string> seen_in, seen_seg;
   for (const auto& r : records) {
     for (const auto& [k, v] : r.inputs)
-      if (k != "model_fingerprint" && k != "device_fingerprint" && seen_in.insert(k).second) inputs.push_back(k);
+      if (k != "model_fingerprint" && k != "device_fingerprint" && seen_in.insert(k).second)
+        inputs.push_back(k);
     for (const auto& n : r.result.changes.names)
       if (seen_seg.insert(n).second) segments.push_back(n);
   }
@@ -318,7 +339,8 @@ std::string sweep_results_csv(const std::vector<SweepRecord>& records) {
   o << "key";
   for (const auto& k : inputs) o << ',' << (k == "angle_rad" ? std::string("angle_deg") : k);
   o << ",status,substeps_used";
-  for (const char* p : {"c2c7", "upper_c2c4", "lower_c4c7"}) o << ',' << p << "_anterior_mm," << p << "_posterior_mm";
+  for (const char* p : {"c2c7", "upper_c2c4", "lower_c4c7"})
+    o << ',' << p << "_anterior_mm," << p << "_posterior_mm";
   o << ",head_displacement_mm,c2_displacement_mm,c2_rotation_deg,trunk_lean_deg,left_backrest"
        ",end_max_body_speed_mm_s,end_fastest_body";
   for (const auto& s : segments) o << ',' << s << "_anterior_mm," << s << "_posterior_mm";

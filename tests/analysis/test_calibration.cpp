@@ -6,9 +6,9 @@
 
 #include <cmath>
 
-#include "traction/sim/backend.hpp"
 #include "traction/analysis/calibration.hpp"
 #include "traction/parse/model_io.hpp"
+#include "traction/sim/backend.hpp"
 
 using namespace traction;
 
@@ -35,7 +35,8 @@ std::vector<FitPoint> grid() {
   std::vector<FitPoint> pts;
   for (double a : {10.0, 40.0})
     for (const char* side : {"anterior", "posterior"})
-      for (const char* seg : {"C23", "C34", "C45", "C56", "C67"}) pts.push_back({"inclined", side, seg, a, 0.0, 1e-3});
+      for (const char* seg : {"C23", "C34", "C45", "C56", "C67"})
+        pts.push_back({"inclined", side, seg, a, 0.0, 1e-3});
   return pts;
 }
 
@@ -82,10 +83,11 @@ TEST(Calibration, NeutralValuesReproduceTheBaseExactly) {
   std::vector<FitPoint> pts = grid();
   pts.resize(5);  // one angle: one trial
   const auto y0 = predict(base, pts, po);
-  const auto y1 = predict(apply_parameters(base, {free_parameter(base, "rotational_scale"),
-                                                  free_parameter(base, "ligament_scale")},
-                                           {1.0, 1.0}),
-                          pts, po);
+  const auto y1 =
+      predict(apply_parameters(
+                  base, {free_parameter(base, "rotational_scale"), free_parameter(base, "ligament_scale")},
+                  {1.0, 1.0}),
+              pts, po);
   for (std::size_t i = 0; i < y0.size(); ++i) EXPECT_EQ(y0[i], y1[i]) << i;
 }
 
@@ -114,7 +116,7 @@ TEST(Calibration, RecoversKnownScalesFromSyntheticData) {
   ASSERT_EQ(r.values.size(), 2u);
   EXPECT_NEAR(r.values[0], truth[0], 0.02 * truth[0]) << r.stop_reason;
   EXPECT_NEAR(r.values[1], truth[1], 0.02 * truth[1]) << r.stop_reason;
-  EXPECT_GT(r.rmse_before.overall, 5e-5);            // the start was visibly off
+  EXPECT_GT(r.rmse_before.overall, 5e-5);  // the start was visibly off
   EXPECT_LT(r.rmse_after.overall, 0.1 * r.rmse_before.overall);
   EXPECT_LE(r.evaluations, opt.max_evaluations);
   EXPECT_EQ(r.jacobian.size(), pb.points.size());

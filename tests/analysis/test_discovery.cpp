@@ -4,14 +4,14 @@
 // simulation), base model1-ch5. On Model 1 two effects barely move the disc
 // spaces (hip stiffness x0.3: ~1e-4 mm; COR shift -12 mm: ~1e-2 mm), so their
 // zero-noise recovery is checked at a correspondingly small sigma; with
-// realistic noise they are not detectable on this model (docs/discovery.md). Simulations are shared between the tests
-// through one EvaluationCache (the base's signatures are computed once).
+// realistic noise they are not detectable on this model (docs/discovery.md). Simulations are shared between
+// the tests through one EvaluationCache (the base's signatures are computed once).
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "traction/sim/backend.hpp"
 #include "traction/analysis/discrepancy.hpp"
+#include "traction/sim/backend.hpp"
 
 using namespace traction;
 
@@ -37,8 +37,8 @@ std::shared_ptr<EvaluationCache> shared_cache() {
   return c;
 }
 
-std::vector<FitPoint> synth(const std::vector<std::pair<std::string, std::vector<double>>>& effects, double noise,
-                            std::uint64_t seed) {
+std::vector<FitPoint> synth(const std::vector<std::pair<std::string, std::vector<double>>>& effects,
+                            double noise, std::uint64_t seed) {
   SynthOptions o;
   o.model = "model1-ch5";
   o.effects = effects;
@@ -103,14 +103,14 @@ TEST_P(HiddenEffect, IsNamedAndRecovered) {
   EXPECT_LT(r.rmse_after.overall, 0.5 * r.rmse_before.overall);
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryShippedEffect, HiddenEffect,
-                         ::testing::Values(Hidden{"posterior_ligaments", 0.6, 0.1}, Hidden{"shear_freedom", 0.02, 0.006},
-                                           Hidden{"nonlinear_rotation", 0.7, 0.15},
-                                           Hidden{"compression_stiffness", 4.0, 1.0},
-                                           Hidden{"disc_stiffness_scale", 1.5, 0.15}, Hidden{"hip_stiffness", 0.4, 0.1, 1e-5},
-                                           Hidden{"rom_scale", 1.5, 0.2}, Hidden{"halter_split", 0.2, 0.05},
-                                           Hidden{"cor_shift", -10.0, 1.5, 1e-3}),
-                         [](const auto& info) { return std::string(info.param.effect); });
+INSTANTIATE_TEST_SUITE_P(
+    EveryShippedEffect, HiddenEffect,
+    ::testing::Values(Hidden{"posterior_ligaments", 0.6, 0.1}, Hidden{"shear_freedom", 0.02, 0.006},
+                      Hidden{"nonlinear_rotation", 0.7, 0.15}, Hidden{"compression_stiffness", 4.0, 1.0},
+                      Hidden{"disc_stiffness_scale", 1.5, 0.15}, Hidden{"hip_stiffness", 0.4, 0.1, 1e-5},
+                      Hidden{"rom_scale", 1.5, 0.2}, Hidden{"halter_split", 0.2, 0.05},
+                      Hidden{"cor_shift", -10.0, 1.5, 1e-3}),
+    [](const auto& info) { return std::string(info.param.effect); });
 
 TEST(Discovery, NoHiddenEffectNamesNothing) {
   REQUIRE_ODE();
@@ -139,7 +139,8 @@ TEST(Discovery, FixedSeedMiniBenchmark) {
   REQUIRE_ODE();
   // Noise 0.02 mm (known) on the 40 values; two effects and two null runs.
   int correct = 0, false_names = 0;
-  const std::vector<std::pair<std::string, double>> cases = {{"posterior_ligaments", 0.6}, {"shear_freedom", 0.02}};
+  const std::vector<std::pair<std::string, double>> cases = {{"posterior_ligaments", 0.6},
+                                                             {"shear_freedom", 0.02}};
   std::uint64_t seed = 100;
   DiscoveryOptions o = opts();
   o.noise_mm = 0.02;

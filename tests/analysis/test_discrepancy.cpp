@@ -81,9 +81,11 @@ std::vector<double> fake_predict(const ModelSpec& s, const std::vector<FitPoint>
   const double chin = s.halter.chin_fraction - 0.5;
   std::vector<double> y;
   for (const auto& p : pts) {
-    const double a = p.angle_deg / 40.0, side = p.side == "posterior" ? 1 : -1, dev = p.device == "inclined" ? 1 : 0.5;
+    const double a = p.angle_deg / 40.0, side = p.side == "posterior" ? 1 : -1,
+                 dev = p.device == "inclined" ? 1 : 0.5;
     const double seg = (p.segment[1] - '0') / 6.0;
-    y.push_back(1e-3 * (0.2 * side * dev + lig * side * a * 2.0 + shear * 40 * seg * (1 - a) + chin * 3 * a * a * dev));
+    y.push_back(1e-3 * (0.2 * side * dev + lig * side * a * 2.0 + shear * 40 * seg * (1 - a) +
+                        chin * 3 * a * a * dev));
   }
   return y;
 }
@@ -121,7 +123,8 @@ TEST(DiscoveryLogic, RecoversAHiddenEffect) {
 TEST(DiscoveryLogic, NoHiddenEffectNamesNothing) {
   ModelSpec base = load_model_spec("model1-ch5");
   int named = 0;
-  for (std::uint64_t seed = 1; seed <= 20; ++seed) named += !discover(base, grid(base, 0.1, seed), fake_opts()).named.empty();
+  for (std::uint64_t seed = 1; seed <= 20; ++seed)
+    named += !discover(base, grid(base, 0.1, seed), fake_opts()).named.empty();
   EXPECT_LE(named, 2);  // nominal 5% family-wise
 }
 

@@ -29,7 +29,8 @@ double named_probability(double mean, double cosine, double q, double lead) {
     const double x = a * a - lead;
     if (x <= 0) return 0.0;
     const double r = std::sqrt(x);
-    const double pb = s > 0 ? phi((r - cosine * a) / s) - phi((-r - cosine * a) / s) : double(std::abs(cosine * a) <= r);
+    const double pb =
+        s > 0 ? phi((r - cosine * a) / s) - phi((-r - cosine * a) / s) : double(std::abs(cosine * a) <= r);
     return std::exp(-0.5 * (a - mean) * (a - mean)) / std::sqrt(2.0 * M_PI) * pb;
   };
   auto simpson = [&](double lo, double hi) {
@@ -62,7 +63,8 @@ TEST(NamingRule, NamesTheClearLeader) {
 }
 
 TEST(NamingRule, ReportsTheAmbiguitySetWhenTheLeadIsUnderTwo) {
-  const auto d = naming_decision(100.0, 0, {60.0, 61.0, 99.0}, {1, 1, 1}, {false, false, false}, 80, fixed_noise());
+  const auto d =
+      naming_decision(100.0, 0, {60.0, 61.0, 99.0}, {1, 1, 1}, {false, false, false}, 80, fixed_noise());
   EXPECT_EQ(d.named, -1);
   ASSERT_EQ(d.ambiguous.size(), 2u);
   EXPECT_EQ(d.ambiguous[0], 0);
@@ -83,7 +85,8 @@ TEST(NamingRule, DispersionScalesTheStatistics) {
   const auto d = naming_decision(30.0, 0, {18.0, 30.0}, {1, 1}, {false, false}, 10);
   EXPECT_NEAR(d.phi, 2.0, 1e-12);
   EXPECT_NEAR(d.lrt[0], 6.0, 1e-12);
-  EXPECT_NEAR(naming_decision(30.0, 0, {18.0, 30.0}, {1, 1}, {false, false}, 10, fixed_noise()).lrt[0], 12.0, 1e-12);
+  EXPECT_NEAR(naming_decision(30.0, 0, {18.0, 30.0}, {1, 1}, {false, false}, 10, fixed_noise()).lrt[0], 12.0,
+              1e-12);
 }
 
 TEST(RecoveryCeiling, MatchesTheClosedFormForTwoEffects) {
@@ -98,7 +101,8 @@ TEST(RecoveryCeiling, MatchesTheClosedFormForTwoEffects) {
       truth[0] = std::sqrt(lambda);
       CeilingCandidate other = axis("b", 1, n);
       other.change = {cosine, std::sqrt(1 - cosine * cosine), 0.0};
-      const auto r = recovery_ceiling({axis("a", 0, n), other}, lambda > 0 ? 0 : -1, truth, draws, 7, fixed_noise());
+      const auto r =
+          recovery_ceiling({axis("a", 0, n), other}, lambda > 0 ? 0 : -1, truth, draws, 7, fixed_noise());
       const double expect = lambda > 0 ? named_probability(std::sqrt(lambda), cosine, q, 2.0)
                                        : 2.0 * named_probability(0.0, 0.0, q, 2.0);  // either name is false
       const double se = std::sqrt(expect * (1 - expect) / draws);
@@ -128,7 +132,8 @@ TEST(RecoveryCeiling, CollinearEffectsLowerTheCeiling) {
   for (double cosine : {0.0, 0.8, 0.9, 0.95}) {
     CeilingCandidate twin = axis("twin", 1, n);
     twin.change = {cosine, std::sqrt(1 - cosine * cosine), 0.0};
-    const double rate = recovery_ceiling({axis("truth", 0, n), twin}, 0, truth, draws, 3, fixed_noise()).rate(0);
+    const double rate =
+        recovery_ceiling({axis("truth", 0, n), twin}, 0, truth, draws, 3, fixed_noise()).rate(0);
     EXPECT_LT(rate, last + 1e-12) << "cos " << cosine;
     last = rate;
   }

@@ -12,11 +12,11 @@
 #include <string>
 #include <vector>
 
-#include "traction/sim/backend.hpp"
-#include "traction/model/device.hpp"
 #include "traction/mechanics/kinematics.hpp"
 #include "traction/mechanics/loads.hpp"
+#include "traction/model/device.hpp"
 #include "traction/model/model.hpp"
+#include "traction/sim/backend.hpp"
 
 namespace traction {
 namespace {

@@ -17,12 +17,12 @@
 #include <thread>
 #include <vector>
 
-#include "traction/sim/backend.hpp"
-#include "traction/model/device.hpp"
 #include "traction/mechanics/kinematics.hpp"
 #include "traction/mechanics/loads.hpp"
+#include "traction/model/device.hpp"
 #include "traction/model/model.hpp"
 #include "traction/parse/model_io.hpp"
+#include "traction/sim/backend.hpp"
 
 namespace traction {
 namespace {
@@ -54,8 +54,8 @@ DofSpec spring(ForceLawPtr law) {
   return d;
 }
 
-JointSpec joint(const std::string& name, const std::string& parent, const std::string& child,
-                Vec2 anchor, DofSpec shear, DofSpec axial, DofSpec theta) {
+JointSpec joint(const std::string& name, const std::string& parent, const std::string& child, Vec2 anchor,
+                DofSpec shear, DofSpec axial, DofSpec theta) {
   JointSpec j;
   j.name = name;
   j.parent = parent;
@@ -89,8 +89,7 @@ ModelPtr finish(ModelSpec s, const std::string& halter_body) {
 
 /// The spec's exponential moment curve (spec §4), tabulated every 0.5 deg
 /// from 0 out to the flexion and extension ranges (and at the ranges).
-std::shared_ptr<CurveLaw> moment_curve(double flex_deg, double ext_deg, double M_R, double c,
-                                       double scale) {
+std::shared_ptr<CurveLaw> moment_curve(double flex_deg, double ext_deg, double M_R, double c, double scale) {
   std::vector<double> deg{0.0};
   for (int i = 1; 0.5 * i < flex_deg; ++i) deg.insert(deg.begin(), -0.5 * i);
   deg.insert(deg.begin(), -flex_deg);
@@ -180,7 +179,12 @@ double bisect(const std::function<double(double)>& f, double a, double b) {
   double fa = f(a);
   for (int i = 0; i < 200; ++i) {
     const double mid = 0.5 * (a + b), fm = f(mid);
-    if ((fm < 0) == (fa < 0)) { a = mid; fa = fm; } else { b = mid; }
+    if ((fm < 0) == (fa < 0)) {
+      a = mid;
+      fa = fm;
+    } else {
+      b = mid;
+    }
   }
   return 0.5 * (a + b);
 }

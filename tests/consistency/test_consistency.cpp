@@ -9,8 +9,8 @@
 #include <cstdio>
 #include <ostream>
 
-#include "traction/sim/engine_comparison.hpp"
 #include "traction/parse/model_io.hpp"
+#include "traction/sim/engine_comparison.hpp"
 
 using namespace traction;
 
@@ -21,7 +21,9 @@ struct Config {
   double angle_deg;
 };
 
-void PrintTo(const Config& c, std::ostream* os) { *os << c.model << " " << c.device << " " << c.angle_deg << " deg"; }
+void PrintTo(const Config& c, std::ostream* os) {
+  *os << c.model << " " << c.device << " " << c.angle_deg << " deg";
+}
 
 std::string name_of(const ::testing::TestParamInfo<Config>& p) {
   std::string n = p.param.model + "_" + p.param.device + "_" + std::to_string(int(p.param.angle_deg));
@@ -56,13 +58,14 @@ TEST_P(Consistency, EnginesAgreeAtTheEndOfTheTrial) {
   std::printf("[ %s ] max diff %.3f um (%.4f rel) at %s; series max rel %.4f; end speeds", a.label.c_str(),
               a.max_diff_m * 1e6, a.max_rel, a.worst.c_str(), a.series_max_rel);
   for (const auto& r : a.runs)
-    std::printf(" %s %.4f mm/s (%.2f s)", r.engine.c_str(), r.result.max_body_speed_end * 1e3, r.result.wall_time_s);
+    std::printf(" %s %.4f mm/s (%.2f s)", r.engine.c_str(), r.result.max_body_speed_end * 1e3,
+                r.result.wall_time_s);
   std::printf("\n");
   for (const auto& r : a.runs) {
     // Both ends of the change at rest: the baseline (settling) and the hold.
-    EXPECT_TRUE(r.result.settled) << r.engine << " baseline not at rest: " << r.result.fastest_body_settle << " at "
-                                  << r.result.max_body_speed_settle * 1e3 << " mm/s after " << r.result.settle_time_s
-                                  << " s";
+    EXPECT_TRUE(r.result.settled) << r.engine << " baseline not at rest: " << r.result.fastest_body_settle
+                                  << " at " << r.result.max_body_speed_settle * 1e3 << " mm/s after "
+                                  << r.result.settle_time_s << " s";
     EXPECT_LE(r.result.max_body_speed_end, tol.rest_speed) << r.engine << " did not come to rest";
   }
   EXPECT_TRUE(a.within_tolerance) << "largest difference " << a.max_diff_m * 1e6 << " um at " << a.worst;

@@ -97,7 +97,8 @@ TEST_F(Kinematics, JointWrenchPowerEqualsGeneralisedPower) {
     std::vector<Wrench> w(m->body_count());
     add_joint_wrenches(*m, j, s, f, w);
     double p_bodies = 0;
-    for (int b = 0; b < m->body_count(); ++b) p_bodies += w[b].force.dot(s.bodies[b].v) + w[b].torque * s.bodies[b].omega;
+    for (int b = 0; b < m->body_count(); ++b)
+      p_bodies += w[b].force.dot(s.bodies[b].v) + w[b].torque * s.bodies[b].omega;
     const auto qd = joint_coords(*m, j, s).qd;
     const double p_joint = f[0] * qd[0] + f[1] * qd[1] + f[2] * qd[2];
     EXPECT_NEAR(p_bodies, p_joint, 1e-10 * (1 + std::abs(p_joint)));

@@ -107,8 +107,9 @@ TEST_F(Loads, InternalLoadsBalance) {
   s.bodies[2].v = {0.01, -0.02};
   LoadSet ls = f.evaluate(s);
   ls.points.clear();  // contacts are external
-  ls.dofs.erase(std::remove_if(ls.dofs.begin(), ls.dofs.end(), [&](const DofLoad& d) { return d.joint == 0; }),
-                ls.dofs.end());  // j1 acts on the base
+  ls.dofs.erase(
+      std::remove_if(ls.dofs.begin(), ls.dofs.end(), [&](const DofLoad& d) { return d.joint == 0; }),
+      ls.dofs.end());  // j1 acts on the base
   const auto w = ls.wrenches(*m, s);
   Vec2 F{0, 0};
   double M = 0;

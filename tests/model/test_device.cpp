@@ -30,7 +30,7 @@ TEST(Device, InclinedRotatesAboutTheVertexByTheAngle) {
     for (int b = 0; b < m->body_count(); ++b) {
       const Vec2 r0 = m->body(b).com_ref - d.vertex_ref;
       const Vec2 r1 = s.initial_poses[b].p - d.vertex_ref;
-      EXPECT_NEAR(r1.norm(), r0.norm(), 1e-14);             // distance to the vertex kept
+      EXPECT_NEAR(r1.norm(), r0.norm(), 1e-14);  // distance to the vertex kept
       EXPECT_NEAR(r1[0], std::cos(a) * r0[0] - std::sin(a) * r0[1], 1e-14);
       EXPECT_NEAR(r1[1], std::sin(a) * r0[0] + std::cos(a) * r0[1], 1e-14);
       EXPECT_DOUBLE_EQ(s.initial_poses[b].theta, a);

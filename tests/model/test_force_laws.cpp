@@ -85,8 +85,7 @@ TEST(LinearLaw, SeedDiscValuesBothSides) {
 
 TEST(LinearLaw, RotationalConsistency) {
   const LinearLaw law(1.5 / kDeg, 0.026 / kDeg, 2.0 * kDeg);
-  for (double q_deg : {-8.0, -1.0, 2.0, 3.5, 9.0})
-    expect_consistent(law, q_deg * kDeg, 0.05, 1e-6);
+  for (double q_deg : {-8.0, -1.0, 2.0, 3.5, 9.0}) expect_consistent(law, q_deg * kDeg, 0.05, 1e-6);
   EXPECT_DOUBLE_EQ(law.energy(2.0 * kDeg), 0.0);
 }
 
@@ -421,8 +420,8 @@ TEST(TensionOnlyLaw, NeverPushesEvenWhenShorteningFast) {
   // 0.1 mm stretch (6.88 N) shortening at 20 mm/s (-20 N of damping): clamped.
   const LawEval e = lig.evaluate(0.0101, -0.020);
   EXPECT_EQ(e.force, 0.0);
-  EXPECT_EQ(e.damping, 0.0);              // clamped: the force does not depend on Ld
-  EXPECT_NEAR(e.elastic, -6.88, 1e-10);   // the elastic part still follows E
+  EXPECT_EQ(e.damping, 0.0);             // clamped: the force does not depend on Ld
+  EXPECT_NEAR(e.elastic, -6.88, 1e-10);  // the elastic part still follows E
   EXPECT_NEAR(fd_damping(lig, 0.0101, -0.020, 1e-6), 0.0, 1e-9);
   // Sweep: the force on L is never positive.
   for (double L_mm = 8.0; L_mm <= 12.0; L_mm += 0.05)

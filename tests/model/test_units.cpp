@@ -34,7 +34,10 @@ TEST(Units, LengthsAnglesMasses) {
 }
 
 TEST(Units, InertiaSpellings) {
-  for (const char* t : {"469 kg.cm2", "469 kg*cm^2", "469 kg\xC2\xB7" "cm\xC2\xB2", "469 kgcm2"})
+  for (const char* t : {"469 kg.cm2", "469 kg*cm^2",
+                        "469 kg\xC2\xB7"
+                        "cm\xC2\xB2",
+                        "469 kgcm2"})
     EXPECT_NEAR(si(t, Dimension::inertia), 0.0469, 1e-15) << t;
   EXPECT_DOUBLE_EQ(si("1.2429 kg.m2", Dimension::inertia), 1.2429);
 }

@@ -59,7 +59,8 @@ class Variant {
 /// Asserts a diagnostic "path:line: severity: ..." naming `element` and saying `what`.
 void expect_diag(const Diagnostics& d, const std::string& path, int line, const std::string& element,
                  const std::string& what, Severity sev = Severity::error) {
-  const std::string where = path + ":" + std::to_string(line) + (sev == Severity::error ? ": error: " : ": warning: ");
+  const std::string where =
+      path + ":" + std::to_string(line) + (sev == Severity::error ? ": error: " : ": warning: ");
   for (const auto& item : d.items()) {
     const std::string s = item.str();
     if (item.severity == sev && s.rfind(where, 0) == 0 && s.find(element) != std::string::npos &&
@@ -67,7 +68,8 @@ void expect_diag(const Diagnostics& d, const std::string& path, int line, const 
       return;
   }
   ADD_FAILURE() << "no diagnostic starting '" << where << "' with '" << element << "' and '" << what
-                << "' in:\n" << d.str();
+                << "' in:\n"
+                << d.str();
 }
 
 }  // namespace
@@ -133,7 +135,8 @@ TEST(Validation, NonFiniteStiffness) {
 
 TEST(Validation, NegativeDamping) {
   Variant v("negative-damping");
-  const int line = v.replace("damping=\"1.0 N.s/mm\"", "damping=\"-1.0 N.s/mm\"", "<joint name=\"C56\" group");
+  const int line =
+      v.replace("damping=\"1.0 N.s/mm\"", "damping=\"-1.0 N.s/mm\"", "<joint name=\"C56\" group");
   expect_diag(v.validate(), v.path(), line, "joint 'C56'", "damping (damping) must be >= 0");
 }
 
@@ -151,8 +154,10 @@ TEST(Validation, NegativeInertia) {
 
 TEST(Validation, RomLowerBoundAboveUpper) {
   Variant v("rom-inverted");
-  const int line = v.replace("<rom min=\"-5.5 deg\" max=\"4.5 deg\"/>", "<rom min=\"5.5 deg\" max=\"4.5 deg\"/>");
-  expect_diag(v.validate(), v.path(), line, "joint 'C23'", "lower bound min 5.5 deg is above upper bound max 4.5 deg");
+  const int line =
+      v.replace("<rom min=\"-5.5 deg\" max=\"4.5 deg\"/>", "<rom min=\"5.5 deg\" max=\"4.5 deg\"/>");
+  expect_diag(v.validate(), v.path(), line, "joint 'C23'",
+              "lower bound min 5.5 deg is above upper bound max 4.5 deg");
 }
 
 TEST(Validation, CurveMomentDecreasing) {
@@ -163,7 +168,8 @@ TEST(Validation, CurveMomentDecreasing) {
 
 TEST(Validation, CurveAnglesNotIncreasing) {
   Variant v("curve-angle");
-  const int line = v.replace("<point angle=\"-3 deg\"", "<point angle=\"-4 deg\"", "<curve name=\"C23_theta\">");
+  const int line =
+      v.replace("<point angle=\"-3 deg\"", "<point angle=\"-4 deg\"", "<curve name=\"C23_theta\">");
   expect_diag(v.validate(), v.path(), line, "curve 'C23_theta'", "angles must be strictly increasing");
 }
 
@@ -200,26 +206,30 @@ TEST(Validation, JointNamesAMissingBody) {
 
 TEST(Validation, BodyWithTwoParents) {
   Variant v("two-parents");
-  const int line = v.replace("  <traction version=\"1\">",
-                             "  <joint name=\"extra\" type=\"fixed\"><parent link=\"trunk\"/><child link=\"C5\"/></joint>\n"
-                             "  <traction version=\"1\">");
+  const int line = v.replace(
+      "  <traction version=\"1\">",
+      "  <joint name=\"extra\" type=\"fixed\"><parent link=\"trunk\"/><child link=\"C5\"/></joint>\n"
+      "  <traction version=\"1\">");
   expect_diag(v.validate(), v.path(), line, "joint 'extra'", "body 'C5' has two parents: joint 'C56'");
 }
 
 TEST(Validation, JointsFormingALoop) {
   Variant v("loop");
-  v.replace("<parent link=\"trunk\"/>\n    <child link=\"C7\"/>", "<parent link=\"C6\"/>\n    <child link=\"C7\"/>");
+  v.replace("<parent link=\"trunk\"/>\n    <child link=\"C7\"/>",
+            "<parent link=\"C6\"/>\n    <child link=\"C7\"/>");
   expect_diag(v.validate(), v.path(), v.line("<joint name=\"C67\" type"), "joint 'C67'",
               "joints form a loop: C7T1 -> C67");
 }
 
 TEST(Validation, ExactlyOneBaseBody) {
   Variant v("two-bases");
-  v.replace("  <link name=\"trunk\">",
-            "  <link name=\"stray\"><inertial><mass value=\"1\"/><inertia ixx=\"1\" iyy=\"1\" izz=\"1\" ixy=\"0\" "
-            "ixz=\"0\" iyz=\"0\"/></inertial></link>\n  <link name=\"trunk\">");
-  expect_diag(v.validate(), v.path(), v.line("<robot name"), "model 'model2'",
-              "exactly one base body is required (a body that is no joint's child), found 2: lower_body, stray");
+  v.replace(
+      "  <link name=\"trunk\">",
+      "  <link name=\"stray\"><inertial><mass value=\"1\"/><inertia ixx=\"1\" iyy=\"1\" izz=\"1\" ixy=\"0\" "
+      "ixz=\"0\" iyz=\"0\"/></inertial></link>\n  <link name=\"trunk\">");
+  expect_diag(
+      v.validate(), v.path(), v.line("<robot name"), "model 'model2'",
+      "exactly one base body is required (a body that is no joint's child), found 2: lower_body, stray");
 }
 
 TEST(Validation, UnknownVersion) {
@@ -240,7 +250,8 @@ TEST(Validation, TractionJointNotInTheUrdf) {
   const int line = v.replace("<joint name=\"hip\" group=\"hip\">", "<joint name=\"hips\" group=\"hip\">");
   const Diagnostics d = v.validate();
   expect_diag(d, v.path(), line, "joint 'hips'", "no such joint in the model");
-  expect_diag(d, v.path(), v.line("<joint name=\"hip\" type"), "joint 'hip'", "its DOFs are free", Severity::warning);
+  expect_diag(d, v.path(), v.line("<joint name=\"hip\" type"), "joint 'hip'", "its DOFs are free",
+              Severity::warning);
 }
 
 TEST(Validation, EveryProblemIsReportedAtOnce) {
@@ -294,10 +305,11 @@ TEST(Validation, CodeBuiltSpecsAreValidatedToo) {
   Diagnostics d;
   Model::validate(s, d);
   const std::string all = d.str();
-  for (const char* m : {"<code>: error: body 'ground': name is used twice", "body 'ground': mass must be > 0",
-                        "joint 'j': child body 'nowhere' does not exist",
-                        "joint 'j': dof 'axial': stiffness must be > 0, got -5 N/mm",
-                        "joint 'j': dof 'theta': mode 'spring' needs a force law", "halter body 'C0' does not exist"})
+  for (const char* m :
+       {"<code>: error: body 'ground': name is used twice", "body 'ground': mass must be > 0",
+        "joint 'j': child body 'nowhere' does not exist",
+        "joint 'j': dof 'axial': stiffness must be > 0, got -5 N/mm",
+        "joint 'j': dof 'theta': mode 'spring' needs a force law", "halter body 'C0' does not exist"})
     EXPECT_NE(all.find(m), std::string::npos) << m << "\nin:\n" << all;
   EXPECT_THROW(Model::compile(s), ModelError);
 }

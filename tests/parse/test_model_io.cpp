@@ -57,7 +57,8 @@ TEST(ModelIo, EveryShippedDeviceLoads) {
 
 TEST(ModelIo, ListsTheShippedFiles) {
   const auto models = list_models();
-  for (const auto& n : kShippedModels) EXPECT_NE(std::find(models.begin(), models.end(), n), models.end()) << n;
+  for (const auto& n : kShippedModels)
+    EXPECT_NE(std::find(models.begin(), models.end(), n), models.end()) << n;
   const auto devices = list_devices();
   EXPECT_NE(std::find(devices.begin(), devices.end(), "sitting"), devices.end());
   EXPECT_NE(std::find(devices.begin(), devices.end(), "inclined"), devices.end());
@@ -85,7 +86,7 @@ TEST(ModelIo, BodiesAreTheSpecs) {
   EXPECT_DOUBLE_EQ(body(m, "C0").mass, 4.69);
   EXPECT_NEAR(body(m, "C0").inertia[0], 469.0e-4, 1e-15);
   EXPECT_NEAR(body(m, "trunk").inertia[1], 14090.8e-4, 1e-12);
-  const std::vector<std::pair<std::string, double>> z{{"C7", 1.1400}, {"C6", 1.15815}, {"C5", 1.17555},
+  const std::vector<std::pair<std::string, double>> z{{"C7", 1.1400},  {"C6", 1.15815}, {"C5", 1.17555},
                                                       {"C4", 1.19305}, {"C3", 1.21105}, {"C2", 1.2302},
                                                       {"C1", 1.2450}};
   for (const auto& [n, zz] : z) {
@@ -279,7 +280,8 @@ TEST(ModelIo, DevicesAreTheSpecs) {
   EXPECT_EQ(inc.pull, PullMode::vertical);
   for (const DeviceSpec* d : {&sit, &inc}) {
     EXPECT_NEAR((d->vertex_ref - Vec2(-0.230, 1.120)).norm(), 0, 1e-12);
-    EXPECT_DOUBLE_EQ(d->pulley_distance, 0.0);  // fixed direction [chosen], changed from 0.5 m: docs/chosen-values.md
+    EXPECT_DOUBLE_EQ(d->pulley_distance,
+                     0.0);  // fixed direction [chosen], changed from 0.5 m: docs/chosen-values.md
     EXPECT_NEAR(d->angle_min, 10 * kDeg, 1e-12);
     EXPECT_NEAR(d->angle_max, 40 * kDeg, 1e-12);
     EXPECT_DOUBLE_EQ(d->force_min, 60.0);

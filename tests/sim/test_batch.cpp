@@ -3,8 +3,8 @@
 
 #include <cstring>
 
-#include "traction/sim/batch.hpp"
 #include "traction/parse/model_io.hpp"
+#include "traction/sim/batch.hpp"
 
 using namespace traction;
 
@@ -39,8 +39,10 @@ TEST_P(Batch, ThreadCountDoesNotChangeResults) {
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i)
     for (std::size_t s = 0; s < a[i].changes.segments.size(); ++s) {
-      EXPECT_TRUE(bit_equal(a[i].changes.segments[s].anterior, b[i].changes.segments[s].anterior)) << i << " " << s;
-      EXPECT_TRUE(bit_equal(a[i].changes.segments[s].posterior, b[i].changes.segments[s].posterior)) << i << " " << s;
+      EXPECT_TRUE(bit_equal(a[i].changes.segments[s].anterior, b[i].changes.segments[s].anterior))
+          << i << " " << s;
+      EXPECT_TRUE(bit_equal(a[i].changes.segments[s].posterior, b[i].changes.segments[s].posterior))
+          << i << " " << s;
     }
 }
 

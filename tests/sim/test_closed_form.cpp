@@ -17,11 +17,11 @@
 #include <string>
 #include <vector>
 
-#include "traction/sim/backend.hpp"
-#include "traction/model/device.hpp"
 #include "traction/mechanics/kinematics.hpp"
 #include "traction/mechanics/loads.hpp"
+#include "traction/model/device.hpp"
 #include "traction/model/model.hpp"
+#include "traction/sim/backend.hpp"
 
 namespace traction {
 namespace {
@@ -157,7 +157,8 @@ class ClosedForm : public ::testing::TestWithParam<std::string> {};
 // A body on an axial spring (shear and theta locked), in gravity.
 ModelPtr spring_mass(double m, double k, double c) {
   return make_model("spring-mass", {body("mass", m, 0.01, {0.0, 0.3})},
-                    {joint("spring", "ground", "mass", {0.0, 0.35}, {}, {DofMode::spring, k, c}, {})}, "mass");
+                    {joint("spring", "ground", "mass", {0.0, 0.35}, {}, {DofMode::spring, k, c}, {})},
+                    "mass");
 }
 
 TEST_P(ClosedForm, SpringMassStaticDeflectionIsMgOverK) {
@@ -196,8 +197,9 @@ TEST_P(ClosedForm, BodyRestingOnAPlanePenetratesMgOverK) {
   const double m = 2.0;
   ModelSpec s;
   {
-    ModelPtr tmp = make_model("on-floor", {body("block", m, 0.01, {0.0, 0.3})},
-                              {joint("slider", "ground", "block", {0.0, 0.3}, {}, {DofMode::free}, {})}, "block");
+    ModelPtr tmp =
+        make_model("on-floor", {body("block", m, 0.01, {0.0, 0.3})},
+                   {joint("slider", "ground", "block", {0.0, 0.3}, {}, {DofMode::free}, {})}, "block");
     s = tmp->spec();
   }
   ContactPointSpec cp;
@@ -236,10 +238,10 @@ TEST_P(ClosedForm, TwoBodyChainUnderPullMatchesHandSolution) {
   const double mA = 1.0, mB = 0.5, F = 40.0;
   const DofSetup s1{DofMode::spring, 2e4, 100}, a1{DofMode::spring, 3e4, 100};
   const DofSetup s2{DofMode::spring, 1e4, 50}, a2{DofMode::spring, 1.5e4, 50};
-  ModelPtr model = make_model("chain2", {body("A", mA, 0.01, {0.0, 0.1}), body("B", mB, 0.004, {0.02, 0.2})},
-                              {joint("j1", "ground", "A", {0.0, 0.05}, s1, a1, {}),
-                               joint("j2", "A", "B", {0.01, 0.15}, s2, a2, {})},
-                              "B");
+  ModelPtr model = make_model(
+      "chain2", {body("A", mA, 0.01, {0.0, 0.1}), body("B", mB, 0.004, {0.02, 0.2})},
+      {joint("j1", "ground", "A", {0.0, 0.05}, s1, a1, {}), joint("j2", "A", "B", {0.01, 0.15}, s2, a2, {})},
+      "B");
   const double recline = deg2rad(30);
   EngineRun r(GetParam(), model, place(*model, bare_device(true), recline));
   r.forces->fix_pulley(r.state());
@@ -272,7 +274,8 @@ TEST_P(ClosedForm, TorsionSpringUnderOffsetPullMatchesMomentBalance) {
   const Vec2 hinge{0.0, 0.5}, com{0.01, 0.46};
   const double I_hinge = Ic + m * (com - hinge).squaredNorm();
   ModelSpec s = make_model("torsion", {body("arm", m, Ic, com)},
-                           {joint("hinge", "ground", "arm", hinge, {}, {}, {DofMode::spring, k, 2 * 0.7 * std::sqrt(k * I_hinge)})},
+                           {joint("hinge", "ground", "arm", hinge, {}, {},
+                                  {DofMode::spring, k, 2 * 0.7 * std::sqrt(k * I_hinge)})},
                            "arm")
                     ->spec();
   s.halter.chin_ref = s.halter.occiput_ref = hinge + Vec2(0.0, r);
@@ -296,8 +299,9 @@ TEST_P(ClosedForm, HingePendulumSmallOscillationPeriod) {
   // A compound pendulum: CoM l below a frictionless hinge.
   //   T = 2 pi sqrt((I_c + m l^2) / (m g l))
   const double m = 1.5, Ic = 0.004, l = 0.12;
-  ModelPtr model = make_model("pendulum", {body("bob", m, Ic, {0.0, 0.5})},
-                              {joint("hinge", "ground", "bob", {0.0, 0.5 + l}, {}, {}, {DofMode::free})}, "bob");
+  ModelPtr model =
+      make_model("pendulum", {body("bob", m, Ic, {0.0, 0.5})},
+                 {joint("hinge", "ground", "bob", {0.0, 0.5 + l}, {}, {}, {DofMode::free})}, "bob");
   Scene sc = place(*model, bare_device(), 0.0);
   const double theta0 = 0.01;
   displace(sc, *model, {{0.0, 0.0, theta0}});
@@ -323,8 +327,8 @@ TEST_P(ClosedForm, HingePendulumSmallOscillationPeriod) {
 /// M12 = m2 d . R(phi2 - phi1) r2, M12' its derivative by (phi2 - phi1),
 /// Q the gravity torques; r1 = CoM1 - hinge1, d = hinge2 - hinge1,
 /// r2 = CoM2 - hinge2 in the reference pose. Returns {phi1, phi2, energy drift}.
-std::array<double, 3> double_pendulum(double m1, double I1, Vec2 r1, Vec2 d, double m2, double I2, Vec2 r2, Vec2 g,
-                                      double phi1, double phi2, double seconds) {
+std::array<double, 3> double_pendulum(double m1, double I1, Vec2 r1, Vec2 d, double m2, double I2, Vec2 r2,
+                                      Vec2 g, double phi1, double phi2, double seconds) {
   using S = std::array<double, 4>;  // phi1, phi2, w1, w2
   auto deriv = [&](const S& x) {
     const double D = x[1] - x[0];
@@ -377,8 +381,8 @@ TEST_P(ClosedForm, DoublePendulumConvergesToItsEquationsOfMotion) {
   Scene sc = place(*model, bare_device(), 0.0);
   displace(sc, *model, {{0.0, 0.0, 1.0}, {0.0, 0.0, -0.5}});
   const double T = 0.4;
-  const auto ref = double_pendulum(m1, I1, com1 - hinge1, hinge2 - hinge1, m2, I2, com2 - hinge2, sc.gravity_W, 1.0,
-                                   0.5, T);
+  const auto ref = double_pendulum(m1, I1, com1 - hinge1, hinge2 - hinge1, m2, I2, com2 - hinge2,
+                                   sc.gravity_W, 1.0, 0.5, T);
   ASSERT_LT(std::abs(ref[2]), 1e-9) << "the reference itself conserves energy";
   auto run = [&](double dt) {
     BackendOptions opt;
@@ -440,9 +444,8 @@ TEST_P(ClosedForm, EnergyPlusDissipatedEnergyIsConserved) {
   const DofSetup ax{DofMode::spring, 1e4, 2 * 0.5 * std::sqrt(1e4 * m)};
   const double I_anchor = Ic + m * 0.05 * 0.05;
   const DofSetup th{DofMode::spring, 20.0, 2 * 0.5 * std::sqrt(20.0 * I_anchor)};
-  ModelPtr model =
-      make_model("energy", {body("body", m, Ic, {0.0, 0.3})}, {joint("j", "ground", "body", {0.0, 0.35}, sh, ax, th)},
-                 "body");
+  ModelPtr model = make_model("energy", {body("body", m, Ic, {0.0, 0.3})},
+                              {joint("j", "ground", "body", {0.0, 0.35}, sh, ax, th)}, "body");
   Scene sc = place(*model, bare_device(), 0.0);
   displace(sc, *model, {{0.002, 0.003, 0.05}});
   BackendOptions opt;
@@ -473,10 +476,9 @@ TEST_P(ClosedForm, EnergyPlusDissipatedEnergyIsConserved) {
 
 TEST_P(ClosedForm, IdenticalInputsGiveBitIdenticalResults) {
   const DofSetup s{DofMode::spring, 2e4, 100}, a{DofMode::spring, 3e4, 100}, t{DofMode::spring, 20, 0.1};
-  ModelPtr model = make_model("chain2", {body("A", 1.0, 0.01, {0.0, 0.1}), body("B", 0.5, 0.004, {0.02, 0.2})},
-                              {joint("j1", "ground", "A", {0.0, 0.05}, s, a, t),
-                               joint("j2", "A", "B", {0.01, 0.15}, s, a, t)},
-                              "B");
+  ModelPtr model = make_model(
+      "chain2", {body("A", 1.0, 0.01, {0.0, 0.1}), body("B", 0.5, 0.004, {0.02, 0.2})},
+      {joint("j1", "ground", "A", {0.0, 0.05}, s, a, t), joint("j2", "A", "B", {0.01, 0.15}, s, a, t)}, "B");
   auto run = [&] {
     EngineRun r(GetParam(), model, place(*model, bare_device(), deg2rad(20)));
     r.forces->fix_pulley(r.state());

@@ -10,11 +10,11 @@
 #include <cmath>
 #include <string>
 
-#include "traction/sim/backend.hpp"
-#include "traction/model/device.hpp"
 #include "traction/mechanics/loads.hpp"
-#include "traction/parse/model_io.hpp"
 #include "traction/mechanics/sensors.hpp"
+#include "traction/model/device.hpp"
+#include "traction/parse/model_io.hpp"
+#include "traction/sim/backend.hpp"
 #include "traction/sim/trial.hpp"
 
 using namespace traction;
@@ -85,7 +85,7 @@ TEST_P(Settling, AFixedSettleRunsExactlyItsLengthWithoutAWarning) {
   t.engine = GetParam();
   const TrialResult r = run_trial(t);
   EXPECT_NEAR(r.settle_time_s, 0.5, 1e-9);
-  EXPECT_FALSE(r.settled);  // recorded honestly ...
+  EXPECT_FALSE(r.settled);                      // recorded honestly ...
   EXPECT_FALSE(has_warning(r, "not at rest"));  // ... but a fixed settle was asked for
 }
 

@@ -8,10 +8,10 @@
 #include <fstream>
 #include <sstream>
 
+#include "fixtures/study_test_protocol.hpp"
 #include "studies/experiment.hpp"
 #include "studies/findings.hpp"
 #include "traction/sim/backend.hpp"
-#include "fixtures/study_test_protocol.hpp"
 
 using namespace traction;
 using namespace traction::report;

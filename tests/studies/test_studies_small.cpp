@@ -10,11 +10,11 @@
 #include <fstream>
 #include <sstream>
 
+#include "fixtures/study_test_protocol.hpp"
 #include "studies/ch3_sweep.hpp"
 #include "studies/hip_stiffness.hpp"
 #include "studies/stiffness_sensitivity.hpp"
 #include "traction/sim/backend.hpp"
-#include "fixtures/study_test_protocol.hpp"
 
 using namespace traction;
 using namespace traction::report;
@@ -62,9 +62,10 @@ TEST_P(StudiesSmall, Ch3Sweep) {
   ASSERT_EQ(r.check1.size(), 4u);
   EXPECT_EQ(r.model, "model1");
   const std::string report = write_ch3_sweep_report(o, r);
-  expect_files(o.out, {"report.md", "results.csv", "results.json", "check1.csv", "heatmap_anterior.svg",
-                       "heatmap_posterior.svg", "heatmap_difference.svg", "c2c7_posterior_inclined_vs_force.svg",
-                       "c2c7_anterior_sitting_vs_force.svg", "difference_posterior_vs_force.svg"});
+  expect_files(o.out,
+               {"report.md", "results.csv", "results.json", "check1.csv", "heatmap_anterior.svg",
+                "heatmap_posterior.svg", "heatmap_difference.svg", "c2c7_posterior_inclined_vs_force.svg",
+                "c2c7_anterior_sitting_vs_force.svg", "difference_posterior_vs_force.svg"});
   EXPECT_EQ(lines(o.out + "/results.csv"), 1 + 8 * 2 * (r.segment_names.size() + 1));
   EXPECT_EQ(lines(o.out + "/check1.csv"), 1 + 4u);
   const std::string md = slurp(report);
@@ -73,7 +74,8 @@ TEST_P(StudiesSmall, Ch3Sweep) {
   EXPECT_NE(slurp(o.out + "/heatmap_posterior.svg").find("<svg"), std::string::npos);
   // A larger pull opens the back of the neck more, in both devices at 10°.
   for (const char* dev : {"inclined", "sitting"})
-    EXPECT_GT(r.find(dev, 10, 200)->changes.c2c7.posterior, r.find(dev, 10, 60)->changes.c2c7.posterior) << dev;
+    EXPECT_GT(r.find(dev, 10, 200)->changes.c2c7.posterior, r.find(dev, 10, 60)->changes.c2c7.posterior)
+        << dev;
 }
 
 TEST_P(StudiesSmall, HipStiffness) {
@@ -91,8 +93,8 @@ TEST_P(StudiesSmall, HipStiffness) {
   EXPECT_DOUBLE_EQ(r.hip_k_base, 10.0);
   write_hip_stiffness_report(o, r);
   expect_files(o.out, {"report.md", "results.csv", "results.json", "hip_sitting_c2c7_posterior.svg",
-                       "hip_inclined_c2c7_anterior.svg", "hip_sitting_upper_lower_posterior.svg", "trunk_lean.svg",
-                       "sensitivity.svg"});
+                       "hip_inclined_c2c7_anterior.svg", "hip_sitting_upper_lower_posterior.svg",
+                       "trunk_lean.svg", "sensitivity.svg"});
   EXPECT_EQ(lines(o.out + "/results.csv"), 1 + 8 * 2 * (r.segment_names.size() + 3));
   EXPECT_NE(slurp(o.out + "/report.md").find("check 7"), std::string::npos);
   // A looser hip lets the sitting subject lean forward more and changes the

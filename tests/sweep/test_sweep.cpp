@@ -6,9 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <algorithm>
 #include <map>
 #include <set>
 #include <sstream>
@@ -41,7 +41,8 @@ SweepGrid small_grid() {
 }
 
 std::string temp_dir(const std::string& name) {
-  const fs::path p = fs::temp_directory_path() / ("traction_test_sweep_" + std::to_string(::getpid()) + "_" + name);
+  const fs::path p =
+      fs::temp_directory_path() / ("traction_test_sweep_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(p);
   return p.string();
 }
@@ -56,12 +57,14 @@ std::string slurp(const fs::path& p) {
 /// trials/*.json and results.csv by name.
 std::map<std::string, std::string> result_files(const std::string& dir) {
   std::map<std::string, std::string> out;
-  for (const auto& e : fs::directory_iterator(dir + "/trials")) out[e.path().filename().string()] = slurp(e.path());
+  for (const auto& e : fs::directory_iterator(dir + "/trials"))
+    out[e.path().filename().string()] = slurp(e.path());
   out["results.csv"] = slurp(dir + "/results.csv");
   return out;
 }
 
-void expect_same_files(const std::map<std::string, std::string>& a, const std::map<std::string, std::string>& b) {
+void expect_same_files(const std::map<std::string, std::string>& a,
+                       const std::map<std::string, std::string>& b) {
   ASSERT_EQ(a.size(), b.size());
   for (const auto& [name, content] : a) {
     ASSERT_TRUE(b.count(name)) << name;
@@ -155,7 +158,8 @@ TEST_F(Sweep, CorruptedFilesAreDetectedAndRecomputed) {
     std::ofstream(files[1], std::ios::binary | std::ios::trunc) << c;
   }
   std::ofstream(files[2], std::ios::binary | std::ios::trunc) << "";  // empty
-  std::ofstream(dir + "/trials/" + files[3].filename().string() + ".tmp.999.0") << "{ half";  // a stale temporary
+  std::ofstream(dir + "/trials/" + files[3].filename().string() + ".tmp.999.0")
+      << "{ half";  // a stale temporary
   SweepOptions o;
   o.out_dir = dir;
   o.jobs = 2;

@@ -25,8 +25,8 @@
 #include <vector>
 
 #include "traction/model/device.hpp"
-#include "traction/parse/measured_data.hpp"
 #include "traction/model/model.hpp"
+#include "traction/parse/measured_data.hpp"
 #include "traction/sim/trial.hpp"
 
 namespace traction {
@@ -36,8 +36,8 @@ struct FreeParameter {
   std::string name;
   double lower = 0.0, upper = 0.0;  ///< bounds (the parameter's own unit: SI, or plain for scales)
   double initial = 1.0;             ///< start value (what the base model has)
-  double step = 0.0;                ///< finite-difference step for the Jacobian (0: 1% of the value, or of the range at 0)
-  std::string unit;                 ///< "" for plain numbers
+  double step = 0.0;  ///< finite-difference step for the Jacobian (0: 1% of the value, or of the range at 0)
+  std::string unit;   ///< "" for plain numbers
   std::string doc;
   /// Applies `value` to a copy of the base spec (called once per evaluation,
   /// on a fresh copy).
@@ -75,9 +75,9 @@ std::vector<FitPoint> fit_points(const MeasuredData& data, bool include_totals =
 struct PredictOptions {
   std::string engine = "ode";
   Protocol protocol = protocol_by_name("ch45");
-  double force = 148.0;   ///< N
+  double force = 148.0;  ///< N
   int substeps = 0;
-  int jobs = 2;           ///< worker threads for run_trials
+  int jobs = 2;  ///< worker threads for run_trials
   /// Device of a data row's "position" (default: load_device(position)).
   std::function<DeviceSpec(const std::string&)> device_for;
 };
@@ -85,10 +85,11 @@ struct PredictOptions {
 /// Simulated values of `points` for the model `spec`: compiles it, runs one
 /// trial per device × angle that the points use, and reads each point's
 /// segment (or the C27 sum) and side. Throws std::runtime_error if a trial fails.
-std::vector<double> predict(const ModelSpec& spec, const std::vector<FitPoint>& points, const PredictOptions& o);
+std::vector<double> predict(const ModelSpec& spec, const std::vector<FitPoint>& points,
+                            const PredictOptions& o);
 /// The same, also returning the trials (keyed "device/angle").
-std::vector<double> predict(const ModelSpec& spec, const std::vector<FitPoint>& points, const PredictOptions& o,
-                            std::map<std::string, TrialResult>* trials);
+std::vector<double> predict(const ModelSpec& spec, const std::vector<FitPoint>& points,
+                            const PredictOptions& o, std::map<std::string, TrialResult>* trials);
 
 /// The simulated value of a point (its segment, or the C27 sum, and side) in a
 /// trial's result, m. Throws std::invalid_argument for an unknown segment or side.
@@ -119,9 +120,9 @@ struct CalibrationOptions {
   /// quadratic model), "neldermead", "sbplx" or "cobyla".
   std::string algorithm = "bobyqa";
   int max_evaluations = 60;
-  double x_tolerance = 1e-3;  ///< relative to each parameter's bound range
-  double f_tolerance = 1e-6;  ///< relative change of the objective
-  bool sigma_known = false;   ///< covariance without the s^2 = S/(n-p) factor
+  double x_tolerance = 1e-3;    ///< relative to each parameter's bound range
+  double f_tolerance = 1e-6;    ///< relative change of the objective
+  bool sigma_known = false;     ///< covariance without the s^2 = S/(n-p) factor
   bool standard_errors = true;  ///< compute the Jacobian at the optimum (2 evaluations per parameter)
   /// Called after each objective evaluation (evaluation number, values, objective).
   std::function<void(int, const std::vector<double>&, double)> progress;
@@ -130,16 +131,16 @@ struct CalibrationOptions {
 struct CalibrationResult {
   std::vector<std::string> names;
   std::vector<double> initial, values, std_errors, lower, upper;
-  std::vector<bool> at_bound;                 ///< the optimum is within 1e-3 of the range from a bound
+  std::vector<bool> at_bound;  ///< the optimum is within 1e-3 of the range from a bound
   std::vector<std::vector<double>> covariance, correlation;
   std::vector<std::vector<double>> jacobian;  ///< d residual_i / d p_j (weighted residuals), n x p
   std::vector<double> predicted_before, predicted_after;  ///< m, per point
   double objective_before = 0.0, objective_after = 0.0;
   RmseTable rmse_before, rmse_after;
-  int evaluations = 0;         ///< objective evaluations in the optimiser (each = one predict())
+  int evaluations = 0;  ///< objective evaluations in the optimiser (each = one predict())
   int jacobian_evaluations = 0;
   std::string algorithm, stop_reason;
-  ModelSpec fitted;            ///< the base with the fitted values applied
+  ModelSpec fitted;  ///< the base with the fitted values applied
 };
 
 /// Fits the free parameters: minimises objective(residuals(predict(p))) within the

@@ -56,43 +56,43 @@ struct EvaluationCache {
 
 struct DiscoveryOptions {
   std::vector<std::string> effects;  ///< candidate names (empty: every registered effect)
-  std::vector<std::string> free;     ///< base parameters to recalibrate (calibration's free_parameter() names)
-  double noise_mm = 0.3;             ///< noise SD per segment value
-  double alpha = 0.05;               ///< family-wise level of the naming test
-  double min_delta_aicc = 2.0;       ///< lead over the runner-up needed to name
-  double cosine_flag = 0.95;         ///< signature cosines above this: indistinguishable
+  std::vector<std::string> free;  ///< base parameters to recalibrate (calibration's free_parameter() names)
+  double noise_mm = 0.3;          ///< noise SD per segment value
+  double alpha = 0.05;            ///< family-wise level of the naming test
+  double min_delta_aicc = 2.0;    ///< lead over the runner-up needed to name
+  double cosine_flag = 0.95;      ///< signature cosines above this: indistinguishable
   int max_effects = 3;
-  int refine_top = 4;                ///< candidates refined with real evaluations per round
-  int fit_evaluations = 5;           ///< real evaluations per refined fit
-  int profile_evaluations = 2;       ///< per interval end
+  int refine_top = 4;           ///< candidates refined with real evaluations per round
+  int fit_evaluations = 5;      ///< real evaluations per refined fit
+  int profile_evaluations = 2;  ///< per interval end
   int recalibration_evaluations = 16;
   /// Signature steps are adapted (round 1, at the base) so that the step's change
   /// of the outputs has noncentrality |Δy|²/σ² within a factor 2 of this value
   /// [chosen: about the smallest change the naming test detects; the Holm-corrected
   /// 5% point of ½χ²₀+½χ²₁ over 9 candidates is 6.4]; 0: the effects' declared steps.
   double signature_lambda = 10.0;
-  int bootstrap = 200;               ///< parametric (linearised) bootstrap resamples
+  int bootstrap = 200;  ///< parametric (linearised) bootstrap resamples
   double bootstrap_min = 0.6;
   std::uint64_t seed = 1;
-  PredictOptions predict;            ///< engine, protocol, jobs (<= 2 on shared machines)
+  PredictOptions predict;  ///< engine, protocol, jobs (<= 2 on shared machines)
   /// Replaces traction::predict (tests use fakes; other engines/caches can plug in).
   std::function<std::vector<double>(const ModelSpec&, const std::vector<FitPoint>&)> predictor;
   std::function<void(const std::string&)> log;  ///< progress lines
-  std::shared_ptr<EvaluationCache> cache;        ///< optional, shared between runs
+  std::shared_ptr<EvaluationCache> cache;       ///< optional, shared between runs
 };
 
 struct CandidateFit {
   std::string effect;
   std::vector<std::string> parameters;
   std::vector<double> values, lower, upper, neutral;
-  bool refined = false;        ///< fitted with real evaluations (else: linearised)
+  bool refined = false;  ///< fitted with real evaluations (else: linearised)
   int evaluations = 0;
-  double score = 0.0;          ///< score statistic (1-df modification index), projected
-  double signature_norm = 0.0; ///< |projected signature| per unit parameter (standardised)
+  double score = 0.0;           ///< score statistic (1-df modification index), projected
+  double signature_norm = 0.0;  ///< |projected signature| per unit parameter (standardised)
   double chi2 = 0.0, gain = 0.0, lrt = 0.0, p = 1.0, p_holm = 1.0, aicc = 0.0, bic = 0.0, weight = 0.0;
-  bool passes = false;         ///< passes the Holm-corrected LRT
-  bool on_bound = false;       ///< a fitted value is on a bound
-  std::string note;            ///< e.g. "not applicable: ..."
+  bool passes = false;            ///< passes the Holm-corrected LRT
+  bool on_bound = false;          ///< a fitted value is on a bound
+  std::string note;               ///< e.g. "not applicable: ..."
   std::vector<double> predicted;  ///< m, per point
 };
 
@@ -108,12 +108,12 @@ struct NamedEffect {
   std::vector<Interval> intervals;  ///< 95% profile likelihood (Wald for >1 parameter)
   double bootstrap_frequency = 0.0;
   int round = 0;
-  bool dropped = false;             ///< removed by a later backward check
+  bool dropped = false;  ///< removed by a later backward check
 };
 
 struct DisagreementRow {
   std::string device, side;
-  double mean_residual_mm = 0.0;  ///< data - model, per segment value
+  double mean_residual_mm = 0.0;               ///< data - model, per segment value
   double slope_model = 0.0, slope_data = 0.0;  ///< of the C2–C7 sum, mm/deg
   std::vector<std::string> worst_segments;
   double chi2 = 0.0;
@@ -125,14 +125,17 @@ struct Round {
   std::vector<std::string> included;  ///< effects in the model being tested
   double chi2 = 0.0;                  ///< of the model being tested
   int parameters = 0;
-  double dispersion = 1.0;            ///< φ = max(1, χ²_best / df_best) (quasi-likelihood scale)
+  double dispersion = 1.0;               ///< φ = max(1, χ²_best / df_best) (quasi-likelihood scale)
   std::vector<CandidateFit> candidates;  ///< ranked by AICc
-  struct Pair { std::string a, b; double cosine; };
+  struct Pair {
+    std::string a, b;
+    double cosine;
+  };
   std::vector<Pair> indistinguishable;
-  std::string named;                  ///< empty: nothing named this round
+  std::string named;  ///< empty: nothing named this round
   std::vector<std::string> ambiguous;
-  std::vector<std::string> dropped;   ///< by the backward check
-  std::string decision;               ///< in words
+  std::vector<std::string> dropped;  ///< by the backward check
+  std::string decision;              ///< in words
 };
 
 struct DiscoveryResult {
@@ -140,7 +143,7 @@ struct DiscoveryResult {
   std::vector<FitPoint> points;
   double noise_mm = 0.0;
   std::uint64_t seed = 0;
-  std::vector<std::string> recalibrated;      ///< base free parameters
+  std::vector<std::string> recalibrated;  ///< base free parameters
   std::vector<double> recalibrated_values;
   std::vector<double> predicted_before, predicted_recalibrated, predicted_after;  ///< m
   RmseTable rmse_before, rmse_after;
@@ -151,16 +154,17 @@ struct DiscoveryResult {
   std::vector<DisagreementRow> disagreement_before, disagreement_after;
   std::vector<std::string> disagreement_words;  ///< step 2, in words (before)
   std::vector<Round> rounds;
-  std::vector<NamedEffect> named;            ///< final (not dropped) ones first
-  std::vector<std::string> ambiguous;        ///< the last round's ambiguity set
+  std::vector<NamedEffect> named;      ///< final (not dropped) ones first
+  std::vector<std::string> ambiguous;  ///< the last round's ambiguity set
   std::string stop_reason;
-  int evaluations = 0;                       ///< simulations of the grid
+  int evaluations = 0;  ///< simulations of the grid
   double wall_time_s = 0.0;
   ModelSpec final_spec;
 };
 
 /// Runs the workflow on `base` (its name is used for the report) against `points`.
-DiscoveryResult discover(const ModelSpec& base, const std::vector<FitPoint>& points, const DiscoveryOptions& opt);
+DiscoveryResult discover(const ModelSpec& base, const std::vector<FitPoint>& points,
+                         const DiscoveryOptions& opt);
 
 /// Step 2 alone: the disagreement table of a prediction and sentences saying it.
 std::vector<DisagreementRow> locate_disagreement(const std::vector<FitPoint>& points,

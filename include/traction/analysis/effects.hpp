@@ -22,9 +22,9 @@ namespace traction {
 /// One parameter of an effect, in the unit shown to the user (`unit`; the
 /// effect converts to SI itself).
 struct EffectParameter {
-  std::string name;     ///< "strength"
-  std::string unit;     ///< "" (plain), "mm/N", "mm"
-  std::string doc;      ///< what the value means
+  std::string name;                 ///< "strength"
+  std::string unit;                 ///< "" (plain), "mm/N", "mm"
+  std::string doc;                  ///< what the value means
   double lower = 0.0, upper = 1.0;  ///< bounds (literature range)
   double neutral = 0.0;             ///< value that reproduces the base exactly
   /// Finite-difference step of the signature (signed: a one-sided step from the
@@ -45,7 +45,10 @@ class Effect {
   virtual bool smooth() const { return true; }
   /// Empty when the effect can act on `spec`; otherwise why not (e.g. "the
   /// theta laws are already curves"). Inapplicable effects are skipped.
-  virtual std::string applicable(const ModelSpec& spec) const { (void)spec; return {}; }
+  virtual std::string applicable(const ModelSpec& spec) const {
+    (void)spec;
+    return {};
+  }
   /// Changes `spec` in place. Called only with values inside the bounds and not
   /// all neutral (apply_effect() handles the neutral case); must tend to the
   /// base continuously as the values tend to neutral.

@@ -26,16 +26,16 @@ namespace traction {
 
 /// What the naming rule decided on one round's fits (indices into the candidates).
 struct NamingDecision {
-  int named = -1;               ///< -1: nothing named
-  std::vector<int> passing;     ///< pass the Holm-corrected LRT, by AICc
-  std::vector<int> ambiguous;   ///< the ambiguity set when nothing is named but something passes
-  double phi = 1.0;             ///< dispersion φ = max(1, χ²_best / df_best) (1 unless estimated)
+  int named = -1;              ///< -1: nothing named
+  std::vector<int> passing;    ///< pass the Holm-corrected LRT, by AICc
+  std::vector<int> ambiguous;  ///< the ambiguity set when nothing is named but something passes
+  double phi = 1.0;            ///< dispersion φ = max(1, χ²_best / df_best) (1 unless estimated)
   std::vector<double> p, p_holm, aicc, lrt;  ///< per candidate
 };
 
 struct NamingRule {
-  double alpha = 0.05;           ///< family-wise level of the LRT (Holm)
-  double min_delta_aicc = 2.0;   ///< lead over the runner-up needed to name
+  double alpha = 0.05;          ///< family-wise level of the LRT (Holm)
+  double min_delta_aicc = 2.0;  ///< lead over the runner-up needed to name
   /// Scale χ² by the dispersion φ of the best fit (quasi-likelihood: guards
   /// against an understated noise level). discover() does.
   bool estimate_dispersion = true;
@@ -44,22 +44,23 @@ struct NamingRule {
 /// The rule on one round: `chi2_0` of the model being tested (with `q`
 /// parameters), `chi2[c]` after adding candidate c with `k[c]` parameters whose
 /// null value is on a bound when `on_bound[c]`; `n` data points.
-NamingDecision naming_decision(double chi2_0, int q, const std::vector<double>& chi2, const std::vector<int>& k,
-                               const std::vector<bool>& on_bound, int n, const NamingRule& rule = {});
+NamingDecision naming_decision(double chi2_0, int q, const std::vector<double>& chi2,
+                               const std::vector<int>& k, const std::vector<bool>& on_bound, int n,
+                               const NamingRule& rule = {});
 
 /// A candidate of the ceiling: its change of the standardised outputs (Δy/σ)
 /// at a reference value, and the amplitudes (multiples of that change) its
 /// bounds allow, linearised: a ∈ [amplitude_min, amplitude_max].
 struct CeilingCandidate {
   std::string name;
-  std::vector<double> change;   ///< Δy/σ at the reference value
+  std::vector<double> change;  ///< Δy/σ at the reference value
   double amplitude_min = 0.0, amplitude_max = 1.0;
-  bool on_bound_null = false;   ///< the neutral value lies on a bound (½χ²₀ + ½χ²₁)
+  bool on_bound_null = false;  ///< the neutral value lies on a bound (½χ²₀ + ½χ²₁)
 };
 
 struct RecoveryCeiling {
   int draws = 0;
-  std::vector<int> named;       ///< per candidate: draws in which the rule named it
+  std::vector<int> named;  ///< per candidate: draws in which the rule named it
   int ambiguous_with_truth = 0, ambiguous_without_truth = 0, none = 0;
   /// Fraction of draws naming candidate `truth` (the false-name rate when truth < 0).
   double rate(int truth) const;

@@ -35,7 +35,11 @@ std::vector<Pose2> forward_kinematics(const Model& m, const Pose2& base,
 struct Wrench {
   Vec2 force{0, 0};
   double torque = 0.0;
-  Wrench& operator+=(const Wrench& o) { force += o.force; torque += o.torque; return *this; }
+  Wrench& operator+=(const Wrench& o) {
+    force += o.force;
+    torque += o.torque;
+    return *this;
+  }
 };
 
 /// Adds to `w` the body wrenches that realise generalised forces `f`
@@ -43,11 +47,10 @@ struct Wrench {
 /// applied at the child's anchor on the child and opposite on the parent at the
 /// same point, and a couple f_theta on the child, opposite on the parent.
 /// Its virtual work equals f·dq exactly.
-void add_joint_wrenches(const Model& m, int j, const SimState& s,
-                        const std::array<double, 3>& f, std::vector<Wrench>& w);
+void add_joint_wrenches(const Model& m, int j, const SimState& s, const std::array<double, 3>& f,
+                        std::vector<Wrench>& w);
 
 /// Adds a force applied at world point p_W on body b (with the moment about its CoM).
-void add_point_force(const SimState& s, int b, const Vec2& p_W, const Vec2& f_W,
-                     std::vector<Wrench>& w);
+void add_point_force(const SimState& s, int b, const Vec2& p_W, const Vec2& f_W, std::vector<Wrench>& w);
 
 }  // namespace traction

@@ -7,8 +7,8 @@
 #include <array>
 #include <vector>
 
-#include "traction/model/device.hpp"
 #include "traction/mechanics/kinematics.hpp"
+#include "traction/model/device.hpp"
 #include "traction/model/model.hpp"
 
 namespace traction {
@@ -23,11 +23,11 @@ struct DofLoad {
 
 /// A line element (ligament) evaluated at the current state.
 struct LineLoad {
-  int index = -1;        ///< ligament index in the model
+  int index = -1;  ///< ligament index in the model
   int body_a = -1, body_b = -1;
-  Vec2 pa_W, pb_W;       ///< the two ends, world
+  Vec2 pa_W, pb_W;  ///< the two ends, world
   double length = 0.0, rate = 0.0;
-  LawEval eval;          ///< TensionOnlyLaw at (length, rate); tension = -eval.force
+  LawEval eval;  ///< TensionOnlyLaw at (length, rate); tension = -eval.force
   double tension() const { return -eval.force; }
 };
 
@@ -86,8 +86,8 @@ class ForceModel {
   bool pulley_fixed_ = false;
   Vec2 pulley_W_{0, 0};
   Vec2 fixed_dir_W_{0, 1};
-  std::vector<int> contact_plane_;   ///< plane index per contact
-  std::vector<double> anchor_;       ///< friction anchor, tangent coordinate per contact
+  std::vector<int> contact_plane_;  ///< plane index per contact
+  std::vector<double> anchor_;      ///< friction anchor, tangent coordinate per contact
   std::vector<ContactState> contact_state_;
   void contact_loads(const SimState& s, LoadSet& out, std::vector<double>* new_anchor,
                      std::vector<ContactState>* states) const;

@@ -12,7 +12,11 @@ namespace traction {
 struct SidePair {
   double anterior = 0.0;
   double posterior = 0.0;
-  SidePair& operator+=(const SidePair& o) { anterior += o.anterior; posterior += o.posterior; return *this; }
+  SidePair& operator+=(const SidePair& o) {
+    anterior += o.anterior;
+    posterior += o.posterior;
+    return *this;
+  }
 };
 
 /// Current disc heights of every sensor segment (the model's sensor order):
@@ -21,7 +25,7 @@ std::vector<SidePair> disc_heights(const Model& m, const SimState& s);
 
 /// The separation measures of spec §7 from per-segment changes, m.
 struct SeparationSummary {
-  std::vector<std::string> names;      ///< "C23" ... "C67"
+  std::vector<std::string> names;  ///< "C23" ... "C67"
   std::vector<SidePair> segments;
   SidePair c2c7;   ///< sum of all segments
   SidePair upper;  ///< C23 + C34

@@ -28,10 +28,10 @@ enum class PullMode {
 };
 
 struct DeviceSpec {
-  std::string name;             ///< "sitting", "inclined"
+  std::string name;  ///< "sitting", "inclined"
   std::string description;
   bool recline_by_angle = false;  ///< rotate the chair + subject back by the angle about the vertex
-  double extra_recline = 0.0;   ///< fixed recline added to the angle-dependent one, rad (supine: pi/2)
+  double extra_recline = 0.0;     ///< fixed recline added to the angle-dependent one, rad (supine: pi/2)
   PullMode pull = PullMode::rotated_forward;
   double pull_extra_rotation = 0.0;  ///< extra forward rotation of the pull, rad
   Vec2 vertex_ref{-0.230, 1.120};
@@ -50,10 +50,14 @@ struct Scene {
   double angle = 0.0;    ///< traction angle, rad
   double recline = 0.0;  ///< chair rotation about the vertex, rad (+x = backward)
   Vec2 vertex_W{0, 0};
-  Vec2 pull_dir_W{0, 1}; ///< unit pull direction at the start of traction
+  Vec2 pull_dir_W{0, 1};  ///< unit pull direction at the start of traction
   double pulley_distance = 0.5;
   Vec2 gravity_W{0, -9.81};
-  struct Plane { std::string name; Vec2 point_W, normal_W; double stiffness, damping, friction; };
+  struct Plane {
+    std::string name;
+    Vec2 point_W, normal_W;
+    double stiffness, damping, friction;
+  };
   std::vector<Plane> planes;
   std::vector<Pose2> initial_poses;  ///< per body, the reference pose moved by the chair transform
   /// Chair transform: reference coordinates -> world.

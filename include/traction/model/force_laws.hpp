@@ -20,7 +20,10 @@ struct LawEval {
   double stiffness = 0.0;  ///< tangent stiffness k_t = -d f_elastic / dq  (>= 0 for the laws here)
   double damping = 0.0;    ///< c = -d f / d qd
   LawEval& operator+=(const LawEval& o) {
-    force += o.force; elastic += o.elastic; stiffness += o.stiffness; damping += o.damping;
+    force += o.force;
+    elastic += o.elastic;
+    stiffness += o.stiffness;
+    damping += o.damping;
     return *this;
   }
 };

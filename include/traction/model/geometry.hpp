@@ -43,9 +43,7 @@ struct BodyState {
   Vec2 v{0.0, 0.0};
   double omega = 0.0;
   /// World velocity of a point given in body coordinates.
-  Vec2 point_velocity(const Vec2& local) const {
-    return v + omega_cross(omega, rotate(pose.theta, local));
-  }
+  Vec2 point_velocity(const Vec2& local) const { return v + omega_cross(omega, rotate(pose.theta, local)); }
 };
 
 constexpr double kPi = 3.14159265358979323846;

@@ -23,11 +23,11 @@ namespace traction {
 
 struct BodySpec {
   std::string name;
-  double mass = 0.0;              ///< kg (ignored for the base)
+  double mass = 0.0;                 ///< kg (ignored for the base)
   Eigen::Vector3d inertia{0, 0, 0};  ///< Ixx, Iyy, Izz about the CoM, kg·m² (only Ixx is planar)
-  Vec2 com_ref{0, 0};             ///< CoM in reference world coordinates, m
-  double x_ref = 0.0;             ///< lateral position, m (for 3-D drawing only)
-  bool is_base = false;           ///< fixed to the chair (the lower body)
+  Vec2 com_ref{0, 0};                ///< CoM in reference world coordinates, m
+  double x_ref = 0.0;                ///< lateral position, m (for 3-D drawing only)
+  bool is_base = false;              ///< fixed to the chair (the lower body)
   SourceLoc loc;
 };
 
@@ -41,8 +41,8 @@ const char* dof_mode_name(DofMode m);
 
 struct DofSpec {
   DofMode mode = DofMode::locked;
-  ForceLawPtr law;                 ///< the DOF's law (spring mode); null otherwise
-  std::optional<RangeLimit> rom;   ///< range-of-motion limit, if any
+  ForceLawPtr law;                ///< the DOF's law (spring mode); null otherwise
+  std::optional<RangeLimit> rom;  ///< range-of-motion limit, if any
   SourceLoc loc;
 };
 
@@ -59,7 +59,7 @@ struct JointSpec {
   /// What the joint is, for parameter groups: "spine" (intervertebral, C0–C7),
   /// "hip", "shoulder", "elbow", "fixed".
   std::string group;
-  Vec2 anchor_ref{0, 0};  ///< centre of rotation, reference world coordinates, m
+  Vec2 anchor_ref{0, 0};          ///< centre of rotation, reference world coordinates, m
   std::array<DofSpec, 3> dofs{};  ///< indexed by Dof
   SourceLoc loc;
   DofSpec& dof(Dof d) { return dofs[static_cast<int>(d)]; }
@@ -71,19 +71,19 @@ struct LigamentSpec {
   std::string name;
   std::string body_a, body_b;
   Vec2 point_a_ref{0, 0}, point_b_ref{0, 0};  ///< reference world coordinates, m
-  double stiffness = 0.0;     ///< N/m
-  double damping = 0.0;       ///< N·s/m (while taut)
-  std::optional<double> slack_length;  ///< m; default = reference length (no pre-tension)
+  double stiffness = 0.0;                     ///< N/m
+  double damping = 0.0;                       ///< N·s/m (while taut)
+  std::optional<double> slack_length;         ///< m; default = reference length (no pre-tension)
   SourceLoc loc;
 };
 
 /// Disc-height sensors of one segment (spec §3): endplate corners of the upper
 /// vertebra's inferior side and the lower vertebra's superior side.
 struct SegmentSensorSpec {
-  std::string name;            ///< "C23"
-  std::string upper, lower;    ///< body names
-  Vec2 ai_ref, pi_ref;         ///< anterior/posterior inferior of upper, reference world, m
-  Vec2 as_ref, ps_ref;         ///< anterior/posterior superior of lower, reference world, m
+  std::string name;          ///< "C23"
+  std::string upper, lower;  ///< body names
+  Vec2 ai_ref, pi_ref;       ///< anterior/posterior inferior of upper, reference world, m
+  Vec2 as_ref, ps_ref;       ///< anterior/posterior superior of lower, reference world, m
   SourceLoc loc;
 };
 
@@ -119,8 +119,8 @@ struct ParameterSpec {
 
 /// The editable model: what files and builders produce.
 struct ModelSpec {
-  std::string name;        ///< "model2"
-  int version = 1;         ///< file-format version
+  std::string name;  ///< "model2"
+  int version = 1;   ///< file-format version
   std::string description;
   SourceLoc loc;
   std::vector<BodySpec> bodies;
@@ -192,11 +192,22 @@ class Model {
   /// unless the DOF is spring-loaded (or free with a ROM limit).
   const ForceLawPtr& dof_law(int j, Dof d) const { return dof_law_[j][static_cast<int>(d)]; }
 
-  struct Ligament { int a, b; Vec2 pa, pb; TensionOnlyLaw law; };
+  struct Ligament {
+    int a, b;
+    Vec2 pa, pb;
+    TensionOnlyLaw law;
+  };
   const std::vector<Ligament>& ligaments() const { return ligaments_; }
-  struct Sensor { int upper, lower; Vec2 ai, pi, as, ps; };  ///< body-frame points
+  struct Sensor {
+    int upper, lower;
+    Vec2 ai, pi, as, ps;
+  };  ///< body-frame points
   const std::vector<Sensor>& sensors() const { return sensors_; }
-  struct Contact { int body; Vec2 point; std::string plane; };  ///< body-frame point
+  struct Contact {
+    int body;
+    Vec2 point;
+    std::string plane;
+  };  ///< body-frame point
   const std::vector<Contact>& contacts() const { return contacts_; }
   int halter_body() const { return halter_body_; }
 

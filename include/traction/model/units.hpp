@@ -7,15 +7,25 @@ namespace traction {
 
 /// The dimension a value must have.
 enum class Dimension {
-  length, angle, mass, inertia, force, moment, time,
-  lin_stiffness, rot_stiffness, lin_damping, rot_damping, dimensionless
+  length,
+  angle,
+  mass,
+  inertia,
+  force,
+  moment,
+  time,
+  lin_stiffness,
+  rot_stiffness,
+  lin_damping,
+  rot_damping,
+  dimensionless
 };
 const char* dimension_name(Dimension d);
 /// The SI unit of a dimension, e.g. "N/m".
 const char* si_unit(Dimension d);
 
 struct ParsedQuantity {
-  double si = 0.0;  ///< value in SI units
+  double si = 0.0;    ///< value in SI units
   std::string error;  ///< non-empty when the text could not be parsed
 };
 /// Parses "value unit" (unit required unless dimensionless) into SI, checking

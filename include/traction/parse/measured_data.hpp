@@ -12,8 +12,8 @@ struct MeasuredValue {
   std::string side;      ///< "anterior", "posterior"
   std::string segment;   ///< "C23" ... "C67", or "C27" for the C2–C7 total
   double angle_deg = 0;
-  double change = 0;     ///< m (the file is in mm)
-  int line = 0;          ///< line in the file
+  double change = 0;  ///< m (the file is in mm)
+  int line = 0;       ///< line in the file
 };
 
 struct MeasuredData {

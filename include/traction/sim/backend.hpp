@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "traction/model/device.hpp"
 #include "traction/mechanics/kinematics.hpp"
 #include "traction/mechanics/loads.hpp"
+#include "traction/model/device.hpp"
 #include "traction/model/model.hpp"
 
 namespace traction {
@@ -43,8 +43,7 @@ class Backend {
  public:
   virtual ~Backend() = default;
   virtual std::string name() const = 0;
-  virtual std::unique_ptr<Simulation> create(ModelPtr model, const Scene& scene,
-                                             const ForceModel& forces,
+  virtual std::unique_ptr<Simulation> create(ModelPtr model, const Scene& scene, const ForceModel& forces,
                                              const BackendOptions& opt) const = 0;
 };
 

@@ -26,6 +26,7 @@ struct BatchItem {
 std::vector<BatchItem> run_trials(const std::vector<TrialSpec>& trials, const BatchOptions& opt = {});
 
 /// As run_trials, but throws std::runtime_error naming the first failed trial.
-std::vector<TrialResult> run_trials_or_throw(const std::vector<TrialSpec>& trials, const BatchOptions& opt = {});
+std::vector<TrialResult> run_trials_or_throw(const std::vector<TrialSpec>& trials,
+                                             const BatchOptions& opt = {});
 
 }  // namespace traction

@@ -9,9 +9,10 @@
 namespace traction {
 
 struct AgreementTolerance {
-  double abs_m = 5e-6;         ///< 5 µm ...
-  double rel = 0.01;           ///< ... or 1% of the magnitude, whichever is larger
-  double rest_speed = 1e-3;    ///< a trial is at rest if no body moved faster than this over its last second, m/s
+  double abs_m = 5e-6;  ///< 5 µm ...
+  double rel = 0.01;    ///< ... or 1% of the magnitude, whichever is larger
+  double rest_speed =
+      1e-3;  ///< a trial is at rest if no body moved faster than this over its last second, m/s
 };
 
 struct EngineRun {
@@ -20,15 +21,15 @@ struct EngineRun {
 };
 
 struct ConfigurationAgreement {
-  std::string label;                 ///< "model2 inclined 30 deg 148 N"
-  std::vector<EngineRun> runs;       ///< one per engine, in the order asked
-  double max_diff_m = 0.0;           ///< largest |a - b| over segments and sides (end of trial)
-  double max_rel = 0.0;              ///< that difference over its magnitude
-  std::string worst;                 ///< where: "C45 posterior"
-  double series_max_rel = 0.0;       ///< largest time-series difference over the peak of the series
-  bool within_tolerance = false;     ///< every segment and side within tolerance
-  bool at_rest = false;              ///< every engine's trial settled at rest (the protocol's rest_speed over
-                                     ///< the baseline window) and ended at rest (tol.rest_speed)
+  std::string label;              ///< "model2 inclined 30 deg 148 N"
+  std::vector<EngineRun> runs;    ///< one per engine, in the order asked
+  double max_diff_m = 0.0;        ///< largest |a - b| over segments and sides (end of trial)
+  double max_rel = 0.0;           ///< that difference over its magnitude
+  std::string worst;              ///< where: "C45 posterior"
+  double series_max_rel = 0.0;    ///< largest time-series difference over the peak of the series
+  bool within_tolerance = false;  ///< every segment and side within tolerance
+  bool at_rest = false;           ///< every engine's trial settled at rest (the protocol's rest_speed over
+                                  ///< the baseline window) and ended at rest (tol.rest_speed)
   bool ok() const { return within_tolerance && at_rest; }
 };
 

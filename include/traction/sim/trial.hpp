@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "traction/sim/backend.hpp"
+#include "traction/mechanics/sensors.hpp"
 #include "traction/model/device.hpp"
 #include "traction/model/model.hpp"
-#include "traction/mechanics/sensors.hpp"
+#include "traction/sim/backend.hpp"
 
 namespace traction {
 
@@ -19,11 +19,11 @@ namespace traction {
 struct LoadProfile {
   enum class Kind { ramp_hold, intermittent };
   Kind kind = Kind::ramp_hold;
-  double ramp_s = 10.0;    ///< linear ramp 0 -> target
-  double hold_s = 5.0;     ///< constant at the target
-  double on_s = 10.0;      ///< intermittent: force on for on_s of every period_s
+  double ramp_s = 10.0;  ///< linear ramp 0 -> target
+  double hold_s = 5.0;   ///< constant at the target
+  double on_s = 10.0;    ///< intermittent: force on for on_s of every period_s
   double period_s = 15.0;
-  int cycles = 1;          ///< intermittent: number of cycles
+  int cycles = 1;  ///< intermittent: number of cycles
   /// Force fraction of the target at time t (0..1).
   double fraction(double t) const;
   double duration() const;
@@ -31,16 +31,16 @@ struct LoadProfile {
 
 struct Protocol {
   std::string name = "ch45";
-  double dt = 1.0 / 360.0;       ///< s [seed §2.2.2]
+  double dt = 1.0 / 360.0;  ///< s [seed §2.2.2]
   /// Settling (spec §7: "until it is at rest"): at least settle_s, then on
   /// until no body has moved faster than rest_speed over the whole baseline
   /// window, and at most settle_max_s (then the result carries a warning).
   /// settle_max_s <= settle_s gives a fixed settle of settle_s.
-  double settle_s = 2.0;         ///< s [chosen]
-  double settle_max_s = 10.0;    ///< s [chosen]
-  double rest_speed = 1e-5;      ///< m/s (0.01 mm/s) [chosen]
+  double settle_s = 2.0;       ///< s [chosen]
+  double settle_max_s = 10.0;  ///< s [chosen]
+  double rest_speed = 1e-5;    ///< m/s (0.01 mm/s) [chosen]
   double baseline_window_s = 0.5;
-  double measure_window_s = 1.0; ///< averaged over the last window of the trial
+  double measure_window_s = 1.0;  ///< averaged over the last window of the trial
   LoadProfile profile;
 };
 /// "ch45" (Chapters 4–5: 10 s ramp, 5 s hold) or "ch3" (Chapter 3: 60 s ramp,
@@ -74,8 +74,8 @@ struct Movement {
 };
 
 struct SeriesRow {
-  double t = 0.0;       ///< s since the start of traction (negative while settling)
-  double force = 0.0;   ///< N
+  double t = 0.0;                ///< s since the start of traction (negative while settling)
+  double force = 0.0;            ///< N
   std::vector<SidePair> change;  ///< per segment, change from baseline, m
   double hip_angle = 0.0;        ///< rad
 };
@@ -84,15 +84,15 @@ struct TrialResult {
   std::string engine, model, device, protocol;
   double angle = 0, force = 0, dt = 0;
   int substeps = 0;
-  SeparationSummary changes;     ///< during - baseline, m
-  std::vector<SidePair> baseline;   ///< disc heights at baseline, m
+  SeparationSummary changes;       ///< during - baseline, m
+  std::vector<SidePair> baseline;  ///< disc heights at baseline, m
   Movement movement;
-  double max_body_speed_end = 0.0;  ///< largest body (CoM) speed over the last second, m/s
-  std::string fastest_body_end;     ///< the body that had it
-  double settle_time_s = 0.0;       ///< how long settling ran (protocol settle_s..settle_max_s), s
+  double max_body_speed_end = 0.0;     ///< largest body (CoM) speed over the last second, m/s
+  std::string fastest_body_end;        ///< the body that had it
+  double settle_time_s = 0.0;          ///< how long settling ran (protocol settle_s..settle_max_s), s
   double max_body_speed_settle = 0.0;  ///< largest body speed over the baseline window, m/s
-  std::string fastest_body_settle;  ///< the body that had it
-  bool settled = false;             ///< settling ended at rest (max_body_speed_settle <= rest_speed)
+  std::string fastest_body_settle;     ///< the body that had it
+  bool settled = false;                ///< settling ended at rest (max_body_speed_settle <= rest_speed)
   double wall_time_s = 0.0;
   std::vector<SeriesRow> series;
   std::vector<Pose2> poses_baseline, poses_traction;  ///< for drawing the spine

@@ -59,7 +59,7 @@ struct SweepRecord {
   std::string key;
   std::vector<std::pair<std::string, std::string>> inputs;  ///< as sweep_inputs()
   bool ok = false;
-  std::string error;   ///< the trial's error when !ok (divergence, out-of-range inputs)
+  std::string error;  ///< the trial's error when !ok (divergence, out-of-range inputs)
   /// The trial's summary: engine, model, device, protocol, angle, force, dt,
   /// substeps, changes, baseline, movement, end speed, warnings. No series,
   /// poses, scene or wall time. Lengths round-trip through mm (not bit-exact).
@@ -74,7 +74,8 @@ std::string format_sweep_record(const SweepRecord& r);
 /// Returns false (with the reason in `why`) for anything unexpected.
 bool parse_sweep_record(const std::string& content, SweepRecord& out, std::string* why = nullptr);
 /// Reads DIR/trials/KEY.json; false if missing, corrupted or not for `key`.
-bool read_sweep_record(const std::string& dir, const std::string& key, SweepRecord& out, std::string* why = nullptr);
+bool read_sweep_record(const std::string& dir, const std::string& key, SweepRecord& out,
+                       std::string* why = nullptr);
 
 /// results.csv of a list of records, in their order: inputs, status, the C2–C7,
 /// upper and lower changes, movement, end speed, then every segment seen.
@@ -83,19 +84,19 @@ std::string sweep_results_csv(const std::vector<SweepRecord>& records);
 // ---- the engine room -------------------------------------------------------
 
 struct SweepProgress {
-  int total = 0;      ///< trials in the sweep (distinct keys)
-  int done = 0;       ///< finished, including those found on disk
-  int skipped = 0;    ///< found on disk, valid
-  int failed = 0;     ///< finished with an error record (deterministic failures)
+  int total = 0;    ///< trials in the sweep (distinct keys)
+  int done = 0;     ///< finished, including those found on disk
+  int skipped = 0;  ///< found on disk, valid
+  int failed = 0;   ///< finished with an error record (deterministic failures)
   double elapsed_s = 0.0;
   double remaining_s = -1.0;  ///< estimate; < 0 while unknown
-  std::string last;   ///< the trial that just finished, "model device angle engine"
+  std::string last;           ///< the trial that just finished, "model device angle engine"
 };
 
 struct SweepOptions {
-  std::string out_dir;     ///< results go to out_dir/trials/, out_dir/results.csv, out_dir/timing.csv
-  int jobs = 1;            ///< worker threads (<= 0: one per hardware thread); results do not depend on it
-  bool write_csv = true;   ///< write out_dir/results.csv when every trial has a record
+  std::string out_dir;    ///< results go to out_dir/trials/, out_dir/results.csv, out_dir/timing.csv
+  int jobs = 1;           ///< worker threads (<= 0: one per hardware thread); results do not depend on it
+  bool write_csv = true;  ///< write out_dir/results.csv when every trial has a record
   /// Called from one thread at a time: once after scanning the directory and
   /// after each finished trial.
   std::function<void(const SweepProgress&)> progress;
@@ -109,8 +110,9 @@ struct SweepOptions {
 
 struct SweepSummary {
   int total = 0, skipped = 0, computed = 0, failed = 0;
-  int corrupted = 0;   ///< files found invalid and recomputed
-  int not_run = 0;     ///< trials that threw something other than a result (e.g. no such engine); nothing written
+  int corrupted = 0;  ///< files found invalid and recomputed
+  int not_run =
+      0;  ///< trials that threw something other than a result (e.g. no such engine); nothing written
   bool cancelled = false;
   bool complete() const { return !cancelled && not_run == 0; }
   double elapsed_s = 0.0;

@@ -44,9 +44,11 @@ std::string fmts(double v, int prec = 3) {
 double slope(const std::vector<double>& x, const std::vector<double>& y) {
   const double n = double(x.size());
   if (n < 2) return 0;
-  const double mx = std::accumulate(x.begin(), x.end(), 0.0) / n, my = std::accumulate(y.begin(), y.end(), 0.0) / n;
+  const double mx = std::accumulate(x.begin(), x.end(), 0.0) / n,
+               my = std::accumulate(y.begin(), y.end(), 0.0) / n;
   double sxy = 0, sxx = 0;
-  for (std::size_t i = 0; i < x.size(); ++i) sxy += (x[i] - mx) * (y[i] - my), sxx += (x[i] - mx) * (x[i] - mx);
+  for (std::size_t i = 0; i < x.size(); ++i)
+    sxy += (x[i] - mx) * (y[i] - my), sxx += (x[i] - mx) * (x[i] - mx);
   return sxx > 0 ? sxy / sxx : 0;
 }
 
@@ -54,7 +56,8 @@ double slope(const std::vector<double>& x, const std::vector<double>& y) {
 
 // ---- step 2 ----------------------------------------------------------------------
 
-std::vector<DisagreementRow> locate_disagreement(const std::vector<FitPoint>& pts, const std::vector<double>& pred) {
+std::vector<DisagreementRow> locate_disagreement(const std::vector<FitPoint>& pts,
+                                                 const std::vector<double>& pred) {
   std::vector<DisagreementRow> rows;
   std::vector<std::pair<std::string, std::string>> keys;
   for (const auto& p : pts)
@@ -110,7 +113,8 @@ std::vector<std::string> describe_disagreement(const std::vector<DisagreementRow
 
 // ---- the workflow ------------------------------------------------------------------
 
-DiscoveryResult discover(const ModelSpec& base_in, const std::vector<FitPoint>& points_in, const DiscoveryOptions& o) {
+DiscoveryResult discover(const ModelSpec& base_in, const std::vector<FitPoint>& points_in,
+                         const DiscoveryOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   auto log = [&](const std::string& s) {
     if (o.log) o.log(s);
@@ -128,7 +132,8 @@ DiscoveryResult discover(const ModelSpec& base_in, const std::vector<FitPoint>& 
 
   // Candidate and base terms.
   std::vector<EffectPtr> effects;
-  if (o.effects.empty()) effects = effect_registry().all();
+  if (o.effects.empty())
+    effects = effect_registry().all();
   else
     for (const auto& e : o.effects) effects.push_back(effect_registry().get(e));
   std::vector<Term> base_terms;
@@ -153,7 +158,8 @@ DiscoveryResult discover(const ModelSpec& base_in, const std::vector<FitPoint>& 
   // Step 1: recalibrate the base's free parameters.
   if (!cur.empty()) {
     log("step 1: recalibrating " + std::to_string(cur.size()) + " base parameter(s)");
-    const Vec lo = concat_vec(cur, &Term::lo), hi = concat_vec(cur, &Term::hi), st = concat_vec(cur, &Term::step);
+    const Vec lo = concat_vec(cur, &Term::lo), hi = concat_vec(cur, &Term::hi),
+              st = concat_vec(cur, &Term::step);
     Fit f;
     f.x = x, f.r = r;
     f.J = jacobian(ev, cur, x, r, st, lo, hi);
@@ -187,8 +193,8 @@ DiscoveryResult discover(const ModelSpec& base_in, const std::vector<FitPoint>& 
     // screens (the omnibus χ² has far less power than the targeted LRT: at
     // λ = 20 on 80 values it stays below its 95% point about half the time).
     if (!included.empty() && chi2_cur <= consistent) {
-      R.stop_reason = "the fit is consistent with the noise (χ² " + fmt(chi2_cur, 1) + " <= " + fmt(consistent, 1) +
-                      ", the 95% point on " + std::to_string(n - q) + " df)";
+      R.stop_reason = "the fit is consistent with the noise (χ² " + fmt(chi2_cur, 1) +
+                      " <= " + fmt(consistent, 1) + ", the 95% point on " + std::to_string(n - q) + " df)";
       break;
     }
     if (int(included.size()) >= o.max_effects) {
@@ -203,7 +209,8 @@ DiscoveryResult discover(const ModelSpec& base_in, const std::vector<FitPoint>& 
     log("round " + std::to_string(round) + ": screening (χ² " + fmt(chi2_cur, 1) + ")");
 
     // Step 3: signatures at the current point.
-    const Vec lo_c = concat_vec(cur, &Term::lo), hi_c = concat_vec(cur, &Term::hi), st_c = concat_vec(cur, &Term::step);
+    const Vec lo_c = concat_vec(cur, &Term::lo), hi_c = concat_vec(cur, &Term::hi),
+              st_c = concat_vec(cur, &Term::step);
     const Mat Jc = jacobian(ev, cur, x, r, st_c, lo_c, hi_c);
     Mat Q;
     if (q > 0) {
@@ -244,8 +251,8 @@ DiscoveryResult discover(const ModelSpec& base_in, const std::vector<FitPoint>& 
           if (round == 1) {
             // The step is adapted to the noise once, at the (recalibrated) base,
             // and kept for the later rounds (discrepancy_fit.hpp).
-            const SignatureColumn sc = adapted_signature(ev, c.terms, xc, r, q + j, t.step[j], t.lo[j], t.hi[j],
-                                                         o.signature_lambda);
+            const SignatureColumn sc =
+                adapted_signature(ev, c.terms, xc, r, q + j, t.step[j], t.lo[j], t.hi[j], o.signature_lambda);
             t.step[j] = sc.step;
             c.S.col(j) = sc.column;
           } else {
@@ -255,7 +262,8 @@ DiscoveryResult discover(const ModelSpec& base_in, const std::vector<FitPoint>& 
           }
         }
       } catch (const std::exception& ex) {
-        if (round == 1) not_applicable.push_back(t.label + ": its signature simulation failed (" + ex.what() + ")");
+        if (round == 1)
+          not_applicable.push_back(t.label + ": its signature simulation failed (" + ex.what() + ")");
         continue;
       }
       c.scale << st_c.cwiseAbs(), Eigen::Map<const Vec>(t.step.data(), t.size()).cwiseAbs();
@@ -298,7 +306,8 @@ DiscoveryResult discover(const ModelSpec& base_in, const std::vector<FitPoint>& 
         const Vec sa = cands[a].St.col(0), sb = cands[b].St.col(0);
         if (sa.norm() == 0 || sb.norm() == 0) continue;
         const double cs = sa.dot(sb) / (sa.norm() * sb.norm());
-        if (std::abs(cs) > o.cosine_flag) rd.indistinguishable.push_back({cands[a].term->label, cands[b].term->label, cs});
+        if (std::abs(cs) > o.cosine_flag)
+          rd.indistinguishable.push_back({cands[a].term->label, cands[b].term->label, cs});
       }
     // Step 4: refine the most promising fits with real evaluations, until the
     // refine_top best by the current estimate (real where refined, linearised
@@ -308,7 +317,8 @@ DiscoveryResult discover(const ModelSpec& base_in, const std::vector<FitPoint>& 
     std::iota(order.begin(), order.end(), 0);
     std::vector<bool> tried(cands.size(), false);
     auto by_chi2 = [&] {
-      std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return cands[a].fit.chi2 < cands[b].fit.chi2; });
+      std::stable_sort(order.begin(), order.end(),
+                       [&](int a, int b) { return cands[a].fit.chi2 < cands[b].fit.chi2; });
     };
     for (by_chi2();; by_chi2()) {
       int next = -1;
@@ -320,7 +330,8 @@ DiscoveryResult discover(const ModelSpec& base_in, const std::vector<FitPoint>& 
       if (next < 0) break;
       tried[next] = true;
       auto& c = cands[next];
-      const double d_lin = c.fit.x[q] - c.term->neutral[0];  // the linearised fit's move of the first parameter
+      const double d_lin =
+          c.fit.x[q] - c.term->neutral[0];  // the linearised fit's move of the first parameter
       Fit f;
       f.x = Vec(q + c.term->size());
       f.x << x, Eigen::Map<const Vec>(c.term->neutral.data(), c.term->size());
@@ -333,9 +344,9 @@ DiscoveryResult discover(const ModelSpec& base_in, const std::vector<FitPoint>& 
         continue;
       }
       log("  fitting " + c.term->label);
-      c.fit = c.term->size() == 1
-                  ? fit_one_parameter(ev, c.terms, f, c.lo, c.hi, c.scale, d_lin, o.fit_evaluations, c.term->step[0])
-                  : fit_terms(ev, c.terms, f, c.lo, c.hi, c.scale, o.fit_evaluations);
+      c.fit = c.term->size() == 1 ? fit_one_parameter(ev, c.terms, f, c.lo, c.hi, c.scale, d_lin,
+                                                      o.fit_evaluations, c.term->step[0])
+                                  : fit_terms(ev, c.terms, f, c.lo, c.hi, c.scale, o.fit_evaluations);
     }
     // Step 5: the naming test.
     std::vector<double> chi2s;
@@ -348,7 +359,8 @@ DiscoveryResult discover(const ModelSpec& base_in, const std::vector<FitPoint>& 
     }
     const NamingDecision dec = naming_decision(chi2_cur, q, chi2s, ks, ob, n, naming_rule(o));
     rd.dispersion = dec.phi;
-    double wsum = std::exp(-0.5 * (aicc(chi2_cur / dec.phi, q, n) - *std::min_element(dec.aicc.begin(), dec.aicc.end())));
+    double wsum = std::exp(
+        -0.5 * (aicc(chi2_cur / dec.phi, q, n) - *std::min_element(dec.aicc.begin(), dec.aicc.end())));
     for (std::size_t i = 0; i < cands.size(); ++i) {
       auto& f = cf[i];
       auto& c = cands[i];
@@ -365,19 +377,22 @@ DiscoveryResult discover(const ModelSpec& base_in, const std::vector<FitPoint>& 
       f.passes = dec.p_holm[i] <= o.alpha;
       for (int j = 0; j < c.term->size(); ++j) {
         const double span = c.term->hi[j] - c.term->lo[j];
-        f.on_bound = f.on_bound || f.values[j] <= c.term->lo[j] + 1e-3 * span || f.values[j] >= c.term->hi[j] - 1e-3 * span;
+        f.on_bound = f.on_bound || f.values[j] <= c.term->lo[j] + 1e-3 * span ||
+                     f.values[j] >= c.term->hi[j] - 1e-3 * span;
       }
       const Vec mu = ev.to_mu(c.fit.r);
       f.predicted.assign(mu.data(), mu.data() + n);
       wsum += std::exp(-0.5 * (f.aicc - *std::min_element(dec.aicc.begin(), dec.aicc.end())));
     }
-    for (auto& f : cf) f.weight = std::exp(-0.5 * (f.aicc - *std::min_element(dec.aicc.begin(), dec.aicc.end()))) / wsum;
+    for (auto& f : cf)
+      f.weight = std::exp(-0.5 * (f.aicc - *std::min_element(dec.aicc.begin(), dec.aicc.end()))) / wsum;
 
     if (dec.named < 0) {
       for (int c : dec.ambiguous) rd.ambiguous.push_back(cands[c].term->label);
       if (dec.passing.empty()) {
-        rd.decision = "nothing passes the Holm-corrected likelihood-ratio test (best: " +
-                      cands[order[0]].term->label + ", adjusted p " + fmt(dec.p_holm[order[0]], 3) + ")";
+        rd.decision =
+            "nothing passes the Holm-corrected likelihood-ratio test (best: " + cands[order[0]].term->label +
+            ", adjusted p " + fmt(dec.p_holm[order[0]], 3) + ")";
         R.stop_reason = "no candidate passes the naming test";
       } else {
         std::string s;
@@ -483,15 +498,18 @@ DiscoveryResult discover(const ModelSpec& base_in, const std::vector<FitPoint>& 
       }
     }
     rd.named = ne.effect;
-    rd.decision = "named " + ne.effect + " (adjusted p " + fmt(dec.p_holm[dec.named], 4) + ", leads by ΔAICc " +
-                  fmt([&] {
-                    double best2 = 1e300;
-                    for (std::size_t i = 0; i < cands.size(); ++i)
-                      if (int(i) != dec.named) best2 = std::min(best2, dec.aicc[i]);
-                    return best2 - dec.aicc[dec.named];
-                  }(), 1) +
-                  ", bootstrap " + fmt(100 * ne.bootstrap_frequency, 0) + "%" +
-                  (ne.bootstrap_frequency < o.bootstrap_min ? ", below the 60% check: treat as tentative" : "") + ")";
+    rd.decision =
+        "named " + ne.effect + " (adjusted p " + fmt(dec.p_holm[dec.named], 4) + ", leads by ΔAICc " +
+        fmt(
+            [&] {
+              double best2 = 1e300;
+              for (std::size_t i = 0; i < cands.size(); ++i)
+                if (int(i) != dec.named) best2 = std::min(best2, dec.aicc[i]);
+              return best2 - dec.aicc[dec.named];
+            }(),
+            1) +
+        ", bootstrap " + fmt(100 * ne.bootstrap_frequency, 0) + "%" +
+        (ne.bootstrap_frequency < o.bootstrap_min ? ", below the 60% check: treat as tentative" : "") + ")";
     log("  " + rd.decision);
     // Step 6: add, then the backward check.
     included.insert(ne.effect);
@@ -516,7 +534,8 @@ DiscoveryResult discover(const ModelSpec& base_in, const std::vector<FitPoint>& 
           Vec lo_o(others.size()), hi_o(others.size()), x_o(others.size());
           const Vec lo_all = concat_vec(cur, &Term::lo), hi_all = concat_vec(cur, &Term::hi);
           for (std::size_t a = 0; a < others.size(); ++a)
-            Jo.col(a) = J.col(others[a]), lo_o[a] = lo_all[others[a]], hi_o[a] = hi_all[others[a]], x_o[a] = xd[others[a]];
+            Jo.col(a) = J.col(others[a]), lo_o[a] = lo_all[others[a]], hi_o[a] = hi_all[others[a]],
+            x_o[a] = xd[others[a]];
           const Vec d = bounded_ls(Jo, rd0, x_o, lo_o, hi_o);
           const double c_drop = (rd0 - Jo * d).squaredNorm();
           const double p = lrt_p_value((c_drop - r.squaredNorm()) / dec.phi, k, t->on_bound_null);

@@ -25,17 +25,20 @@ RecoveryCeiling recovery_ceiling(const std::vector<CeilingCandidate>& candidates
   for (const auto& c : candidates) {
     if (c.change.size() != n)
       throw std::invalid_argument("recovery_ceiling: candidate '" + c.name + "' has " +
-                                  std::to_string(c.change.size()) + " outputs, expected " + std::to_string(n));
+                                  std::to_string(c.change.size()) + " outputs, expected " +
+                                  std::to_string(n));
     if (!(c.amplitude_min <= c.amplitude_max))
       throw std::invalid_argument("recovery_ceiling: candidate '" + c.name + "': empty amplitude range [" +
-                                  std::to_string(c.amplitude_min) + ", " + std::to_string(c.amplitude_max) + "]");
+                                  std::to_string(c.amplitude_min) + ", " + std::to_string(c.amplitude_max) +
+                                  "]");
   }
   if (!truth_change.empty() && truth_change.size() != n)
-    throw std::invalid_argument("recovery_ceiling: the truth's change has " + std::to_string(truth_change.size()) +
-                                " outputs, expected " + std::to_string(n));
+    throw std::invalid_argument("recovery_ceiling: the truth's change has " +
+                                std::to_string(truth_change.size()) + " outputs, expected " +
+                                std::to_string(n));
   if (truth < -1 || truth >= int(candidates.size()))
-    throw std::invalid_argument("recovery_ceiling: truth index " + std::to_string(truth) + " out of range [-1, " +
-                                std::to_string(candidates.size() - 1) + "]");
+    throw std::invalid_argument("recovery_ceiling: truth index " + std::to_string(truth) +
+                                " out of range [-1, " + std::to_string(candidates.size() - 1) + "]");
   const int m = int(candidates.size());
   std::vector<double> norm2(std::size_t(m), 0.0);
   for (int c = 0; c < m; ++c)
@@ -71,7 +74,8 @@ RecoveryCeiling recovery_ceiling(const std::vector<CeilingCandidate>& candidates
       ++out.named[std::size_t(dec.named)];
     } else if (dec.passing.empty()) {
       ++out.none;
-    } else if (truth >= 0 && std::find(dec.ambiguous.begin(), dec.ambiguous.end(), truth) != dec.ambiguous.end()) {
+    } else if (truth >= 0 &&
+               std::find(dec.ambiguous.begin(), dec.ambiguous.end(), truth) != dec.ambiguous.end()) {
       ++out.ambiguous_with_truth;
     } else {
       ++out.ambiguous_without_truth;

@@ -46,9 +46,12 @@ Vec bounded_ls(const Mat& J, const Vec& r, const Vec& x, const Vec& lo, const Ve
     Vec fixed = Vec::Zero(p);
     std::vector<int> F;
     for (int j = 0; j < p; ++j) {
-      if (state[j] < 0) fixed[j] = lo[j] - x[j];
-      else if (state[j] > 0) fixed[j] = hi[j] - x[j];
-      else F.push_back(j);
+      if (state[j] < 0)
+        fixed[j] = lo[j] - x[j];
+      else if (state[j] > 0)
+        fixed[j] = hi[j] - x[j];
+      else
+        F.push_back(j);
     }
     d = fixed;
     if (!F.empty()) {
@@ -62,8 +65,10 @@ Vec bounded_ls(const Mat& J, const Vec& r, const Vec& x, const Vec& lo, const Ve
     }
     bool changed = false;
     for (int j : F) {
-      if (x[j] + d[j] < lo[j] - 1e-15) state[j] = -1, changed = true;
-      else if (x[j] + d[j] > hi[j] + 1e-15) state[j] = 1, changed = true;
+      if (x[j] + d[j] < lo[j] - 1e-15)
+        state[j] = -1, changed = true;
+      else if (x[j] + d[j] > hi[j] + 1e-15)
+        state[j] = 1, changed = true;
     }
     if (changed) continue;
     const Vec g = J.transpose() * (r - J * d);
@@ -75,7 +80,8 @@ Vec bounded_ls(const Mat& J, const Vec& r, const Vec& x, const Vec& lo, const Ve
   return d;
 }
 
-Fit fit_terms(Evaluator& ev, const Terms& ts, Fit f, const Vec& lo, const Vec& hi, const Vec& scale, int max_evals) {
+Fit fit_terms(Evaluator& ev, const Terms& ts, Fit f, const Vec& lo, const Vec& hi, const Vec& scale,
+              int max_evals) {
   f.chi2 = f.r.squaredNorm();
   double tau = 1.0;
   for (int e = 0; e < max_evals; ++e) {
@@ -227,10 +233,12 @@ Fit fit_one_parameter(Evaluator& ev, const Terms& ts, const Fit& start, const Ve
     const Vec D = project(r0 - rt);
     const double dd = D.squaredNorm();
     const double w = dd > 0 ? pr0.dot(D) / dd : 0.0;
-    if (w > 1.0) u_lo = std::max(u_lo, u);
-    else u_hi = std::min(u_hi, u);
+    if (w > 1.0)
+      u_lo = std::max(u_lo, u);
+    else
+      u_hi = std::min(u_hi, u);
     if (w > 0 && std::abs(std::log(w)) < 0.05) break;  // the change matches the data's demand within 5%
-    if (u >= u_max && w > 1.0) break;                   // the optimum is on (or beyond) the bound
+    if (u >= u_max && w > 1.0) break;                  // the optimum is on (or beyond) the bound
     double un = -1.0;
     if (w > 0) {
       const double lw = std::log(w);
@@ -243,7 +251,8 @@ Fit fit_one_parameter(Evaluator& ev, const Terms& ts, const Fit& start, const Ve
       prev_u = u, prev_lw = lw;
     }
     un = std::min(un, u_max);
-    if (!(un > u_lo && un < u_hi)) un = u_hi < 1e300 ? (u_lo > 0 ? std::sqrt(u_lo * u_hi) : u_hi / 3.0) : u_max;
+    if (!(un > u_lo && un < u_hi))
+      un = u_hi < 1e300 ? (u_lo > 0 ? std::sqrt(u_lo * u_hi) : u_hi / 3.0) : u_max;
     if (std::abs(un - u) <= 1e-6 * u_max) break;
     u = un;
   }

@@ -20,15 +20,17 @@ using Mat = Eigen::MatrixXd;
 /// or an effect (its parameters).
 struct Term {
   std::string label;
-  EffectPtr effect;     // null for a base parameter
+  EffectPtr effect;  // null for a base parameter
   FreeParameter free;
   std::vector<std::string> names;
   std::vector<double> lo, hi, neutral, step;
   bool on_bound_null = false;
   int size() const { return int(names.size()); }
   void apply(ModelSpec& s, const double* v) const {
-    if (effect) apply_effect(s, *effect, std::vector<double>(v, v + size()));
-    else free.apply(s, v[0]);
+    if (effect)
+      apply_effect(s, *effect, std::vector<double>(v, v + size()));
+    else
+      free.apply(s, v[0]);
   }
 };
 
@@ -42,8 +44,8 @@ class Evaluator {
   Evaluator(const ModelSpec& base, const std::vector<FitPoint>& pts, const DiscoveryOptions& o)
       : base_(base), pts_(pts), o_(o), y_(pts.size()), sigma_(pts.size()) {
     std::ostringstream k;
-    k << base.name << "|" << o.predict.engine << "|" << o.predict.protocol.name << "|" << o.predict.force << "|"
-      << bool(o.predictor) << "|";
+    k << base.name << "|" << o.predict.engine << "|" << o.predict.protocol.name << "|" << o.predict.force
+      << "|" << bool(o.predictor) << "|";
     for (std::size_t i = 0; i < pts.size(); ++i) {
       y_[i] = pts[i].measured;
       sigma_[i] = pts[i].sigma;
@@ -133,7 +135,8 @@ struct Fit {
 
 /// Gauss–Newton from the signature Jacobian, refined by real evaluations with
 /// Broyden updates and a trust factor (no derivative evaluations).
-Fit fit_terms(Evaluator& ev, const Terms& ts, Fit f, const Vec& lo, const Vec& hi, const Vec& scale, int max_evals);
+Fit fit_terms(Evaluator& ev, const Terms& ts, Fit f, const Vec& lo, const Vec& hi, const Vec& scale,
+              int max_evals);
 
 /// Finite-difference columns of J (d r / d x is minus these: J = d(mu/sigma)/dx).
 Mat jacobian(Evaluator& ev, const Terms& ts, const Vec& x, const Vec& r0, const Vec& step, const Vec& lo,

@@ -7,8 +7,9 @@
 
 namespace traction {
 
-NamingDecision naming_decision(double chi2_0, int q, const std::vector<double>& chi2, const std::vector<int>& k,
-                               const std::vector<bool>& on_bound, int n, const NamingRule& rule) {
+NamingDecision naming_decision(double chi2_0, int q, const std::vector<double>& chi2,
+                               const std::vector<int>& k, const std::vector<bool>& on_bound, int n,
+                               const NamingRule& rule) {
   NamingDecision d;
   const int m = int(chi2.size());
   if (m == 0) return d;

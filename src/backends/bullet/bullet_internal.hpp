@@ -14,7 +14,8 @@
 // The adapter is written for Bullet's double-precision build (bullet-float64).
 // A single-precision btScalar here means the define and the libraries are
 // mixed, which corrupts memory silently (bullet3 #2636).
-static_assert(sizeof(btScalar) == 8, "traction's Bullet adapter needs BT_USE_DOUBLE_PRECISION (bullet-float64)");
+static_assert(sizeof(btScalar) == 8,
+              "traction's Bullet adapter needs BT_USE_DOUBLE_PRECISION (bullet-float64)");
 
 namespace traction::bullet {
 
@@ -101,7 +102,8 @@ class ImplicitStep {
   /// 8 h c w < 2 and 8 (h^2 k w + 2 h c w) < 4, with k, c its stiffest values
   /// over the span a trial can reach and w = J M^-1 J^T its inverse effective
   /// mass in joint space; otherwise it is implicit.
-  ImplicitStep(const Model& m, const Scene& sc, const LinkMap& map, btMultiBody& mb, const SimState& s, double h);
+  ImplicitStep(const Model& m, const Scene& sc, const LinkMap& map, btMultiBody& mb, const SimState& s,
+               double h);
   /// Steps 1-4 above at state s (= the multibody's state) with `loads` (the
   /// core's LoadSet at s, the same that was applied).
   void advance_velocities(btMultiBody& mb, const SimState& s, const LoadSet& loads, double h);
@@ -125,7 +127,7 @@ class ImplicitStep {
   Eigen::MatrixXd minv_, M_, K_, C_, A_;
   Eigen::VectorXd v0_, dve_, rhs_, row_;
   std::vector<btScalar> unit_, out_, delta_;
-  std::vector<Vec2> pivot_W_;                  ///< per joint, the child's anchor, world
+  std::vector<Vec2> pivot_W_;  ///< per joint, the child's anchor, world
   btAlignedObjectArray<btScalar> scratch_r_;
   btAlignedObjectArray<btVector3> scratch_v_;
   btAlignedObjectArray<btMatrix3x3> scratch_m_;

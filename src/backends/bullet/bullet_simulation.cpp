@@ -30,7 +30,8 @@ BulletSimulation::BulletSimulation(ModelPtr model, const Scene& scene, const For
   const Model& m = *model_;
   if (static_cast<int>(scene.initial_poses.size()) != m.body_count())
     throw std::invalid_argument("bullet: the scene has " + std::to_string(scene.initial_poses.size()) +
-                                " initial poses for a model of " + std::to_string(m.body_count()) + " bodies");
+                                " initial poses for a model of " + std::to_string(m.body_count()) +
+                                " bodies");
   base_pose_ = scene.initial_poses[m.base_body()];
   gravity_W_ = scene.gravity_W;
 
@@ -67,9 +68,9 @@ void BulletSimulation::integrate_one_step(const LoadSet* loads) {
     // Semi-implicit Euler: accelerations from the forces at (q, qd), then
     // qd += h qdd inside this call, then q += h qd (new).
     mb.computeAccelerationsArticulatedBodyAlgorithmMultiDof(h_, scratch_r_, scratch_v_, scratch_m_,
-                                                           /*isConstraintPass=*/false,
-                                                           /*jointFeedbackInWorldSpace=*/false,
-                                                           /*jointFeedbackInJointFrame=*/false);
+                                                            /*isConstraintPass=*/false,
+                                                            /*jointFeedbackInWorldSpace=*/false,
+                                                            /*jointFeedbackInJointFrame=*/false);
   }
   mb.stepPositionsMultiDof(h_);
   mb.clearForcesAndTorques();
@@ -96,23 +97,29 @@ std::string BulletSimulation::describe() const {
   const Model& m = *model_;
   std::ostringstream o;
   o.precision(4);
-  o << "bullet: Bullet " << BT_BULLET_VERSION / 100 << "." << BT_BULLET_VERSION % 100 << " btMultiBody (Featherstone, double precision), "
-    << (implicit_ ? "linearly implicit Euler (Bullet's ABA for the explicit velocity change and M^-1, the core's K and C, "
+  o << "bullet: Bullet " << BT_BULLET_VERSION / 100 << "." << BT_BULLET_VERSION % 100
+    << " btMultiBody (Featherstone, double precision), "
+    << (implicit_ ? "linearly implicit Euler (Bullet's ABA for the explicit velocity change and M^-1, the "
+                    "core's K and C, "
                     "Bullet's position step)"
-                  : "semi-implicit Euler (the multibody's own ABA + position step, as stepSimulation(h, 0, h) without a world)")
+                  : "semi-implicit Euler (the multibody's own ABA + position step, as stepSimulation(h, 0, "
+                    "h) without a world)")
     << "; fixed base '" << m.body(m.base_body()).name << "' at (" << base_pose_.p.x() << ", "
     << base_pose_.p.y() << ") m, " << rad2deg(base_pose_.theta) << " deg\n";
-  o << "  bodies/joints: " << map_.links << " links = " << map_.prismatic << " prismatic (shear along the parent's y, "
+  o << "  bodies/joints: " << map_.links << " links = " << map_.prismatic
+    << " prismatic (shear along the parent's y, "
     << "axial along z) + " << map_.revolute << " revolute (theta about x at the anchor) + " << map_.fixed
     << " fixed; intermediate links massless; coordinates = the core's joint coordinates\n";
-  o << "  joint laws: the core's law at (q, qd) as a generalised force on the DOF (addJointTorque), every internal "
+  o << "  joint laws: the core's law at (q, qd) as a generalised force on the DOF (addJointTorque), every "
+       "internal "
        "step; no Bullet springs, limits or joint damping\n";
-  o << "  integrator: " << (implicit_ ? implicit_->summary() : std::string("explicit (every law at the start of the step)"))
+  o << "  integrator: "
+    << (implicit_ ? implicit_->summary() : std::string("explicit (every law at the start of the step)"))
     << "\n";
   o << "  ligaments, contacts, halter: the core's body wrenches (LoadSet::wrenches) at the CoM, world "
        "(addLinkForce/addLinkTorque); no collision objects\n";
-  o << "  gravity: mass * g on each link (as Bullet's world applies it), (y, z) = (" << gravity_W_.x() << ", " << gravity_W_.y()
-    << ") m/s^2; linear/angular damping 0, sleeping off, coordinate velocity uncapped\n";
+  o << "  gravity: mass * g on each link (as Bullet's world applies it), (y, z) = (" << gravity_W_.x() << ", "
+    << gravity_W_.y() << ") m/s^2; linear/angular damping 0, sleeping off, coordinate velocity uncapped\n";
   o << "  substeps: " << choice_.n << " per " << opt_.dt << " s (h = " << h_ << " s), " << choice_.why;
   return o.str();
 }

@@ -2,8 +2,8 @@
 // or explicitly with substeps.
 #pragma once
 #include <memory>
-#include <vector>
 #include <string>
+#include <vector>
 
 #include "bullet_internal.hpp"
 

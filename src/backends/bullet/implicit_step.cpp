@@ -75,8 +75,8 @@ Integrator choose_integrator(const BackendOptions& opt) {
 
 const char* integrator_name(Integrator i) { return i == Integrator::implicit ? "implicit" : "explicit"; }
 
-ImplicitStep::ImplicitStep(const Model& m, const Scene& sc, const LinkMap& map, btMultiBody& mb, const SimState& s,
-                           double h)
+ImplicitStep::ImplicitStep(const Model& m, const Scene& sc, const LinkMap& map, btMultiBody& mb,
+                           const SimState& s, double h)
     : model_(m), map_(map) {
   n_ = mb.getNumDofs();
   dof_index_.assign(m.joint_count(), {-1, -1, -1});
@@ -92,7 +92,8 @@ ImplicitStep::ImplicitStep(const Model& m, const Scene& sc, const LinkMap& map, 
     int plane = -1;
     for (std::size_t i = 0; i < sc.planes.size(); ++i)
       if (sc.planes[i].name == c.plane) plane = static_cast<int>(i);
-    if (plane < 0) throw std::invalid_argument("bullet: a contact names plane '" + c.plane + "', which the scene lacks");
+    if (plane < 0)
+      throw std::invalid_argument("bullet: a contact names plane '" + c.plane + "', which the scene lacks");
     contact_plane_.push_back(sc.planes[plane]);
   }
   minv_.setZero(n_, n_);
@@ -113,7 +114,8 @@ ImplicitStep::ImplicitStep(const Model& m, const Scene& sc, const LinkMap& map, 
   // M^-1 at the initial configuration: one articulated-body pass with dt = 0
   // (no forces are applied yet, and with dt = 0 Bullet leaves the velocities
   // alone) fills the caches that calcAccelerationDeltasMultiDof reads.
-  mb.computeAccelerationsArticulatedBodyAlgorithmMultiDof(0.0, scratch_r_, scratch_v_, scratch_m_, false, false, false);
+  mb.computeAccelerationsArticulatedBodyAlgorithmMultiDof(0.0, scratch_r_, scratch_v_, scratch_m_, false,
+                                                          false, false);
   inverse_mass(mb);
   prepare_pivots(s);
   // The core's M must be the inverse of Bullet's M^-1: a model element the
@@ -219,9 +221,12 @@ void ImplicitStep::add_point_row(const SimState& s, int b, const Vec2& p_W, cons
       const int q = dof_index_[j][static_cast<int>(d)];
       if (q < 0) continue;
       Vec2 dp;
-      if (d == Dof::shear) dp = rotate(th_parent, Vec2(1.0, 0.0));
-      else if (d == Dof::axial) dp = rotate(th_parent, Vec2(0.0, 1.0));
-      else dp = omega_cross(1.0, p_W - pivot_W_[j]);
+      if (d == Dof::shear)
+        dp = rotate(th_parent, Vec2(1.0, 0.0));
+      else if (d == Dof::axial)
+        dp = rotate(th_parent, Vec2(0.0, 1.0));
+      else
+        dp = omega_cross(1.0, p_W - pivot_W_[j]);
       row_(q) += sign * u.dot(dp);
     }
   }
@@ -236,7 +241,8 @@ void ImplicitStep::advance_velocities(btMultiBody& mb, const SimState& s, const 
   const btScalar* vel = mb.getVelocityVector();
   for (int i = 0; i < n_; ++i) v0_(i) = vel[6 + i];
   // 1. The explicit step: v_e = v + h qdd(q, v, every applied load).
-  mb.computeAccelerationsArticulatedBodyAlgorithmMultiDof(h, scratch_r_, scratch_v_, scratch_m_, false, false, false);
+  mb.computeAccelerationsArticulatedBodyAlgorithmMultiDof(h, scratch_r_, scratch_v_, scratch_m_, false, false,
+                                                          false);
   if (!any_implicit_) return;  // nothing stiff: exactly the explicit mode's step
   vel = mb.getVelocityVector();
   for (int i = 0; i < n_; ++i) dve_(i) = vel[6 + i] - v0_(i);
@@ -274,7 +280,8 @@ void ImplicitStep::advance_velocities(btMultiBody& mb, const SimState& s, const 
     const double depth = -n.dot(p - pl.point_W);
     if (!(depth > 0)) continue;
     if (next >= loads.points.size() || loads.points[next].body != c.body)
-      throw std::logic_error("bullet: the core's contact loads are not in the order the implicit step expects");
+      throw std::logic_error(
+          "bullet: the core's contact loads are not in the order the implicit step expects");
     const Vec2 f = loads.points[next++].f_W;
     const double N = f.dot(n);
     if (!(N > 0)) continue;  // touching but separating faster than k d / c: no force, locally constant
@@ -306,8 +313,10 @@ std::string ImplicitStep::summary() const {
   o << "linearly implicit (backward) Euler in joint space: " << count_dofs_implicit_ << " of " << count_dofs_
     << " DOF laws, " << count_lines_implicit_ << " of " << line_implicit_.size() << " ligaments, "
     << count_contacts_implicit_ << " of " << contact_implicit_.size()
-    << " contacts implicit (tangent stiffness and damping from the core at the start of each step, M^-1 from Bullet); "
-       "the rest explicit (each stable alone with margin 8, contacts 2), gravity, bias forces and the halter explicit";
+    << " contacts implicit (tangent stiffness and damping from the core at the start of each step, M^-1 from "
+       "Bullet); "
+       "the rest explicit (each stable alone with margin 8, contacts 2), gravity, bias forces and the halter "
+       "explicit";
   return o.str();
 }
 

@@ -81,20 +81,20 @@ std::unique_ptr<btMultiBody> build_multibody(const Model& m, const Scene& scene,
       const btVector3 inertia = last ? inertia_of(child) : kZero;
       const btVector3 to_com = last ? com_from_anchor : kZero;
       if (d == Dof::theta)
-        mb->setupRevolute(link, mass, inertia, parent_link, kIdentity, btVector3(1.0, 0.0, 0.0), pivot, to_com,
-                          true);
+        mb->setupRevolute(link, mass, inertia, parent_link, kIdentity, btVector3(1.0, 0.0, 0.0), pivot,
+                          to_com, true);
       else
         mb->setupPrismatic(link, mass, inertia, parent_link, kIdentity,
-                           d == Dof::shear ? btVector3(0.0, 1.0, 0.0) : btVector3(0.0, 0.0, 1.0), pivot, to_com,
-                           true);
+                           d == Dof::shear ? btVector3(0.0, 1.0, 0.0) : btVector3(0.0, 0.0, 1.0), pivot,
+                           to_com, true);
       parent_link = link;
       pivot = kZero;
     }
   }
   mb->finalizeMultiDof();
   // Bullet's defaults would add physics of their own (docs/engines.md).
-  mb->setLinearDamping(0.0);   // default 0.04
-  mb->setAngularDamping(0.0);  // default 0.04
+  mb->setLinearDamping(0.0);           // default 0.04
+  mb->setAngularDamping(0.0);          // default 0.04
   mb->setMaxCoordinateVelocity(1e30);  // default 100 (rad/s or m/s), silently clamps
   mb->setCanSleep(false);
   mb->setHasSelfCollision(false);
@@ -116,8 +116,9 @@ void set_configuration(btMultiBody& mb, const Model& m, const LinkMap& map, cons
       // A locked DOF must be at its reference value (1 nm / 1 nrad of slack
       // for the rounding of placing the model).
       if (std::abs(c.q[i]) > 1e-9)
-        throw std::invalid_argument("bullet: joint '" + m.joint(j).name + "': the initial state moves its locked " +
-                                    dof_name(d) + " DOF (" + std::to_string(c.q[i]) + ")");
+        throw std::invalid_argument("bullet: joint '" + m.joint(j).name +
+                                    "': the initial state moves its locked " + dof_name(d) + " DOF (" +
+                                    std::to_string(c.q[i]) + ")");
     }
   }
 }

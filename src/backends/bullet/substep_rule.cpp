@@ -18,9 +18,9 @@
 // trial and the count stays fixed (a fixed count keeps runs comparable).
 #include <algorithm>
 #include <cmath>
-#include <string>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 
 #include "bullet_internal.hpp"
 
@@ -46,7 +46,8 @@ SubstepChoice choose_substeps(const ForceModel& forces, const SimState& s, const
     // implicitly, and those it leaves explicit are each stable at this step
     // with margin 8 (implicit_step.cpp), so one step per dt.
     c.n = 1;
-    why << "implicit: one step per dt (stiff elements linearly implicit, the rest explicit-stable at h with margin 8)";
+    why << "implicit: one step per dt (stiff elements linearly implicit, the rest explicit-stable at h with "
+           "margin 8)";
   } else {
     if (opt.substeps < 0) throw std::invalid_argument("bullet: substeps must be >= 0");
     c.estimate = estimate_stiffness(forces, s);

@@ -8,8 +8,7 @@ namespace {
 class OdeBackend final : public Backend {
  public:
   std::string name() const override { return "ode"; }
-  std::unique_ptr<Simulation> create(ModelPtr model, const Scene& scene,
-                                     const ForceModel& forces,
+  std::unique_ptr<Simulation> create(ModelPtr model, const Scene& scene, const ForceModel& forces,
                                      const BackendOptions& opt) const override {
     return std::make_unique<ode_detail::OdeSimulation>(std::move(model), scene, forces, opt);
   }

@@ -8,10 +8,14 @@ namespace traction::ode_detail {
 
 double DofLink::position() const {
   switch (kind) {
-    case Kind::slider: return dJointGetSliderPosition(joint);
-    case Kind::hinge: return dJointGetHingeAngle(joint);
-    case Kind::pr_slide: return dJointGetPRPosition(joint);
-    case Kind::pr_turn: return dJointGetPRAngle(joint);
+    case Kind::slider:
+      return dJointGetSliderPosition(joint);
+    case Kind::hinge:
+      return dJointGetHingeAngle(joint);
+    case Kind::pr_slide:
+      return dJointGetPRPosition(joint);
+    case Kind::pr_turn:
+      return dJointGetPRAngle(joint);
   }
   return 0.0;
 }
@@ -21,10 +25,18 @@ namespace {
 /// Sets parameter `p` of the link's ODE joint (the PR's rotoide: p's group 2).
 void set_param(const DofLink& l, int p, double v) {
   switch (l.kind) {
-    case DofLink::Kind::slider: dJointSetSliderParam(l.joint, p, v); break;
-    case DofLink::Kind::hinge: dJointSetHingeParam(l.joint, p, v); break;
-    case DofLink::Kind::pr_slide: dJointSetPRParam(l.joint, p, v); break;
-    case DofLink::Kind::pr_turn: dJointSetPRParam(l.joint, p + dParamGroup, v); break;
+    case DofLink::Kind::slider:
+      dJointSetSliderParam(l.joint, p, v);
+      break;
+    case DofLink::Kind::hinge:
+      dJointSetHingeParam(l.joint, p, v);
+      break;
+    case DofLink::Kind::pr_slide:
+      dJointSetPRParam(l.joint, p, v);
+      break;
+    case DofLink::Kind::pr_turn:
+      dJointSetPRParam(l.joint, p + dParamGroup, v);
+      break;
   }
 }
 
@@ -86,10 +98,8 @@ Vec2 slider_axis(Dof d, double theta_parent) {
 
 OdeMultibody::OdeMultibody(const Model& m, const Scene& scene) : model_(m) {
   if (static_cast<int>(scene.initial_poses.size()) != m.body_count())
-    throw std::invalid_argument("ODE backend: the scene has " +
-                                std::to_string(scene.initial_poses.size()) +
-                                " initial poses for " + std::to_string(m.body_count()) +
-                                " bodies");
+    throw std::invalid_argument("ODE backend: the scene has " + std::to_string(scene.initial_poses.size()) +
+                                " initial poses for " + std::to_string(m.body_count()) + " bodies");
   world_ = dWorldCreate();
   // Each world gets its own (self-threaded) stepping implementation: ODE's
   // default one is shared by every world in the process, and two worlds
@@ -104,8 +114,7 @@ OdeMultibody::OdeMultibody(const Model& m, const Scene& scene) : model_(m) {
 
   // Build at zero joint coordinates so ODE's joint measures are the core's.
   const std::vector<std::array<double, 3>> zeros(m.joint_count(), {0.0, 0.0, 0.0});
-  const std::vector<Pose2> zero_poses =
-      forward_kinematics(m, scene.initial_poses[m.base_body()], zeros);
+  const std::vector<Pose2> zero_poses = forward_kinematics(m, scene.initial_poses[m.base_body()], zeros);
   create_bodies(zero_poses);
   chains_.resize(m.joint_count());
   for (int j : m.joint_order()) create_chain(j, zero_poses);
@@ -133,8 +142,7 @@ void OdeMultibody::create_bodies(const std::vector<Pose2>& poses) {
     const BodySpec& spec = model_.body(b);
     const double ixx = spec.inertia.x();
     if (!(spec.mass > 0.0) || !(ixx > 0.0))
-      throw std::invalid_argument("ODE backend: body '" + spec.name +
-                                  "' needs a positive mass and Ixx");
+      throw std::invalid_argument("ODE backend: body '" + spec.name + "' needs a positive mass and Ixx");
     // Out-of-plane inertias do not enter the planar motion; ODE only needs
     // them positive.
     const double iyy = spec.inertia.y() > 0.0 ? spec.inertia.y() : ixx;
@@ -248,9 +256,9 @@ void OdeMultibody::move_to(const Scene& scene) {
     for (const DofLink& link : chain.links) {
       const double ode = link.position(), core = jc[link.dof];
       if (std::abs(ode - core) > 1e-9)
-        throw std::logic_error("ODE backend: joint '" + model_.joint(chain.joint).name + "' " + dof_name(link.dof) +
-                               ": ODE measures " + std::to_string(ode) + ", the core " + std::to_string(core) +
-                               " at the initial poses");
+        throw std::logic_error("ODE backend: joint '" + model_.joint(chain.joint).name + "' " +
+                               dof_name(link.dof) + ": ODE measures " + std::to_string(ode) + ", the core " +
+                               std::to_string(core) + " at the initial poses");
     }
   }
 }

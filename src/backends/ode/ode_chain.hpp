@@ -29,8 +29,8 @@
 #include <memory>
 #include <vector>
 
-#include "traction/model/device.hpp"
 #include "traction/mechanics/kinematics.hpp"
+#include "traction/model/device.hpp"
 #include "traction/model/model.hpp"
 
 namespace traction::ode_detail {

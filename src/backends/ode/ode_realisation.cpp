@@ -7,8 +7,7 @@
 
 namespace traction::ode_detail {
 
-SoftConstraint soft_constraint(double f_elastic, double k, double c, double h,
-                               bool with_elastic) {
+SoftConstraint soft_constraint(double f_elastic, double k, double c, double h, bool with_elastic) {
   SoftConstraint sc;
   const double hk = h * k;
   sc.erp = hk / (hk + c);
@@ -70,8 +69,7 @@ bool explicit_stable(double k, double c, double w, double h, double margin) {
   return h * c * w * margin < 2.0 && (h * h * k * w + 2.0 * h * c * w) * margin < 4.0;
 }
 
-int contact_substeps(const Model& m, const Scene& scene, const SimState& s, double dt,
-                     std::string* why) {
+int contact_substeps(const Model& m, const Scene& scene, const SimState& s, double dt, std::string* why) {
   constexpr int kMax = 64;
   int n = 1;
   std::string limiting;
@@ -88,8 +86,7 @@ int contact_substeps(const Model& m, const Scene& scene, const SimState& s, doub
     for (const Vec2& u : dirs) {
       const double w = free_inverse_mass(m, s, c.body, p_W, u);
       int need = 1;
-      while (need < kMax &&
-             !explicit_stable(plane->stiffness, plane->damping, w, dt / need, kContactMargin))
+      while (need < kMax && !explicit_stable(plane->stiffness, plane->damping, w, dt / need, kContactMargin))
         ++need;
       if (need > n) {
         n = need;
@@ -101,10 +98,11 @@ int contact_substeps(const Model& m, const Scene& scene, const SimState& s, doub
     std::ostringstream os;
     if (n == 1)
       os << "1: the implicit elements are stable at any step and every explicit "
-            "contact is stable with margin " << kContactMargin << " at dt";
+            "contact is stable with margin "
+         << kContactMargin << " at dt";
     else
-      os << n << ": the explicit " << limiting << " needs h <= dt/" << n
-         << " for stability with margin " << kContactMargin;
+      os << n << ": the explicit " << limiting << " needs h <= dt/" << n << " for stability with margin "
+         << kContactMargin;
     *why = os.str();
   }
   return n;

@@ -13,9 +13,9 @@
 #pragma once
 #include <string>
 
+#include "traction/mechanics/kinematics.hpp"
 #include "traction/model/device.hpp"
 #include "traction/model/force_laws.hpp"
-#include "traction/mechanics/kinematics.hpp"
 #include "traction/model/model.hpp"
 
 namespace traction::ode_detail {
@@ -28,8 +28,7 @@ struct SoftConstraint {
 };
 /// k > 0 or c > 0 required. With `with_elastic` false the elastic force is
 /// left to the caller (offset 0).
-SoftConstraint soft_constraint(double f_elastic, double k, double c, double h,
-                               bool with_elastic = true);
+SoftConstraint soft_constraint(double f_elastic, double k, double c, double h, bool with_elastic = true);
 
 /// Largest tangent stiffness and damping a law can have (over all q), for the
 /// choice between implicit and explicit. Unknown law kinds give infinity.
@@ -53,7 +52,6 @@ inline constexpr double kContactMargin = 2.0;
 
 /// Internal steps per trial step so that every contact point (explicit in any
 /// case) is stable with kContactMargin, at most 64. `why` says which limited it.
-int contact_substeps(const Model& m, const Scene& scene, const SimState& s, double dt,
-                     std::string* why);
+int contact_substeps(const Model& m, const Scene& scene, const SimState& s, double dt, std::string* why);
 
 }  // namespace traction::ode_detail

@@ -45,8 +45,7 @@ OdeSimulation::OdeSimulation(ModelPtr model, const Scene& scene, const ForceMode
 void OdeSimulation::choose_realisations(const ForceModel& forces) {
   const Model& m = *model_;
   const double h = dt_ / substeps_;
-  dof_how_.assign(m.joint_count(), {Realisation::implicit, Realisation::implicit,
-                                    Realisation::implicit});
+  dof_how_.assign(m.joint_count(), {Realisation::implicit, Realisation::implicit, Realisation::implicit});
   for (int j = 0; j < m.joint_count(); ++j) {
     const int p = m.joint_parent(j), c = m.joint_child(j);
     const Pose2& P = state_.bodies[p].pose;
@@ -59,8 +58,7 @@ void OdeSimulation::choose_realisations(const ForceModel& forces) {
         w = free_inverse_inertia(m, c) + free_inverse_inertia(m, p);
       } else {
         const Vec2 u = rotate(P.theta, d == Dof::shear ? Vec2(1, 0) : Vec2(0, 1));
-        w = free_inverse_mass(m, state_, c, anchor_W, u) +
-            free_inverse_mass(m, state_, p, anchor_W, u);
+        w = free_inverse_mass(m, state_, c, anchor_W, u) + free_inverse_mass(m, state_, p, anchor_W, u);
       }
       if (explicit_stable(max_stiffness(*law), max_damping(*law), w, h, kElementMargin))
         dof_how_[j][static_cast<int>(d)] = Realisation::explicit_force;
@@ -76,8 +74,7 @@ void OdeSimulation::choose_realisations(const ForceModel& forces) {
     Vec2 u = pb - pa;
     const double len = u.norm();
     u = len > 0 ? Vec2(u / len) : Vec2(0, 1);
-    const double w =
-        free_inverse_mass(m, state_, L.a, pa, u) + free_inverse_mass(m, state_, L.b, pb, u);
+    const double w = free_inverse_mass(m, state_, L.a, pa, u) + free_inverse_mass(m, state_, L.b, pb, u);
     LineElement& e = lines_[i];
     dBodyID ba = mb_->body(L.a), bb = mb_->body(L.b);
     if (explicit_stable(L.law.k, L.law.c, w, h, kElementMargin) || (!ba && !bb) || len <= 0) {
@@ -214,7 +211,10 @@ std::string OdeSimulation::describe() const {
     if (chain.fixed) ++fixed;
     for (const DofLink& link : chain.links) {
       pr += link.kind == DofLink::Kind::pr_slide;
-      if (!m.dof_law(j, link.dof)) { ++free_dofs; continue; }
+      if (!m.dof_law(j, link.dof)) {
+        ++free_dofs;
+        continue;
+      }
       (dof_how_[j][static_cast<int>(link.dof)] == Realisation::implicit ? imp : expl)++;
     }
   }
@@ -226,13 +226,16 @@ std::string OdeSimulation::describe() const {
      << mb_->intermediate_count()
      << " intermediate bodies (1e-6 kg, gravity off) in slider(y)-PR(z, x) chains (" << pr
      << " PR joints; slider(z)-hinge(x) where axial or theta is locked or the parent is the base), "
-        "locked DOFs skipped, " << fixed << " fixed joints\n"
-     << "joint laws: " << imp << " DOFs implicit (equal stops at q + f_el/k_t, "
+        "locked DOFs skipped, "
+     << fixed << " fixed joints\n"
+     << "joint laws: " << imp
+     << " DOFs implicit (equal stops at q + f_el/k_t, "
         "ERP = h k_t/(h k_t + c), CFM = 1/(h k_t + c), from the core's law each step), "
-     << expl << " explicit (core force as joint wrench: soft enough), " << free_dofs
-     << " free\n"
-     << "ligaments: " << lig_imp << " implicit (DBall joint at the rest length while taut "
-        "and pulling, disabled otherwise), " << lig_exp << " explicit\n"
+     << expl << " explicit (core force as joint wrench: soft enough), " << free_dofs << " free\n"
+     << "ligaments: " << lig_imp
+     << " implicit (DBall joint at the rest length while taut "
+        "and pulling, disabled otherwise), "
+     << lig_exp << " explicit\n"
      << "contacts and halter: core's point forces, explicit (dBodyAddForceAtPos)\n"
      << "substeps: " << substep_reason_;
   return os.str();

@@ -13,8 +13,7 @@ enum class Realisation { implicit, explicit_force };
 
 class OdeSimulation final : public Simulation {
  public:
-  OdeSimulation(ModelPtr model, const Scene& scene, const ForceModel& forces,
-                const BackendOptions& opt);
+  OdeSimulation(ModelPtr model, const Scene& scene, const ForceModel& forces, const BackendOptions& opt);
   void step(ForceModel& forces) override;
   const SimState& state() const override { return state_; }
   int substeps() const override { return substeps_; }
@@ -38,8 +37,8 @@ class OdeSimulation final : public Simulation {
   /// Per joint and Dof: how its law is realised.
   std::vector<std::array<Realisation, 3>> dof_how_;
   std::vector<LineElement> lines_;
-  std::vector<Wrench> wrenches_;               ///< scratch, per body
-  std::vector<std::array<bool, 3>> dof_set_;   ///< scratch: stops set this step
+  std::vector<Wrench> wrenches_;              ///< scratch, per body
+  std::vector<std::array<bool, 3>> dof_set_;  ///< scratch: stops set this step
 
   void choose_realisations(const ForceModel& forces);
   void internal_step(ForceModel& forces, double h);
