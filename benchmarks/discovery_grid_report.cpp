@@ -277,8 +277,8 @@ std::string confusion_markdown(const GridSettings& g, const std::vector<EffectSi
       md << " " << t.correct << "/" << t.runs
          << (std::isfinite(c) ? " (ceiling " + num(100.0 * c, 0) + "%)" : "") << " |";
       std::string m;
-      for (const auto& [n, c] : t.named)
-        if (n != e) m += n + " " + std::to_string(c) + ", ";
+      for (const auto& [n, count] : t.named)
+        if (n != e) m += n + " " + std::to_string(count) + ", ";
       if (t.amb_in) m += "ambiguous(with truth) " + std::to_string(t.amb_in) + ", ";
       if (t.amb_out) m += "ambiguous(without) " + std::to_string(t.amb_out) + ", ";
       if (t.none) m += "none " + std::to_string(t.none) + ", ";

@@ -15,12 +15,6 @@ Protocol discovery_protocol(const std::string& name) {
   return name == "quick" ? quick_protocol() : protocol_by_name(name);
 }
 
-ModelSpec load_model_spec(const std::string& name) {
-  (void)load_model(name);  // validates, throwing every problem at once
-  Diagnostics d;
-  return read_model_file(resolve_model_path(name), d);
-}
-
 MeasuredData synthesize(const SynthOptions& o) {
   ModelSpec spec = load_model_spec(o.model);
   for (const auto& [name, values] : o.effects) apply_effect(spec, *effect_registry().get(name), values);

@@ -40,9 +40,7 @@ std::vector<std::string> split_list(const std::string& s) {
 int run(const CalibrateOptions& o, const std::string& command_line) {
   const auto t0 = std::chrono::steady_clock::now();
   CalibrationProblem pb;
-  Diagnostics d;
-  pb.base = read_model_file(resolve_model_path(o.model), d);
-  d.throw_if_errors("cannot read model '" + o.model + "'");
+  pb.base = load_model_spec(o.model);
   for (const auto& n : split_list(o.free)) pb.free.push_back(free_parameter(pb.base, n));
   auto find = [&](const std::string& name, const char* opt) -> FreeParameter& {
     for (auto& p : pb.free)

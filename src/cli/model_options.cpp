@@ -37,9 +37,7 @@ std::pair<std::string, double> split_assignment(const std::string& text, const s
 }
 
 ModelPtr ModelOptions::build() const {
-  Diagnostics d;
-  ModelSpec spec = read_model_file(resolve_model_path(model), d);
-  d.throw_if_errors("cannot read model '" + model + "'");
+  ModelSpec spec = load_model_spec(model);
   for (const auto& s : scales) {
     const auto [g, f] = split_assignment(s, "--scale");
     scale_group(spec, g, f);

@@ -84,6 +84,13 @@ ModelSpec read_model_file(const std::string& path, Diagnostics& diags, const Loa
   return io::read_model_with_state(path, diags, opt, st);
 }
 
+ModelSpec load_model_spec(const std::string& path_or_name, const LoadOptions& opt) {
+  Diagnostics d;
+  ModelSpec spec = read_model_file(resolve_model_path(path_or_name), d, opt);
+  d.throw_if_errors("cannot read model '" + path_or_name + "'");
+  return spec;
+}
+
 ModelPtr load_model(const std::string& path_or_name, const LoadOptions& opt) {
   const std::string path = resolve_model_path(path_or_name);
   Diagnostics d;

@@ -47,9 +47,7 @@ HipStiffnessResult compute_hip_stiffness(const HipStiffnessOptions& o, const Stu
   if (o.hip_percent.size() < 2)
     throw std::invalid_argument("hip-stiffness: give at least two hip percentages");
   const Protocol protocol = o.protocol_override ? *o.protocol_override : protocol_by_name(o.protocol);
-  Diagnostics d;
-  const ModelSpec base = read_model_file(resolve_model_path(o.model), d);
-  d.throw_if_errors("cannot read model '" + o.model + "'");
+  const ModelSpec base = load_model_spec(o.model);
   HipStiffnessResult res;
   res.model = o.model;
   res.engine = o.engine;

@@ -79,9 +79,7 @@ const StiffnessSensitivityRow* StiffnessSensitivityResult::find(const std::strin
 StiffnessSensitivityResult compute_stiffness_sensitivity(const StiffnessSensitivityOptions& o,
                                                          const StudyProgress& progress) {
   const Protocol protocol = o.protocol_override ? *o.protocol_override : protocol_by_name(o.protocol);
-  Diagnostics d;
-  const ModelSpec base = read_model_file(resolve_model_path(o.model), d);
-  d.throw_if_errors("cannot read model '" + o.model + "'");
+  const ModelSpec base = load_model_spec(o.model);
   StiffnessSensitivityResult res;
   res.model = o.model;
   res.engine = o.engine;

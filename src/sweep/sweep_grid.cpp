@@ -32,9 +32,7 @@ std::vector<SweepTrial> expand_grid(const SweepGrid& g) {
   for (const auto& d : g.devices) devices.push_back(load_device(d));
   std::vector<SweepTrial> out;
   for (const auto& model : g.models) {
-    Diagnostics diags;
-    const ModelSpec base = read_model_file(resolve_model_path(model), diags);
-    diags.throw_if_errors("cannot read model '" + model + "'");
+    const ModelSpec base = load_model_spec(model);
     for (const auto& var : g.variants) {
       ModelSpec spec = base;
       for (const auto& [group, f] : var.scales) scale_group(spec, group, f);

@@ -17,6 +17,7 @@
 #include <thread>
 #include <vector>
 
+#include "fixtures/spec_builders.hpp"
 #include "traction/mechanics/kinematics.hpp"
 #include "traction/mechanics/loads.hpp"
 #include "traction/model/device.hpp"
@@ -38,35 +39,13 @@ bool ode_built() {
 
 // ---- small models built in code ---------------------------------------------
 
-BodySpec body(const std::string& name, double mass, double ixx, Vec2 com) {
-  BodySpec b;
-  b.name = name;
-  b.mass = mass;
-  b.inertia = {ixx, ixx, ixx};
-  b.com_ref = com;
-  return b;
-}
-
-DofSpec spring(ForceLawPtr law) {
-  DofSpec d;
-  d.mode = DofMode::spring;
-  d.law = std::move(law);
-  return d;
-}
+using test_support::body;
+using test_support::spring;
 
 JointSpec joint(const std::string& name, const std::string& parent, const std::string& child, Vec2 anchor,
                 DofSpec shear, DofSpec axial, DofSpec theta) {
-  JointSpec j;
-  j.name = name;
-  j.parent = parent;
-  j.child = child;
-  j.kind = "planar";
-  j.group = "spine";
-  j.anchor_ref = anchor;
-  j.dof(Dof::shear) = std::move(shear);
-  j.dof(Dof::axial) = std::move(axial);
-  j.dof(Dof::theta) = std::move(theta);
-  return j;
+  return test_support::planar_joint(name, parent, child, anchor, std::move(shear), std::move(axial),
+                                    std::move(theta));
 }
 
 ModelSpec base_spec(const std::string& name) {

@@ -70,7 +70,8 @@ TEST_P(FuzzLoader, DamagedCopiesGiveErrorsNotCrashes) {
     for (int k = 0; k < flips; ++k) {
       const std::size_t at = pos(rng);
       s[at] = static_cast<char>(byte(rng));
-      what += " " + std::to_string(at);
+      what += ' ';
+      what += std::to_string(at);
     }
     load_variant(p, s, what);
   }
@@ -92,8 +93,8 @@ TEST_P(FuzzLoader, DamagedCopiesGiveErrorsNotCrashes) {
 
 INSTANTIATE_TEST_SUITE_P(ShippedModels, FuzzLoader,
                          ::testing::Values("model1.urdf", "model2.urdf", "model1-modified.xml"),
-                         [](const auto& info) {
-                           std::string n = info.param;
+                         [](const auto& test_info) {
+                           std::string n = test_info.param;
                            for (char& c : n)
                              if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                            return n;

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "fixtures/spec_builders.hpp"
 #include "traction/mechanics/kinematics.hpp"
 #include "traction/mechanics/loads.hpp"
 #include "traction/model/device.hpp"
@@ -47,28 +48,12 @@ DofSpec dof_spec(const DofSetup& d) {
   return s;
 }
 
-BodySpec body(const std::string& name, double mass, double ixx, Vec2 com) {
-  BodySpec b;
-  b.name = name;
-  b.mass = mass;
-  b.inertia = {ixx, ixx, ixx};
-  b.com_ref = com;
-  return b;
-}
+using test_support::body;
 
 JointSpec joint(const std::string& name, const std::string& parent, const std::string& child, Vec2 anchor,
                 DofSetup shear, DofSetup axial, DofSetup theta) {
-  JointSpec j;
-  j.name = name;
-  j.parent = parent;
-  j.child = child;
-  j.kind = "planar";
-  j.group = "spine";
-  j.anchor_ref = anchor;
-  j.dof(Dof::shear) = dof_spec(shear);
-  j.dof(Dof::axial) = dof_spec(axial);
-  j.dof(Dof::theta) = dof_spec(theta);
-  return j;
+  return test_support::planar_joint(name, parent, child, anchor, dof_spec(shear), dof_spec(axial),
+                                    dof_spec(theta));
 }
 
 /// A base "ground" (CoM at the origin) and the given bodies and joints; the

@@ -25,6 +25,7 @@
 
 #include "traction/analysis/calibration.hpp"
 #include "traction/analysis/effects.hpp"
+#include "traction/parse/model_io.hpp"
 
 namespace traction {
 
@@ -178,8 +179,6 @@ std::vector<std::string> describe_disagreement(const std::vector<DisagreementRow
 Protocol quick_protocol();
 /// "quick" or any protocol_by_name() name.
 Protocol discovery_protocol(const std::string& name);
-/// The base model as an editable spec (throws with the loader's messages).
-ModelSpec load_model_spec(const std::string& name_or_path);
 
 // ---- synthetic "measured" data ----------------------------------------------------
 

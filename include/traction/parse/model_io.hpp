@@ -21,6 +21,11 @@ struct LoadOptions {
 /// validated: call Model::validate or Model::compile.
 ModelSpec read_model_file(const std::string& path, Diagnostics& diags, const LoadOptions& opt = {});
 
+/// Reads a model file given by name or path (resolve_model_path) into an
+/// editable spec; throws ModelError with every reading problem. The spec is
+/// not yet validated: Model::compile validates it.
+ModelSpec load_model_spec(const std::string& path_or_name, const LoadOptions& opt = {});
+
 /// Reads and compiles; throws ModelError with every problem.
 ModelPtr load_model(const std::string& path_or_name, const LoadOptions& opt = {});
 
