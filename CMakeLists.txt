@@ -12,6 +12,7 @@ endif()
 
 option(TRACTION_WITH_BULLET "Build the Bullet backend" ON)
 option(TRACTION_WITH_ODE "Build the ODE backend" ON)
+option(TRACTION_WITH_SIMBODY "Build the Simbody backend (error-controlled reference)" ON)
 option(TRACTION_BUILD_TESTS "Build the tests" ON)
 option(TRACTION_BUILD_EXAMPLES "Build the examples" ON)
 option(TRACTION_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark; run by scripts/bench.sh, not by ctest)" ON)

@@ -10,6 +10,9 @@
 #ifdef TRACTION_HAVE_ODE
 #include "ode/ode_backend.hpp"
 #endif
+#ifdef TRACTION_HAVE_SIMBODY
+#include "simbody/simbody_backend.hpp"
+#endif
 
 namespace traction {
 
@@ -27,6 +30,12 @@ void register_builtin_backends() {
 #else
     register_unavailable_backend(
         "ode", "traction was built without ODE (configure with -DTRACTION_WITH_ODE=ON)");
+#endif
+#ifdef TRACTION_HAVE_SIMBODY
+    register_backend("simbody", [] { return make_simbody_backend(); });
+#else
+    register_unavailable_backend(
+        "simbody", "traction was built without Simbody (configure with -DTRACTION_WITH_SIMBODY=ON)");
 #endif
   });
 }

@@ -6,11 +6,7 @@
 
 namespace traction {
 
-namespace {
-
-/// Every compared quantity of a result, with its name: per segment and side,
-/// then the C2–C7 sums.
-std::vector<std::pair<std::string, double>> quantities(const TrialResult& r) {
+std::vector<std::pair<std::string, double>> comparison_quantities(const TrialResult& r) {
   std::vector<std::pair<std::string, double>> q;
   for (std::size_t i = 0; i < r.changes.names.size(); ++i) {
     q.emplace_back(r.changes.names[i] + " anterior", r.changes.segments[i].anterior);
@@ -20,6 +16,8 @@ std::vector<std::pair<std::string, double>> quantities(const TrialResult& r) {
   q.emplace_back("C2-C7 posterior", r.changes.c2c7.posterior);
   return q;
 }
+
+namespace {
 
 double series_difference(const TrialResult& a, const TrialResult& b) {
   const std::size_t n = std::min(a.series.size(), b.series.size());
@@ -53,10 +51,10 @@ ConfigurationAgreement compare_engines(const TrialSpec& trial, const std::vector
   }
   c.within_tolerance = true;
   c.at_rest = true;
-  const auto ref = quantities(c.runs[0].result);
+  const auto ref = comparison_quantities(c.runs[0].result);
   for (const auto& run : c.runs) {
     c.at_rest = c.at_rest && run.result.settled && run.result.max_body_speed_end <= tol.rest_speed;
-    const auto q = quantities(run.result);
+    const auto q = comparison_quantities(run.result);
     for (std::size_t i = 0; i < q.size(); ++i) {
       const double d = std::abs(q[i].second - ref[i].second);
       const double mag = std::max(std::abs(q[i].second), std::abs(ref[i].second));
@@ -69,6 +67,17 @@ ConfigurationAgreement compare_engines(const TrialSpec& trial, const std::vector
     }
     c.series_max_rel = std::max(c.series_max_rel, series_difference(c.runs[0].result, run.result));
   }
+  for (std::size_t i = 0; i < c.runs.size(); ++i)
+    for (std::size_t k = i + 1; k < c.runs.size(); ++k) {
+      ConfigurationAgreement::Pair p{c.runs[i].engine, c.runs[k].engine, 0.0, ""};
+      const auto qa = comparison_quantities(c.runs[i].result), qb = comparison_quantities(c.runs[k].result);
+      for (std::size_t q = 0; q < qa.size() && q < qb.size(); ++q)
+        if (std::abs(qa[q].second - qb[q].second) > p.max_diff_m) {
+          p.max_diff_m = std::abs(qa[q].second - qb[q].second);
+          p.worst = qa[q].first;
+        }
+      c.pairs.push_back(p);
+    }
   return c;
 }
 

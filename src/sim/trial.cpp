@@ -152,6 +152,7 @@ TrialResult run_trial(const TrialSpec& spec, const ProgressFn& progress) {
   BackendOptions opt;
   opt.dt = spec.protocol.dt;
   opt.substeps = spec.substeps;
+  opt.accuracy = spec.accuracy;
   auto sim = make_backend(spec.engine)->create(spec.model, r.scene, forces, opt);
   r.substeps = sim->substeps();
 

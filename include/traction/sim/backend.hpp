@@ -1,5 +1,5 @@
 // Physics backends: an engine integrates the model; the core computes the loads.
-// A backend is chosen by name at run time ("bullet", "ode").
+// A backend is chosen by name at run time ("bullet", "ode", "simbody").
 #pragma once
 #include <functional>
 #include <memory>
@@ -21,6 +21,9 @@ struct BackendOptions {
   /// derived from the model), or "" for the backend's default. A backend with
   /// one scheme ignores it. docs/engines.md says what each backend offers.
   std::string integrator;
+  /// Relative accuracy of an error-controlled backend ("simbody"); 0 = the
+  /// backend's default (docs/engines.md). Fixed-step backends ignore it.
+  double accuracy = 0.0;
 };
 
 /// One engine instance simulating one placed model.

@@ -30,8 +30,19 @@ struct ConfigurationAgreement {
   bool within_tolerance = false;  ///< every segment and side within tolerance
   bool at_rest = false;           ///< every engine's trial settled at rest (the protocol's rest_speed over
                                   ///< the baseline window) and ended at rest (tol.rest_speed)
+  /// Every pair of engines (i < k in the order asked): largest end difference, m, and where.
+  struct Pair {
+    std::string a, b;
+    double max_diff_m = 0.0;
+    std::string worst;
+  };
+  std::vector<Pair> pairs;
   bool ok() const { return within_tolerance && at_rest; }
 };
+
+/// Every compared quantity of a result, with its name: per segment and side
+/// ("C45 anterior"), then the C2–C7 sums.
+std::vector<std::pair<std::string, double>> comparison_quantities(const TrialResult& r);
 
 /// Runs `trial` on each engine (at least two) and compares the ends and the
 /// time series. Every segment and side is compared, plus the C2–C7 sums.

@@ -61,6 +61,7 @@ struct TrialSpec {
   Protocol protocol;
   std::string engine = "bullet";
   int substeps = 0;                 ///< 0 = the backend's choice
+  double accuracy = 0.0;            ///< error-controlled backends (simbody): 0 = the backend's default
   bool allow_out_of_range = false;  ///< run outside the device's angle/force ranges (with a warning)
   int series_stride = 36;           ///< record the time series every N steps (0 = none)
 };
