@@ -8,6 +8,7 @@
 #include "report/trial_output.hpp"
 #include "traction/parse/model_io.hpp"
 #include "traction/sim/engine_comparison.hpp"
+#include "traction/sim/engine_convergence.hpp"
 
 namespace traction::cli {
 
@@ -19,13 +20,105 @@ struct CompareOptions {
   std::string protocol = "ch45";
   double abs_um = 5, rel = 0.01, rest_mm_s = 1.0;
   bool json = false;
+  double accuracy = 0.0;  ///< error-controlled engines (simbody); 0 = the engine's default
+  /// Convergence mode: each other engine at 1/steps_per_s against this engine at ref_accuracy.
+  std::string reference;
+  double ref_accuracy = 1e-8;
+  std::vector<int> steps_per_s{360, 720, 1440};
 };
+
+/// --reference: every configuration's fixed-step engines at each dt against
+/// the reference engine (engine_convergence.hpp).
+int convergence(const CompareOptions& o, const std::vector<std::string>& all) {
+  std::vector<std::string> engines;
+  for (const auto& e : all)
+    if (e != o.reference) engines.push_back(e);
+  if (engines.empty()) throw std::runtime_error("compare-engines --reference needs another engine");
+  std::vector<double> dts;
+  for (int n : o.steps_per_s) dts.push_back(1.0 / n);
+  AgreementTolerance tol;
+  tol.rest_speed = o.rest_mm_s * 1e-3;
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  if (!o.json)
+    std::printf(
+        "%-34s %-8s %s  orders  (error against %s at accuracy %g, um; mutual = between the others at "
+        "1/%d s)\n",
+        "configuration", "engine", "errors at dt", o.reference.c_str(), o.ref_accuracy, o.steps_per_s[0]);
+  int not_rest = 0;
+  for (const auto& model_name : o.models) {
+    ModelOptions mo;
+    mo.model = model_name;
+    const ModelPtr model = mo.build();
+    for (const auto& dev : o.devices) {
+      const DeviceSpec device = load_device(dev);
+      for (double a : o.angles)
+        for (double f : o.forces) {
+          TrialSpec t;
+          t.model = model;
+          t.device = device;
+          t.angle = deg2rad(a);
+          t.force = f;
+          t.protocol = protocol_by_name(o.protocol);
+          const ConvergenceReport r =
+              convergence_against_reference(t, engines, o.reference, o.ref_accuracy, dts, tol);
+          const bool ref_rest =
+              r.reference_result.settled && r.reference_result.max_body_speed_end <= tol.rest_speed;
+          not_rest += ref_rest ? 0 : 1;
+          nlohmann::ordered_json je = nlohmann::ordered_json::array();
+          for (const auto& e : r.engines) {
+            nlohmann::ordered_json pts = nlohmann::ordered_json::array();
+            std::string errs, ords;
+            for (const auto& p : e.points) {
+              not_rest += p.at_rest ? 0 : 1;
+              pts.push_back({{"dt", p.dt},
+                             {"max_err_um", p.max_err_m * 1e6},
+                             {"where", p.worst},
+                             {"series_rel", p.series_rel},
+                             {"at_rest", p.at_rest},
+                             {"wall_s", p.wall_s}});
+              char b[48];
+              std::snprintf(b, sizeof b, "%s%.4f%s", errs.empty() ? "" : " / ", p.max_err_m * 1e6,
+                            p.at_rest ? "" : "!");
+              errs += b;
+            }
+            for (double q : e.orders) {
+              char b[24];
+              std::snprintf(b, sizeof b, "%s%.2f", ords.empty() ? "" : " ", q);
+              ords += b;
+            }
+            je.push_back({{"engine", e.engine}, {"points", pts}, {"orders", e.orders}});
+            if (!o.json)
+              std::printf("%-34s %-8s %s  %s\n", r.label.c_str(), e.engine.c_str(), errs.c_str(),
+                          ords.c_str());
+          }
+          if (o.json) {
+            out.push_back({{"configuration", r.label},
+                           {"reference", r.reference},
+                           {"reference_accuracy", r.reference_accuracy},
+                           {"reference_at_rest", ref_rest},
+                           {"reference_wall_s", r.reference_result.wall_time_s},
+                           {"mutual_um", r.mutual_m * 1e6},
+                           {"mutual_where", r.mutual_worst},
+                           {"engines", je}});
+          } else {
+            std::printf("%-34s %-8s %.4f um at %s; %s %.1f s wall%s\n", r.label.c_str(), "mutual",
+                        r.mutual_m * 1e6, r.mutual_worst.c_str(), r.reference.c_str(),
+                        r.reference_result.wall_time_s, ref_rest ? "" : " NOT AT REST");
+            std::fflush(stdout);
+          }
+        }
+    }
+  }
+  if (o.json) std::cout << out.dump(2) << "\n";
+  return not_rest == 0 ? 0 : 2;
+}
 
 int compare(const CompareOptions& o) {
   const std::vector<std::string> engines = o.engines.empty() ? available_backends() : o.engines;
   if (engines.size() < 2)
     throw std::runtime_error("compare-engines needs two engines; this build has " +
                              std::to_string(engines.size()));
+  if (!o.reference.empty()) return convergence(o, engines);
   AgreementTolerance tol;
   tol.abs_m = o.abs_um * 1e-6;
   tol.rel = o.rel;
@@ -50,6 +143,7 @@ int compare(const CompareOptions& o) {
           t.angle = deg2rad(a);
           t.force = f;
           t.protocol = protocol_by_name(o.protocol);
+          t.accuracy = o.accuracy;
           ProgressLine progress("compare-engines " + std::to_string(++n) + "/" + std::to_string(total));
           const auto c = compare_engines(t, engines, tol, [&](double fr, double ts) { progress(fr, ts); });
           failures += c.ok() ? 0 : 1;
@@ -69,6 +163,16 @@ int compare(const CompareOptions& o) {
             walls += b;
             runs.push_back(report::summary_json(r.result));
           }
+          nlohmann::ordered_json pairs = nlohmann::ordered_json::array();
+          std::string pair_text;
+          for (const auto& p : c.pairs) {
+            pairs.push_back(
+                {{"a", p.a}, {"b", p.b}, {"max_diff_um", p.max_diff_m * 1e6}, {"where", p.worst}});
+            char b[96];
+            std::snprintf(b, sizeof b, "%s%s-%s %.4f um", pair_text.empty() ? "" : ", ", p.a.c_str(),
+                          p.b.c_str(), p.max_diff_m * 1e6);
+            pair_text += b;
+          }
           if (o.json) {
             out.push_back({{"configuration", c.label},
                            {"max_diff_um", c.max_diff_m * 1e6},
@@ -77,12 +181,14 @@ int compare(const CompareOptions& o) {
                            {"series_max_rel", c.series_max_rel},
                            {"within_tolerance", c.within_tolerance},
                            {"at_rest", c.at_rest},
+                           {"pairs", pairs},
                            {"runs", runs}});
           } else {
             std::printf("%-34s %7.2f um %8.4f %-18s %9.4f  %-23s %-23s %-23s %s\n", c.label.c_str(),
                         c.max_diff_m * 1e6, c.max_rel, c.worst.c_str(), c.series_max_rel, settles.c_str(),
                         speeds.c_str(), walls.c_str(),
                         c.ok() ? "yes" : (c.within_tolerance ? "NOT AT REST" : "NO"));
+            if (c.pairs.size() > 1) std::printf("%-34s pairs: %s\n", "", pair_text.c_str());
             std::fflush(stdout);
           }
         }
@@ -112,6 +218,15 @@ void add_compare_engines_command(CLI::App& app, int& rc) {
   c->add_option("--tol-rel", o->rel, "relative tolerance")->capture_default_str();
   c->add_option("--rest-mm-s", o->rest_mm_s,
                 "largest body speed over the last second that counts as rest, mm/s")
+      ->capture_default_str();
+  c->add_option("--accuracy", o->accuracy,
+                "accuracy of error-controlled engines (simbody; default: TRACTION_SIMBODY_ACCURACY or 1e-6)");
+  c->add_option(
+      "--reference", o->reference,
+      "convergence mode: the other engines at each --steps-per-s against this engine (e.g. simbody)");
+  c->add_option("--ref-accuracy", o->ref_accuracy, "the reference engine's accuracy")->capture_default_str();
+  c->add_option("--steps-per-s", o->steps_per_s,
+                "convergence mode: trial steps per second of the other engines")
       ->capture_default_str();
   c->add_flag("--json", o->json, "print JSON");
   c->callback([o, &rc] { rc = compare(*o); });
