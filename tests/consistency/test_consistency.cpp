@@ -4,9 +4,18 @@
 // trial must have settled at rest before traction (no body faster than
 // 0.01 mm/s over the baseline window: the protocol's rest_speed) and end at
 // rest (no body faster than 1 mm/s over its last second).
+//
+// The engines are the fixed-step ones (Bullet, ODE). Simbody, the
+// error-controlled reference, is checked against them in
+// test_reference_engine.cpp; it joins this grid too with
+// TRACTION_CONSISTENCY_SIMBODY=1 (about 100 s CPU per trial at its default
+// accuracy, so not in CI; the same grid with Simbody is
+// `traction compare-engines --engines bullet,ode,simbody`).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <ostream>
 
 #include "traction/parse/model_io.hpp"
@@ -44,7 +53,10 @@ class Consistency : public ::testing::TestWithParam<Config> {};
 
 TEST_P(Consistency, EnginesAgreeAtTheEndOfTheTrial) {
   register_builtin_backends();
-  const auto engines = available_backends();
+  auto engines = available_backends();
+  const char* with_simbody = std::getenv("TRACTION_CONSISTENCY_SIMBODY");
+  if (!with_simbody || std::string(with_simbody) != "1")
+    engines.erase(std::remove(engines.begin(), engines.end(), "simbody"), engines.end());
   if (engines.size() < 2) GTEST_SKIP() << "needs two engines, this build has " << engines.size();
   const Config& c = GetParam();
   TrialSpec t;

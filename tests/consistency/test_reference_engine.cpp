@@ -8,9 +8,13 @@
 // halving dt twice does not increase the error (convergence toward the
 // reference, not toward something else).
 //
-// CI runs the configurations below (chosen for time: a Simbody trial at 1e-8
-// costs tens of seconds; docs/engines.md "Simbody"); the full set of
-// compare-engines' configurations is
+// CI runs the configuration below on a short protocol (1 s fixed settle,
+// 0.5 s ramp to 148 N, 0.5 s hold: 2 s simulated), chosen for time: Simbody
+// is stability-limited at ~1e-5 s steps on model 2, ~100 s CPU per ch45
+// trial (docs/engines.md "Simbody"). The trial does not end at rest, so the
+// comparison is of a moving state (a stricter test of the integration than a
+// rest pose) and at-rest is not required. The full set of compare-engines'
+// configurations on the ch45 protocol is
 //   traction compare-engines --reference simbody --ref-accuracy 1e-8
 #include <gtest/gtest.h>
 
@@ -31,6 +35,7 @@ constexpr double kRefAccuracy = 1e-8;
 struct Config {
   std::string model, device;
   double angle_deg;
+  bool short_protocol = true;
 };
 
 void PrintTo(const Config& c, std::ostream* os) {
@@ -64,7 +69,8 @@ TEST_P(ReferenceEngine, FixedStepEnginesConvergeToTheReference) {
   t.device = load_device(c.device);
   t.angle = deg2rad(c.angle_deg);
   t.force = 148;
-  t.protocol = protocol_by_name("ch45");
+  t.protocol = c.short_protocol ? fixed_settle_protocol("reference-short", 1.0, 0.25, 0.25, 0.5, 0.5)
+                                : protocol_by_name("ch45");
   const AgreementTolerance tol;  // 5 µm or 1%, rest below 1 mm/s
   const ConvergenceReport r = convergence_against_reference(t, fixed, "simbody", kRefAccuracy,
                                                             {1.0 / 360, 1.0 / 720, 1.0 / 1440}, tol);
@@ -74,8 +80,10 @@ TEST_P(ReferenceEngine, FixedStepEnginesConvergeToTheReference) {
       "%s\n",
       r.label.c_str(), kRefAccuracy, ref.wall_time_s, ref.settle_time_s, ref.max_body_speed_end * 1e3,
       r.mutual_m * 1e6, r.mutual_worst.c_str());
-  EXPECT_TRUE(ref.settled) << "reference baseline not at rest";
-  EXPECT_LE(ref.max_body_speed_end, tol.rest_speed) << "reference did not come to rest";
+  if (!c.short_protocol) {
+    EXPECT_TRUE(ref.settled) << "reference baseline not at rest";
+    EXPECT_LE(ref.max_body_speed_end, tol.rest_speed) << "reference did not come to rest";
+  }
   const auto qref = comparison_quantities(ref);
   double mag = 0.0;
   for (const auto& q : qref) mag = std::max(mag, std::abs(q.second));
@@ -87,7 +95,10 @@ TEST_P(ReferenceEngine, FixedStepEnginesConvergeToTheReference) {
     for (double o : e.orders) std::printf(" %.2f", o);
     std::printf("\n");
     ASSERT_EQ(e.points.size(), 3u);
-    for (const auto& p : e.points) EXPECT_TRUE(p.at_rest) << e.engine << " at dt " << p.dt << " not at rest";
+    if (!c.short_protocol) {
+      for (const auto& p : e.points)
+        EXPECT_TRUE(p.at_rest) << e.engine << " at dt " << p.dt << " not at rest";
+    }
     // At the seed's dt: within the consistency tolerance of the reference.
     EXPECT_LE(e.points[0].max_err_m, std::max(tol.abs_m, tol.rel * mag))
         << e.engine << " at 1/360 s is " << e.points[0].max_err_m * 1e6 << " um from the reference";
@@ -98,7 +109,7 @@ TEST_P(ReferenceEngine, FixedStepEnginesConvergeToTheReference) {
   }
 }
 
-std::vector<Config> ci_configs() { return {{"model2", "inclined", 30}, {"model1", "sitting", 20}}; }
+std::vector<Config> ci_configs() { return {{"model2", "inclined", 30, true}}; }
 
 INSTANTIATE_TEST_SUITE_P(CI, ReferenceEngine, ::testing::ValuesIn(ci_configs()), name_of);
 

@@ -3,6 +3,7 @@
 
 #include <cstring>
 
+#include "fixtures/test_engines.hpp"
 #include "traction/parse/model_io.hpp"
 #include "traction/sim/batch.hpp"
 
@@ -64,8 +65,7 @@ TEST_P(Batch, AFailingTrialIsReportedAndTheOthersRun) {
 }
 
 std::vector<std::string> engines() {
-  register_builtin_backends();
-  return available_backends();
+  return test::fixed_step_engines();  // Simbody: tests/consistency, closed form
 }
 
 INSTANTIATE_TEST_SUITE_P(Engines, Batch, ::testing::ValuesIn(engines()));

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <string>
 
+#include "fixtures/test_engines.hpp"
 #include "traction/mechanics/loads.hpp"
 #include "traction/mechanics/sensors.hpp"
 #include "traction/model/device.hpp"
@@ -22,8 +23,7 @@ using namespace traction;
 namespace {
 
 std::vector<std::string> engines() {
-  register_builtin_backends();
-  return available_backends();
+  return test::fixed_step_engines();  // Simbody: tests/consistency, closed form
 }
 
 /// Settle then a short pull (the pull is not what is tested).

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "fixtures/study_test_protocol.hpp"
+#include "fixtures/test_engines.hpp"
 #include "studies/ch3_sweep.hpp"
 #include "studies/hip_stiffness.hpp"
 #include "studies/stiffness_sensitivity.hpp"
@@ -135,8 +136,7 @@ TEST_P(StudiesSmall, StiffnessSensitivity) {
 }
 
 std::vector<std::string> engines() {
-  register_builtin_backends();
-  return available_backends();
+  return test::fixed_step_engines();  // Simbody: tests/consistency, closed form
 }
 
 INSTANTIATE_TEST_SUITE_P(Engines, StudiesSmall, ::testing::ValuesIn(engines()));

@@ -13,6 +13,7 @@
 #include <set>
 #include <sstream>
 
+#include "fixtures/test_engines.hpp"
 #include "traction/parse/model_io.hpp"
 #include "traction/sweep/sweep.hpp"
 
@@ -25,8 +26,7 @@ namespace {
 Protocol short_protocol() { return fixed_settle_protocol("short", 0.5, 0.1, 0.1, 1.0, 0.5); }
 
 std::vector<std::string> engines() {
-  register_builtin_backends();
-  return available_backends();
+  return test::fixed_step_engines();  // Simbody: tests/consistency, closed form
 }
 
 /// Model 2 in both devices on every engine, and a stiffer variant.
