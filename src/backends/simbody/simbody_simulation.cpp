@@ -60,7 +60,9 @@ struct SimbodySimulation::Impl {
   std::unique_ptr<RungeKuttaMersonIntegrator> integ;
   const ForceModel* forces = nullptr;  ///< the one being stepped (evaluate only)
   SimState state;
-  long long trial_steps = 0, internal_steps = 0;
+  long long trial_steps = 0, internal_steps = 0, reinitialisations = 0;
+  double last_force = 0.0;  ///< the pull when the derivative was last evaluated
+  traction::Vec2 last_dir{0, 0};
   mutable long long evaluations = 0;
   mutable SimState scratch;
 
@@ -114,8 +116,10 @@ SimbodySimulation::SimbodySimulation(ModelPtr model, const Scene& scene, const F
   I.integ->setReturnEveryInternalStep(true);
   I.integ->setAllowInterpolation(false);
   I.integ->initialize(s);
+  I.last_force = forces.traction_force();
   I.state.t = 0.0;
   read_state(*I.model, scene, *I.chain, I.integ->getState(), I.state);
+  I.last_dir = forces.pull_direction_W(I.state);
 }
 
 SimbodySimulation::~SimbodySimulation() = default;
@@ -124,11 +128,17 @@ const SimState& SimbodySimulation::state() const { return impl_->state; }
 
 void SimbodySimulation::step(ForceModel& forces) {
   Impl& I = *impl_;
-  I.forces = &forces;
   // The caller may have changed the loads since the last step (the pull's
-  // force, the pulley): Runge-Kutta-Merson reuses the last derivative (first
-  // same as last), so it is told that the dynamics changed.
-  I.integ->reinitialize(Stage::Dynamics, false);
+  // force, the pulley, the ForceModel): Runge-Kutta-Merson reuses the last
+  // derivative (first same as last), so it is told that the dynamics changed.
+  const traction::Vec2 dir = forces.pull_direction_W(I.state);
+  if (I.forces != &forces || forces.traction_force() != I.last_force || dir != I.last_dir) {
+    I.integ->reinitialize(Stage::Dynamics, false);
+    ++I.reinitialisations;
+  }
+  I.forces = &forces;
+  I.last_force = forces.traction_force();
+  I.last_dir = dir;
   ++I.trial_steps;
   const double t_end = static_cast<double>(I.trial_steps) * I.dt;
   double t_prev = I.integ->getTime();
@@ -160,7 +170,8 @@ std::string SimbodySimulation::describe() const {
      << "loads: the core's, one Force::Custom (DOF laws as mobility forces on their own coordinate; "
         "ligaments, contacts, halter as body wrenches); gravity Force::UniformGravity\n"
      << "friction state committed after every accepted internal step\n"
-     << "internal steps so far: " << I.internal_steps << " in " << I.trial_steps << " trial steps";
+     << "internal steps so far: " << I.internal_steps << " in " << I.trial_steps << " trial steps ("
+     << I.reinitialisations << " restarts after a change of the pull)";
   if (I.trial_steps > 0)
     os << " (" << static_cast<double>(I.internal_steps) / static_cast<double>(I.trial_steps) << " per step, "
        << static_cast<double>(I.evaluations) / static_cast<double>(I.trial_steps)
