@@ -16,6 +16,7 @@ option(TRACTION_BUILD_TESTS "Build the tests" ON)
 option(TRACTION_BUILD_EXAMPLES "Build the examples" ON)
 option(TRACTION_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark; run by scripts/bench.sh, not by ctest)" ON)
 option(TRACTION_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(TRACTION_WITH_MPI "Build the MPI runner (traction::mpi, the traction-mpi command; docs/cluster.md)" OFF)
 option(TRACTION_WERROR "Treat compiler warnings as errors (CI)" OFF)
 
 if(TRACTION_SANITIZE)

@@ -8,4 +8,8 @@ set_target_properties(traction_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJE
 # The discrepancy workflow's hidden-effect grid (docs/discovery.md): a plain program.
 add_executable(traction_discovery_grid discovery_grid.cpp discovery_grid_size.cpp discovery_grid_report.cpp)
 target_link_libraries(traction_discovery_grid PRIVATE traction::core traction::analysis traction::backends traction::report traction::studies)
+if(TRACTION_WITH_MPI)  # runs under mpirun too (docs/cluster.md)
+  target_link_libraries(traction_discovery_grid PRIVATE traction::mpi)
+  target_compile_definitions(traction_discovery_grid PRIVATE TRACTION_WITH_MPI)
+endif()
 set_target_properties(traction_discovery_grid PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/benchmarks)

@@ -43,6 +43,9 @@
 #include "report/atomic_file.hpp"
 #include "traction/analysis/discrepancy.hpp"
 #include "traction/sim/backend.hpp"
+#ifdef TRACTION_WITH_MPI
+#include "traction/mpi/mpi.hpp"
+#endif
 
 using namespace traction;
 using namespace traction::bench;
@@ -75,6 +78,16 @@ struct Cell {
 }  // namespace
 
 int main(int argc, char** argv) {
+#ifdef TRACTION_WITH_MPI
+  // Under mpirun every rank runs this program; each simulation batch is spread
+  // over the ranks and its results sent to all of them, so every rank takes
+  // the same decisions; rank 0 prints and writes (docs/cluster.md).
+  traction::mpi::Session mpi_session(argc, argv);
+  mpi_session.quiet_other_ranks();
+  const bool writer = mpi_session.rank() == 0;
+#else
+  const bool writer = true;
+#endif
   int reps = 10, null_reps = -1, jobs = 2, bootstrap = 200, ceiling_draws = 20000;  // null_reps < 0: as reps
   double noise = 0.1, signature_lambda = DiscoveryOptions{}.signature_lambda;
   bool sizes_only = false;
@@ -225,6 +238,7 @@ int main(int argc, char** argv) {
     g.wall_s = elapsed();
     g.evaluations = grid_sims;
     const std::string md = confusion_markdown(g, sizes, effects, cosines, ceil, runs);
+    if (!writer) return md;
     report::write_file_atomic(out + "/confusion.md", md);
     report::write_file_atomic(out + "/confusion.csv", confusion_csv(runs));
     report::write_file_atomic(out + "/runs.csv", runs_csv(runs));

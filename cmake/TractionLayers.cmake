@@ -58,7 +58,7 @@ endfunction()
 # `allowed`. A layer is the first folder of the include path, after
 # "traction/" for the public headers.
 function(traction_check_layer_includes name allowed files)
-  set(_all_layers model mechanics parse sim sweep analysis backends report studies cli)
+  set(_all_layers model mechanics parse sim sweep analysis mpi backends report studies cli)
   set(_ok ${name} ${allowed})
   foreach(_f IN LISTS files)
     file(STRINGS ${_f} _lines)

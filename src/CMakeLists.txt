@@ -37,6 +37,14 @@ find_package(NLopt REQUIRED)
 traction_add_layer(analysis DIRS analysis analysis/discovery LAYERS model mechanics parse sim
   PRIVATE_DEPS NLopt::nlopt)
 
+# mpi (optional): the MPI runner that spreads sweeps and the batches of trials
+# (calibration, the discrepancy workflow) over the ranks of an MPI job
+# (docs/cluster.md). MPI stays private: its headers do not include mpi.h.
+if(TRACTION_WITH_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  traction_add_layer(mpi DIRS mpi LAYERS model mechanics parse sim sweep PRIVATE_DEPS MPI::MPI_CXX)
+endif()
+
 # backends: the physics engines (each its own target) and traction::backends.
 add_subdirectory(backends)
 

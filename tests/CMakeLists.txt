@@ -42,4 +42,14 @@ foreach(_t IN LISTS TRACTION_SCRIPT_TESTS)
   get_filename_component(_n ${_t} NAME_WE)
   add_test(NAME cli.${_n} COMMAND bash ${_t} $<TARGET_FILE:traction> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(cli.${_n} PROPERTIES LABELS cli)
+  if(_n MATCHES "^mpi_")  # skipped (77) without traction-mpi or mpirun
+    set_tests_properties(cli.${_n} PROPERTIES LABELS "cli;mpi" SKIP_RETURN_CODE 77)
+  endif()
 endforeach()
+
+# The MPI runner's check of calibration and run_trials (tests/cli/mpi_calibrate.sh).
+if(TRACTION_WITH_MPI)
+  add_executable(traction_mpi_calibrate_check mpi/mpi_calibrate_check.cpp)
+  target_link_libraries(traction_mpi_calibrate_check PRIVATE traction::analysis traction::backends traction::mpi)
+  set_target_properties(traction_mpi_calibrate_check PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/mpi)
+endif()

@@ -4,10 +4,25 @@
 #include <mutex>
 #include <stdexcept>
 #include <thread>
+#include <utility>
 
 namespace traction {
 
+namespace {
+BatchRunner& batch_runner() {
+  static BatchRunner r;
+  return r;
+}
+}  // namespace
+
+void set_batch_runner(BatchRunner runner) { batch_runner() = std::move(runner); }
+
 std::vector<BatchItem> run_trials(const std::vector<TrialSpec>& trials, const BatchOptions& opt) {
+  if (batch_runner()) return batch_runner()(trials, opt);
+  return run_trials_local(trials, opt);
+}
+
+std::vector<BatchItem> run_trials_local(const std::vector<TrialSpec>& trials, const BatchOptions& opt) {
   std::vector<BatchItem> out(trials.size());
   const int n = static_cast<int>(trials.size());
   int jobs = opt.jobs > 0 ? opt.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

@@ -12,6 +12,7 @@
 #include <cstring>
 #include <exception>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -126,9 +127,91 @@ std::string label(const TrialSpec& t) {
   return (t.model ? t.model->name() : "?") + " " + t.device.name + b + t.protocol.name + " " + t.engine;
 }
 
+/// Runs one trial and writes its file; `key` and `inputs` are the trial's.
+SweepTrialOutcome run_one(const SweepTrial& t, const std::string& key,
+                          const std::vector<std::pair<std::string, std::string>>& inputs,
+                          const std::string& tdir, const std::function<bool()>& cancelled) {
+  TrialSpec spec = t.spec;
+  spec.series_stride = 0;  // not kept in the result file
+  SweepRecord rec;
+  rec.key = key;
+  rec.inputs = inputs;
+  SweepTrialOutcome out;
+  const double w0 = now_s();
+  try {
+    rec.result = run_trial(spec, [&](double, double) {
+      if (cancelled && cancelled()) throw Cancelled{};
+    });
+    rec.ok = true;
+  } catch (const Cancelled&) {
+    out.end = SweepTrialEnd::cancelled;
+    return out;
+  } catch (const DivergenceError& e) {
+    rec.error = e.what();
+  } catch (const std::invalid_argument& e) {
+    rec.error = e.what();
+  } catch (const std::exception& e) {
+    out.end = SweepTrialEnd::not_run;
+    out.message = "trial " + key + " (" + label(spec) + ") could not be run: " + e.what();
+    return out;
+  }
+  out.wall_s = now_s() - w0;
+  try {
+    write_durable(tdir, key + ".json", format_sweep_record(rec));
+  } catch (const std::exception& e) {
+    out.end = SweepTrialEnd::fatal;
+    out.message = e.what();
+    return out;
+  }
+  out.end = rec.ok ? SweepTrialEnd::ok : SweepTrialEnd::failed;
+  return out;
+}
+
+/// The default executor: `jobs` threads of this process.
+void local_executor(const std::vector<int>& pending, const std::vector<std::string>&, int jobs,
+                    const std::function<SweepTrialOutcome(int)>& run,
+                    const std::function<void(int, const SweepTrialOutcome&)>& done,
+                    const std::function<bool()>& stop) {
+  const int n = static_cast<int>(pending.size());
+  std::atomic<int> next{0};
+  auto worker = [&] {
+    for (int w = next++; w < n && !stop(); w = next++) {
+      const SweepTrialOutcome o = run(pending[w]);
+      if (o.end == SweepTrialEnd::cancelled) return;
+      done(pending[w], o);
+    }
+  };
+  if (jobs <= 1) {
+    worker();
+  } else {
+    std::vector<std::thread> pool;
+    for (int t = 0; t < jobs; ++t) pool.emplace_back(worker);
+    for (auto& t : pool) t.join();
+  }
+}
+
+SweepRunner& sweep_runner() {
+  static SweepRunner r;
+  return r;
+}
+
 }  // namespace
 
+SweepTrialOutcome run_sweep_trial(const SweepTrial& t, const std::string& out_dir,
+                                  const std::atomic<bool>* cancel) {
+  return run_one(t, sweep_key(t), sweep_inputs(t), out_dir + "/trials",
+                 [cancel] { return cancel && cancel->load(); });
+}
+
+void set_sweep_runner(SweepRunner runner) { sweep_runner() = std::move(runner); }
+
 SweepSummary run_sweep(const std::vector<SweepTrial>& trials, const SweepOptions& opt) {
+  if (sweep_runner()) return sweep_runner()(trials, opt);
+  return run_sweep(trials, opt, local_executor);
+}
+
+SweepSummary run_sweep(const std::vector<SweepTrial>& trials, const SweepOptions& opt,
+                       const SweepExecutor& executor) {
   if (opt.out_dir.empty()) throw std::invalid_argument("run_sweep: no output directory");
   const double t0 = now_s();
   const std::string dir = opt.out_dir, tdir = opt.out_dir + "/trials";
@@ -192,72 +275,47 @@ SweepSummary run_sweep(const std::vector<SweepTrial>& trials, const SweepOptions
   const int n = static_cast<int>(pending.size());
   int jobs = opt.jobs > 0 ? opt.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   jobs = std::max(1, std::min(jobs, n));
-  std::atomic<int> next{0};
   std::atomic<bool> stop{false};
-  std::exception_ptr fatal;
+  std::string fatal;
   auto cancelled = [&] { return stop.load() || (opt.cancel && opt.cancel->load()); };
-
-  auto worker = [&] {
-    for (int w = next++; w < n && !cancelled(); w = next++) {
-      const int i = pending[w];
-      TrialSpec spec = trials[i].spec;
-      spec.series_stride = 0;  // not kept in the result file
-      SweepRecord rec;
-      rec.key = keys[i];
-      rec.inputs = inputs[i];
-      const double w0 = now_s();
-      bool write = true;
+  const std::function<bool()> is_cancelled = cancelled;
+  auto run_i = [&](int i) { return run_one(trials[i], keys[i], inputs[i], tdir, is_cancelled); };
+  auto done = [&](int i, const SweepTrialOutcome& o) {
+    std::lock_guard<std::mutex> g(mu);
+    if (o.end == SweepTrialEnd::cancelled) return;
+    if (o.end == SweepTrialEnd::fatal) {
+      if (fatal.empty()) fatal = o.message;
+      stop = true;
+      return;
+    }
+    const TrialSpec& spec = trials[i].spec;
+    const bool written = o.end == SweepTrialEnd::ok || o.end == SweepTrialEnd::failed;
+    if (written) {
+      char line[512];
+      std::snprintf(line, sizeof line, "%s,%s,%.6f,%d\n", keys[i].c_str(), label(spec).c_str(), o.wall_s,
+                    jobs);
       try {
-        rec.result = run_trial(spec, [&](double, double) {
-          if (cancelled()) throw Cancelled{};
-        });
-        rec.ok = true;
-      } catch (const Cancelled&) {
-        return;
-      } catch (const DivergenceError& e) {
-        rec.error = e.what();
-      } catch (const std::invalid_argument& e) {
-        rec.error = e.what();
+        append_line(dir + "/timing.csv", "key,trial,wall_time_s,jobs\n", line);
       } catch (const std::exception& e) {
-        write = false;
-        std::lock_guard<std::mutex> g(mu);
-        ++sum.not_run;
-        log("trial " + keys[i] + " (" + label(spec) + ") could not be run: " + e.what());
-      }
-      const double wall = now_s() - w0;
-      try {
-        if (write) {
-          write_durable(tdir, keys[i] + ".json", format_sweep_record(rec));
-          char line[512];
-          std::snprintf(line, sizeof line, "%s,%s,%.6f,%d\n", keys[i].c_str(), label(spec).c_str(), wall,
-                        jobs);
-          append_line(dir + "/timing.csv", "key,trial,wall_time_s,jobs\n", line);
-        }
-      } catch (...) {
-        std::lock_guard<std::mutex> g(mu);
-        if (!fatal) fatal = std::current_exception();
+        if (fatal.empty()) fatal = e.what();
         stop = true;
         return;
       }
-      std::lock_guard<std::mutex> g(mu);
-      cost_done += cost(spec);
-      if (write) {
-        ++sum.computed;
-        ++prog.done;
-        if (!rec.ok) ++sum.failed, ++prog.failed;
-      }
-      prog.last = label(spec);
-      report();
+    } else {
+      ++sum.not_run;
+      log(o.message);
     }
+    cost_done += cost(spec);
+    if (written) {
+      ++sum.computed;
+      ++prog.done;
+      if (o.end == SweepTrialEnd::failed) ++sum.failed, ++prog.failed;
+    }
+    prog.last = label(spec);
+    report();
   };
-  if (jobs == 1) {
-    worker();
-  } else {
-    std::vector<std::thread> pool;
-    for (int t = 0; t < jobs; ++t) pool.emplace_back(worker);
-    for (auto& t : pool) t.join();
-  }
-  if (fatal) std::rethrow_exception(fatal);
+  executor(pending, keys, jobs, run_i, done, is_cancelled);
+  if (!fatal.empty()) throw std::runtime_error(fatal);
   sum.cancelled = opt.cancel && opt.cancel->load();
 
   // The records as they are on disk, in the input order.

@@ -130,6 +130,54 @@ struct SweepSummary {
 /// file and count as not_run. Returns the records read back from the files.
 SweepSummary run_sweep(const std::vector<SweepTrial>& trials, const SweepOptions& opt);
 
+// ---- distributing a sweep (the MPI runner: traction/mpi/mpi.hpp, docs/cluster.md)
+
+/// How one trial handed out by a sweep ended.
+enum class SweepTrialEnd : int {
+  ok = 0,         ///< result file written, status ok
+  failed = 1,     ///< result file written, status error (a deterministic failure)
+  not_run = 2,    ///< could not be run (e.g. no such engine): nothing written
+  cancelled = 3,  ///< abandoned (SweepOptions::cancel): nothing written
+  fatal = 4,      ///< the result file could not be written (e.g. a full disk): the sweep stops
+};
+struct SweepTrialOutcome {
+  SweepTrialEnd end = SweepTrialEnd::not_run;
+  double wall_s = 0.0;  ///< the trial's wall time (timing.csv)
+  std::string message;  ///< why, for not_run and fatal
+};
+
+/// Runs one trial and writes its file, out_dir/trials/KEY.json (durably, as
+/// run_sweep does); the unit of work a distributed sweep hands out. Needs
+/// out_dir/trials to exist. Thread-safe. `cancel` as SweepOptions::cancel.
+SweepTrialOutcome run_sweep_trial(const SweepTrial& t, const std::string& out_dir,
+                                  const std::atomic<bool>* cancel = nullptr);
+
+/// Runs a sweep's pending trials somewhere. `pending` holds indices into the
+/// trials given to run_sweep, longest first, and `keys` every trial's key
+/// (sweep_key, by index); `jobs` is the threads to use here (>= 1). The
+/// executor calls `run(i)` (here,
+/// thread-safe) or has another process run run_sweep_trial on the same trial,
+/// and calls `done(i, outcome)` once for every trial that ended (from any
+/// thread; run_sweep serialises the calls). It hands out nothing more once
+/// `stop()` is true, and returns when every trial it handed out has ended.
+using SweepExecutor = std::function<void(
+    const std::vector<int>& pending, const std::vector<std::string>& keys, int jobs,
+    const std::function<SweepTrialOutcome(int)>& run,
+    const std::function<void(int, const SweepTrialOutcome&)>& done, const std::function<bool()>& stop)>;
+
+/// run_sweep with the pending trials run by `executor` (the default one runs
+/// them on opt.jobs threads). Everything else (lock, scan, files, results.csv)
+/// is run_sweep's.
+SweepSummary run_sweep(const std::vector<SweepTrial>& trials, const SweepOptions& opt,
+                       const SweepExecutor& executor);
+
+/// What run_sweep(trials, opt) calls instead of the local run when set (the
+/// MPI runner installs one, so that every caller of run_sweep, the `sweep`
+/// command and the studies, runs over the ranks of an MPI job). Process-wide;
+/// an empty function restores the default.
+using SweepRunner = std::function<SweepSummary(const std::vector<SweepTrial>&, const SweepOptions&)>;
+void set_sweep_runner(SweepRunner runner);
+
 // ---- grids -----------------------------------------------------------------
 
 /// A parameter variant of a model: scale_group factors, then set_parameter values.
