@@ -153,7 +153,7 @@ void work(int jobs, const std::function<std::pair<std::string, bool>(int, const 
     bool more = true;
     std::string outcome;
     long requests = 0;
-    double wait_s = 0;
+    double wait_s = 0, first_wait_s = 0;
     for (;;) {
       std::string req;
       put_i32(req, done);
@@ -165,7 +165,7 @@ void work(int jobs, const std::function<std::pair<std::string, bool>(int, const 
         const double w0 = now_s();
         MPI_Send(req.data(), static_cast<int>(req.size()), MPI_BYTE, 0, kTagRequest, MPI_COMM_WORLD);
         ans = receive(0, kTagAnswer, nullptr);
-        wait_s += now_s() - w0;
+        (requests ? wait_s : first_wait_s) += now_s() - w0;
         ++requests;
       }
       const int i = get_i32(ans, 0);
@@ -178,6 +178,8 @@ void work(int jobs, const std::function<std::pair<std::string, bool>(int, const 
     std::lock_guard<std::mutex> g(g_stats_mu);
     g_stats.requests += requests;
     g_stats.wait_s += wait_s;
+    g_stats.first_requests += requests > 0;
+    g_stats.first_wait_s += first_wait_s;
   };
   std::vector<std::thread> pool;
   for (int t = 0; t < std::max(1, jobs); ++t) pool.emplace_back(thread);

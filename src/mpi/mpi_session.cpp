@@ -44,8 +44,13 @@ Session::~Session() {
       std::snprintf(line, sizeof line, "scheduler: rank 0: %ld hand-outs, %.1f us each", st.handouts,
                     st.handouts ? 1e6 * st.handout_s / st.handouts : 0.0);
     else
-      std::snprintf(line, sizeof line, "scheduler: %ld requests, waited %.1f us each for the answer",
-                    st.requests, st.requests ? 1e6 * st.wait_s / st.requests : 0.0);
+      std::snprintf(
+          line, sizeof line,
+          "scheduler: %ld requests, waited %.1f us each for the answer (the %ld first of a batch: "
+          "%.1f us each)",
+          st.requests - st.first_requests,
+          st.requests > st.first_requests ? 1e6 * st.wait_s / (st.requests - st.first_requests) : 0.0,
+          st.first_requests, st.first_requests ? 1e6 * st.first_wait_s / st.first_requests : 0.0);
     error(line);
   }
   set_batch_runner({});

@@ -57,12 +57,15 @@ class Session {
 /// (docs/cluster.md). Rank 0: hand-outs made and the wall time its main
 /// thread spent on them (receiving a request, recording the outcome, choosing
 /// and sending the next trial). Other ranks: requests made and the wall time
-/// their threads waited for the answers.
+/// their threads waited for the answers, the first request of each thread of
+/// each batch or sweep apart (it waits for rank 0 to start: the directory scan).
 struct SchedulerStats {
   long handouts = 0;
   double handout_s = 0.0;
-  long requests = 0;
-  double wait_s = 0.0;
+  long requests = 0;    ///< all, the first ones included
+  double wait_s = 0.0;  ///< waiting for the answers to all requests but the first ones
+  long first_requests = 0;
+  double first_wait_s = 0.0;
 };
 SchedulerStats scheduler_stats();
 
