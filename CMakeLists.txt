@@ -17,9 +17,20 @@ option(TRACTION_BUILD_EXAMPLES "Build the examples" ON)
 option(TRACTION_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark; run by scripts/bench.sh, not by ctest)" ON)
 option(TRACTION_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(TRACTION_WERROR "Treat compiler warnings as errors (CI)" OFF)
+option(TRACTION_FUZZ "Build the libFuzzer targets in fuzz/ (clang only, with ASan/UBSan; scripts/fuzz.sh)" OFF)
 
 if(TRACTION_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(TRACTION_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "TRACTION_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  # Coverage for the fuzzer and the sanitizers in every library the targets link.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -53,6 +64,9 @@ if(TRACTION_BUILD_TESTS)
 endif()
 if(TRACTION_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
+endif()
+if(TRACTION_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 # ---- install and the exported package -------------------------------------

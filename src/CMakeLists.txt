@@ -29,8 +29,10 @@ target_link_libraries(traction_core INTERFACE traction::model traction::mechanic
 install(TARGETS traction_core EXPORT tractionTargets)
 
 # -- on top of the core --
-# sweep: grids of trials, their keys and records, durable resumable runs.
-traction_add_layer(sweep DIRS sweep LAYERS model mechanics parse sim)
+# sweep: grids of trials (and the grid JSON file), their keys and records,
+# durable resumable runs. nlohmann-json reads the grid file (private).
+find_package(nlohmann_json 3 REQUIRED)
+traction_add_layer(sweep DIRS sweep LAYERS model mechanics parse sim PRIVATE_DEPS nlohmann_json::nlohmann_json)
 # analysis: calibration, the candidate effects, synthetic data and the
 # discrepancy workflow (analysis/discovery/); NLopt is its optimiser.
 find_package(NLopt REQUIRED)

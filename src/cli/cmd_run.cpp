@@ -4,6 +4,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/model_options.hpp"
+#include "report/atomic_file.hpp"
 #include "report/trial_output.hpp"
 #include "traction/parse/model_io.hpp"
 #include "traction/sim/trial.hpp"
@@ -23,6 +24,9 @@ int run(const RunOptions& o) {
   TrialSpec t;
   t.model = o.model.build();
   t.device = load_device(o.device);
+  // Outputs all or nothing, and checked writable before the run.
+  std::unique_ptr<report::StagedDirectory> out;
+  if (!o.out.empty()) out = std::make_unique<report::StagedDirectory>(o.out);
   t.angle = deg2rad(o.angle_deg);
   t.force = o.force;
   t.protocol = protocol_by_name(o.protocol);
@@ -34,9 +38,13 @@ int run(const RunOptions& o) {
                         std::to_string(int(o.angle_deg)) + " deg");
   const TrialResult r = run_trial(t, [&](double f, double ts) { progress(f, ts); });
   for (const auto& w : r.warnings) std::cerr << "traction: warning: " << w << "\n";
-  if (!o.out.empty()) report::write_trial_outputs(o.out, *t.model, r);
+  if (out) {
+    report::write_trial_outputs(out->path(), *t.model, r);
+    out->commit();
+  }
   if (o.json) {
-    std::cout << report::summary_json(r).dump(2) << "\n";
+    std::cout << report::summary_json(r).dump(2, ' ', false, nlohmann::json::error_handler_t::replace)
+              << "\n";
   } else {
     std::printf("%s on %s, %s at %.1f deg, %.1f N, protocol %s, %d substeps per %.5f s step\n",
                 r.model.c_str(), r.engine.c_str(), r.device.c_str(), o.angle_deg, o.force, r.protocol.c_str(),
@@ -65,13 +73,19 @@ void add_run_command(CLI::App& app, int& rc) {
   CLI::App* c = app.add_subcommand("run", "run one traction trial");
   o->model.add_to(*c);
   c->add_option("--device", o->device, "device name (sitting, inclined) or file")->capture_default_str();
-  c->add_option("--angle", o->angle_deg, "traction angle, deg")->capture_default_str();
-  c->add_option("--force", o->force, "traction force, N")->capture_default_str();
+  c->add_option("--angle", o->angle_deg, "traction angle, deg")
+      ->capture_default_str()
+      ->check(plausible_number("--angle", Quantity::traction_angle, deg2rad(1.0)));
+  c->add_option("--force", o->force, "traction force, N")
+      ->capture_default_str()
+      ->check(plausible_number("--force", Quantity::traction_force));
   c->add_option("--engine", o->engine, "physics engine (bullet, ode)")->capture_default_str();
   c->add_option("--protocol", o->protocol, "ch45 (10 s ramp, 5 s hold), ch3 (60 s ramp), intermittent")
       ->capture_default_str();
-  c->add_option("--dt", o->dt, "time step, s (default: the protocol's, 1/360)");
-  c->add_option("--substeps", o->substeps, "internal steps per time step (default: the engine's choice)");
+  c->add_option("--dt", o->dt, "time step, s (default: the protocol's, 1/360)")
+      ->check(plausible_number("--dt", Quantity::time_step));
+  c->add_option("--substeps", o->substeps, "internal steps per time step (default: the engine's choice)")
+      ->check(whole_number("--substeps", 0, 100000));
   c->add_option("--out", o->out, "directory for summary.json, series.csv and the figures");
   c->add_flag("--json", o->json, "print the summary as JSON on stdout");
   c->add_flag("--allow-out-of-range", o->allow_out_of_range, "run outside the device's angle/force ranges");

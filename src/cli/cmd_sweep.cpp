@@ -8,18 +8,16 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <set>
 #include <stdexcept>
 
+#include "cli/model_options.hpp"
 #include "cli/registry.hpp"
 #include "traction/sweep/sweep.hpp"
 
 namespace traction::cli {
 
 namespace {
-
-using nlohmann::json;
 
 std::atomic<bool> g_stop{false};
 
@@ -28,139 +26,6 @@ extern "C" void on_signal(int sig) {
     std::signal(sig, SIG_DFL);
     std::raise(sig);
   }
-}
-
-[[noreturn]] void bad(const std::string& what) { throw std::invalid_argument("sweep grid: " + what); }
-
-/// A list from either a list or a single value.
-json as_list(const json& v) { return v.is_array() ? v : json::array({v}); }
-
-std::vector<std::string> strings(const json& v, const char* key) {
-  std::vector<std::string> out;
-  for (const auto& e : as_list(v)) {
-    if (!e.is_string()) bad(std::string("'") + key + "' must hold strings, got " + e.dump());
-    out.push_back(e.get<std::string>());
-  }
-  return out;
-}
-
-std::vector<double> numbers(const json& v, const char* key) {
-  std::vector<double> out;
-  for (const auto& e : as_list(v)) {
-    if (!e.is_number()) bad(std::string("'") + key + "' must hold numbers, got " + e.dump());
-    out.push_back(e.get<double>());
-  }
-  return out;
-}
-
-std::vector<std::pair<std::string, double>> assignments(const json& v, const char* what) {
-  if (!v.is_object()) bad(std::string(what) + " must be an object of NAME: NUMBER, got " + v.dump());
-  std::vector<std::pair<std::string, double>> out;
-  for (const auto& [k, x] : v.items()) {  // sorted by name: a canonical order
-    if (!x.is_number()) bad(std::string(what) + " '" + k + "' must be a number, got " + x.dump());
-    out.emplace_back(k, x.get<double>());
-  }
-  return out;
-}
-
-Protocol protocol_from(const json& v) {
-  if (v.is_string()) return protocol_by_name(v.get<std::string>());
-  if (!v.is_object()) bad("a protocol is a name or an object, got " + v.dump());
-  Protocol p = protocol_by_name(v.value("base", std::string("ch45")));
-  p.name = v.value("name", p.name);
-  for (const auto& [k, x] : v.items()) {
-    if (k == "base" || k == "name") continue;
-    if (!x.is_number()) bad("protocol field '" + k + "' must be a number");
-    const double d = x.get<double>();
-    if (k == "dt_s")
-      p.dt = d;
-    else if (k == "settle_s")
-      p.settle_s = d;
-    else if (k == "settle_max_s")
-      p.settle_max_s = d;
-    else if (k == "rest_speed_m_s")
-      p.rest_speed = d;
-    else if (k == "baseline_window_s")
-      p.baseline_window_s = d;
-    else if (k == "measure_window_s")
-      p.measure_window_s = d;
-    else if (k == "ramp_s")
-      p.profile.ramp_s = d;
-    else if (k == "hold_s")
-      p.profile.hold_s = d;
-    else if (k == "on_s")
-      p.profile.on_s = d;
-    else if (k == "period_s")
-      p.profile.period_s = d;
-    else if (k == "cycles")
-      p.profile.cycles = static_cast<int>(d);
-    else
-      bad("unknown protocol field '" + k +
-          "' (known: base, name, dt_s, settle_s, settle_max_s, rest_speed_m_s, "
-          "baseline_window_s, "
-          "measure_window_s, ramp_s, hold_s, on_s, period_s, cycles)");
-  }
-  if (!(p.dt > 0)) bad("protocol '" + p.name + "': dt_s must be > 0");
-  return p;
-}
-
-SweepGrid read_grid(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot read grid file '" + path + "'");
-  json j;
-  try {
-    j = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw std::runtime_error("grid file '" + path + "': " + e.what());
-  }
-  if (!j.is_object()) bad("the file must hold one JSON object");
-  SweepGrid g;
-  for (const auto& [k, v] : j.items()) {
-    if (k == "models")
-      g.models = strings(v, "models");
-    else if (k == "devices")
-      g.devices = strings(v, "devices");
-    else if (k == "engines")
-      g.engines = strings(v, "engines");
-    else if (k == "angles_deg")
-      g.angles_deg = numbers(v, "angles_deg");
-    else if (k == "forces_N")
-      g.forces_N = numbers(v, "forces_N");
-    else if (k == "protocols" || k == "protocol") {
-      g.protocols.clear();
-      for (const auto& p : as_list(v)) g.protocols.push_back(protocol_from(p));
-    } else if (k == "scales") {
-      g.variants.clear();
-      for (const auto& s : as_list(v)) g.variants.push_back({assignments(s, "a scale"), {}});
-    } else if (k == "parameters") {
-      g.variants.clear();
-      for (const auto& s : as_list(v)) {
-        if (!s.is_object()) bad("'parameters' holds objects {\"scale\": {...}, \"set\": {...}}");
-        ParameterVariant pv;
-        for (const auto& [pk, pvv] : s.items()) {
-          if (pk == "scale")
-            pv.scales = assignments(pvv, "a scale");
-          else if (pk == "set")
-            pv.sets = assignments(pvv, "a set");
-          else
-            bad("unknown field '" + pk + "' in a parameter variant (known: scale, set)");
-        }
-        g.variants.push_back(pv);
-      }
-    } else if (k == "substeps") {
-      if (!v.is_number_integer()) bad("'substeps' must be an integer");
-      g.substeps = v.get<int>();
-    } else if (k == "allow_out_of_range") {
-      if (!v.is_boolean()) bad("'allow_out_of_range' must be true or false");
-      g.allow_out_of_range = v.get<bool>();
-    } else if (k == "description" || k == "comment") {
-    } else {
-      bad("unknown field '" + k +
-          "' (known: models, scales, parameters, devices, angles_deg, forces_N, "
-          "protocols, engines, substeps, allow_out_of_range, description)");
-    }
-  }
-  return g;
 }
 
 std::string clock(double s) {
@@ -215,7 +80,7 @@ struct SweepCliOptions {
 };
 
 int run(const SweepCliOptions& o) {
-  const auto trials = expand_grid(read_grid(o.grid));
+  const auto trials = expand_grid(read_sweep_grid(o.grid));
   if (o.list) {
     for (const auto& t : trials)
       std::printf("%s  %s %s %g deg %g N %s %s %s\n", sweep_key(t).c_str(), t.spec.model->name().c_str(),
@@ -261,6 +126,7 @@ void add_sweep_command(CLI::App& app, const CommandContext& ctx) {
   c->add_option("--out", o->out, "result directory (trials/, results.csv, timing.csv)")
       ->capture_default_str();
   c->add_option("--jobs,-j", o->jobs, "worker threads (0: one per core; results do not depend on it)")
+      ->check(whole_number("--jobs", 0, 1024))
       ->capture_default_str();
   c->add_flag("--list", o->list, "print the grid's trials and their keys, run nothing");
   c->add_flag("--quiet,-q", o->quiet, "no progress bar");

@@ -2,19 +2,83 @@
 
 #include <unistd.h>
 
+#include <cctype>
+#include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
 #include "traction/parse/model_io.hpp"
 
 namespace traction::cli {
 
+bool parse_decimal(const std::string& text, double& v) {
+  if (text.empty() || text.size() > 64) return false;
+  for (const char ch : text)  // no hex, no "inf"/"nan", no spaces
+    if (!(std::isdigit(static_cast<unsigned char>(ch)) || ch == '.' || ch == '-' || ch == '+' || ch == 'e' ||
+          ch == 'E'))
+      return false;
+  char* end = nullptr;
+  errno = 0;
+  v = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size()) return false;
+  if (errno == ERANGE && std::abs(v) > 1.0) return false;  // overflow; underflow is a (tiny) number
+  return std::isfinite(v);
+}
+
+CLI::Validator plausible_number(const std::string& option, Quantity q, double to_si) {
+  return CLI::Validator(
+      [option, q, to_si](std::string& text) -> std::string {
+        double v = 0;
+        if (!parse_decimal(text, v))
+          throw OptionValueError(option + ": '" + text + "' is not a decimal number (accepted range " +
+                                 plausible_range_text(q) + ")");
+        if (const std::string e = plausibility_error(q, v * to_si); !e.empty())
+          throw OptionValueError(option + ": " + e);
+        return "";
+      },
+      plausible_range_text(q), "plausible");
+}
+
+CLI::Validator whole_number(const std::string& option, long lo, long hi) {
+  return CLI::Validator(
+      [option, lo, hi](std::string& text) -> std::string {
+        double v = 0;
+        const std::string range = "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+        if (!parse_decimal(text, v) || v != std::floor(v) || text.find_first_of(".eE") != std::string::npos)
+          throw OptionValueError(option + ": '" + text + "' is not a whole number (accepted range " + range +
+                                 ")");
+        if (v < lo || v > hi)
+          throw OptionValueError(option + ": " + text + " is outside the accepted range " + range);
+        return "";
+      },
+      "INT in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]", "whole");
+}
+
+CLI::Validator scale_assignment() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        try {
+          const auto [g, f] = split_assignment(text, "--scale");
+          if (const std::string e = plausibility_error(Quantity::scale_factor, f, "group '" + g + "'");
+              !e.empty())
+            throw OptionValueError("--scale " + e);
+        } catch (const std::invalid_argument& e) {
+          throw OptionValueError(e.what());
+        }
+        return "";
+      },
+      "GROUP=FACTOR", "scale");
+}
+
 void ModelOptions::add_to(CLI::App& app) {
   app.add_option("--model", model, "model name (e.g. model2) or file")->capture_default_str();
   app.add_option("--scale", scales,
                  "scale a parameter group, GROUP=FACTOR (rotational, axial, tension, "
-                 "compression, shear, ligament, hip, all_disc); repeatable");
+                 "compression, shear, ligament, hip, all_disc); repeatable")
+      ->check(scale_assignment());
   app.add_option("--set", sets,
                  "set a named parameter in SI units, NAME=VALUE (e.g. hip.theta.k=3); repeatable");
 }
@@ -24,15 +88,9 @@ std::pair<std::string, double> split_assignment(const std::string& text, const s
   if (eq == std::string::npos || eq == 0)
     throw std::invalid_argument(option + " expects NAME=VALUE, got '" + text + "'");
   const std::string name = text.substr(0, eq), value = text.substr(eq + 1);
-  std::size_t used = 0;
   double v = 0;
-  try {
-    v = std::stod(value, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != value.size() || value.empty())
-    throw std::invalid_argument(option + " " + name + ": '" + value + "' is not a number");
+  if (!parse_decimal(value, v))
+    throw std::invalid_argument(option + " " + name + ": '" + value + "' is not a decimal number");
   return {name, v};
 }
 

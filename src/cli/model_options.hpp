@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "traction/model/model.hpp"
+#include "traction/model/plausibility.hpp"
 
 namespace traction::cli {
 
@@ -20,6 +21,24 @@ struct ModelOptions {
 
 /// Splits "A=B" into A and the number B; throws std::invalid_argument naming the option.
 std::pair<std::string, double> split_assignment(const std::string& text, const std::string& option);
+
+/// An invalid option value: a usage error (exit code 2), thrown while the
+/// command line is parsed, before anything is read or run.
+struct OptionValueError : CLI::ParseError {
+  explicit OptionValueError(const std::string& msg) : CLI::ParseError("OptionValueError", msg, 2) {}
+};
+
+/// A decimal number, the whole text ("0x94", "", "1.5x" are not); underflow
+/// to a subnormal or 0 is a number (its range is checked by the caller).
+bool parse_decimal(const std::string& text, double& v);
+
+/// Validator: a decimal number inside `q`'s plausibility range, the option's
+/// value in its own unit times `to_si` (e.g. deg -> rad). Throws OptionValueError.
+CLI::Validator plausible_number(const std::string& option, Quantity q, double to_si = 1.0);
+/// Validator: a whole number in [lo, hi]. Throws OptionValueError.
+CLI::Validator whole_number(const std::string& option, long lo, long hi);
+/// Validator for --scale GROUP=FACTOR: syntax and the factor's range.
+CLI::Validator scale_assignment();
 
 /// A progress line on stderr, shown once a run has taken longer than a second.
 class ProgressLine {

@@ -3,6 +3,8 @@
 #pragma once
 #include <CLI/CLI.hpp>
 
+#include "cli/model_options.hpp"
+
 namespace traction::cli {
 
 /// Adds --model, --engine, --protocol, --angles, --force, --data, --out and
@@ -16,15 +18,20 @@ void add_study_options(CLI::App* s, O& o) {
   if constexpr (requires { o.protocol; })
     s->add_option("--protocol", o.protocol, "protocol")->capture_default_str();
   if constexpr (requires { o.angles_deg; })
-    s->add_option("--angles", o.angles_deg, "traction angles, deg")->capture_default_str();
+    s->add_option("--angles", o.angles_deg, "traction angles, deg")
+        ->capture_default_str()
+        ->check(plausible_number("--angles", Quantity::traction_angle, deg2rad(1.0)));
   if constexpr (requires { o.force; })
-    s->add_option("--force", o.force, "traction force, N")->capture_default_str();
+    s->add_option("--force", o.force, "traction force, N")
+        ->capture_default_str()
+        ->check(plausible_number("--force", Quantity::traction_force));
   if constexpr (requires { o.data; })
     s->add_option("--data", o.data, "measured data CSV")->capture_default_str();
   if constexpr (requires { o.out; }) s->add_option("--out", o.out, "report directory")->capture_default_str();
   if constexpr (requires { o.jobs; })
     s->add_option("--jobs", o.jobs, "worker threads (0: one per core; results do not depend on it)")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(whole_number("--jobs", 0, 1024));
 }
 
 }  // namespace traction::cli

@@ -59,6 +59,10 @@ Model::Model(ModelSpec spec) : spec_(std::move(spec)) {
   for (int b = 0; b < nb; ++b)
     if (spec_.bodies[b].is_base) base_ = b;
   const int nj = joint_count();
+  body_ix_.reserve(nb);
+  for (int b = 0; b < nb; ++b) body_ix_.emplace(spec_.bodies[b].name, b);
+  joint_ix_.reserve(nj);
+  for (int j = 0; j < nj; ++j) joint_ix_.emplace(spec_.joints[j].name, j);
   joint_parent_.resize(nj);
   joint_child_.resize(nj);
   parent_joint_.assign(nb, -1);
@@ -67,16 +71,18 @@ Model::Model(ModelSpec spec) : spec_(std::move(spec)) {
     joint_child_[j] = body_index(spec_.joints[j].child);
     parent_joint_[joint_child_[j]] = j;
   }
-  // Topological order: breadth first from the base (validate() guarantees a tree).
+  // Topological order: breadth first from the base (validate() guarantees a
+  // tree), each body's joints in document order.
+  std::vector<std::vector<int>> children(nb);
+  for (int j = 0; j < nj; ++j) children[joint_parent_[j]].push_back(j);
   std::deque<int> open{base_};
   while (!open.empty()) {
     const int b = open.front();
     open.pop_front();
-    for (int j = 0; j < nj; ++j)
-      if (joint_parent_[j] == b) {
-        joint_order_.push_back(j);
-        open.push_back(joint_child_[j]);
-      }
+    for (const int j : children[b]) {
+      joint_order_.push_back(j);
+      open.push_back(joint_child_[j]);
+    }
   }
   dof_law_.resize(nj);
   for (int j = 0; j < nj; ++j)
@@ -111,15 +117,13 @@ Model::Model(ModelSpec spec) : spec_(std::move(spec)) {
 }
 
 int Model::body_index(const std::string& name) const {
-  for (int b = 0; b < body_count(); ++b)
-    if (spec_.bodies[b].name == name) return b;
-  return -1;
+  const auto it = body_ix_.find(name);
+  return it == body_ix_.end() ? -1 : it->second;
 }
 
 int Model::joint_index(const std::string& name) const {
-  for (int j = 0; j < joint_count(); ++j)
-    if (spec_.joints[j].name == name) return j;
-  return -1;
+  const auto it = joint_ix_.find(name);
+  return it == joint_ix_.end() ? -1 : it->second;
 }
 
 Vec2 Model::anchor_in_parent(int j) const { return to_body(joint_parent_[j], spec_.joints[j].anchor_ref); }

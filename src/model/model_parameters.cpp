@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "traction/model/model.hpp"
+#include "traction/model/plausibility.hpp"
 
 namespace traction {
 
@@ -53,6 +54,9 @@ void scale_group(ModelSpec& spec, const std::string& group, double factor) {
     m << "scale factor for group '" << group << "' must be > 0, got " << factor;
     throw std::invalid_argument(m.str());
   }
+  if (const std::string e = plausibility_error(Quantity::scale_factor, factor, "group '" + group + "'");
+      !e.empty())
+    throw std::invalid_argument(e);
   if (group == "rotational")
     scale_spine_dof(spec, Dof::theta, factor);
   else if (group == "axial")
@@ -175,6 +179,34 @@ void set_parameter(ModelSpec& spec, const std::string& name, double value) {
   for (Dof d : kAllDofs)
     if (mid == dof_name(d)) return set_law_param(j->dof(d), name, param, value);
   unknown(name, "DOF must be shear, axial or theta");
+}
+
+std::optional<Dimension> parameter_dimension(const ModelSpec& spec, const std::string& name) {
+  if (name == "halter.chin_fraction") return Dimension::dimensionless;
+  const auto dot1 = name.find('.');
+  if (dot1 == std::string::npos) return std::nullopt;
+  const auto dot2 = name.find('.', dot1 + 1);
+  if (dot2 == std::string::npos) return std::nullopt;
+  const std::string head = name.substr(0, dot1), mid = name.substr(dot1 + 1, dot2 - dot1 - 1),
+                    param = name.substr(dot2 + 1);
+  if (head == "ligament") {
+    if (param == "k") return Dimension::lin_stiffness;
+    if (param == "c") return Dimension::lin_damping;
+    if (param == "slack") return Dimension::length;
+    return std::nullopt;
+  }
+  if (!const_cast<ModelSpec&>(spec).find_joint(head)) return std::nullopt;
+  for (Dof d : kAllDofs) {
+    if (mid != dof_name(d)) continue;
+    const bool rot = d == Dof::theta;
+    if (param == "k" || param == "k_pos" || param == "k_neg" || param == "rom_k_lo" || param == "rom_k_hi")
+      return rot ? Dimension::rot_stiffness : Dimension::lin_stiffness;
+    if (param == "c") return rot ? Dimension::rot_damping : Dimension::lin_damping;
+    if (param == "q0" || param == "rom_min" || param == "rom_max")
+      return rot ? Dimension::angle : Dimension::length;
+    if (param == "scale") return Dimension::dimensionless;
+  }
+  return std::nullopt;
 }
 
 }  // namespace traction

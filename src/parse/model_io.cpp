@@ -57,6 +57,12 @@ ModelSpec read_model_with_state(const std::string& path, Diagnostics& diags, con
                   "models extend each other in a cycle (" + join(st.extends_stack) + ")");
       return spec;
     }
+  if (st.extends_stack.size() >= kMaxExtendsDepth) {
+    diags.error({path, 0}, "extends",
+                "models extend each other more than " + std::to_string(kMaxExtendsDepth) +
+                    " levels deep (the limit); the chain starts at " + st.extends_stack.front());
+    return spec;
+  }
   st.extends_stack.push_back(key);
   const XmlContext ctx{path, &diags, opt.strict};
   tinyxml2::XMLDocument doc;

@@ -1,8 +1,10 @@
 // Device files (spec §6): one <device> element with the chair placement, the
 // pull, the allowed ranges and the contact planes.
 #include <cmath>
+#include <unordered_map>
 
 #include "model_io_xml.hpp"
+#include "traction/model/plausibility.hpp"
 
 namespace traction {
 namespace io {
@@ -54,10 +56,25 @@ void validate_device(const DeviceSpec& d, Diagnostics& out) {
   const std::string el = "device '" + d.name + "'";
   auto bad = [&](const std::string& m) { out.error(d.loc, el, m); };
   if (d.name.empty()) bad("name is empty");
-  if (!(d.angle_min <= d.angle_max))
+  const auto plausible = [&](Quantity q, double v, const char* what) {
+    return check_plausible(q, v, d.loc, el, what, out);
+  };
+  bool limits_ok = plausible(Quantity::traction_angle, d.angle_min, "angle_min");
+  limits_ok &= plausible(Quantity::traction_angle, d.angle_max, "angle_max");
+  limits_ok &= plausible(Quantity::traction_force, d.force_min, "force_min");
+  limits_ok &= plausible(Quantity::traction_force, d.force_max, "force_max");
+  if (std::isfinite(d.vertex_ref.x()) && std::isfinite(d.vertex_ref.y()))
+    plausible(Quantity::position, d.vertex_ref.cwiseAbs().maxCoeff(), "chair vertex");
+  if (std::isfinite(d.pulley_distance)) plausible(Quantity::position, d.pulley_distance, "pulley_distance");
+  if (std::isfinite(d.extra_recline)) plausible(Quantity::rot_offset, d.extra_recline, "extra_recline");
+  if (std::isfinite(d.pull_extra_rotation))
+    plausible(Quantity::rot_offset, d.pull_extra_rotation, "extra_rotation");
+  if (!limits_ok) {
+    // the order checks below would only repeat a non-finite or absurd bound
+  } else if (!(d.angle_min <= d.angle_max))
     bad("angle_min " + format_quantity(d.angle_min, Dimension::angle) + " is above angle_max " +
         format_quantity(d.angle_max, Dimension::angle));
-  if (!(d.force_min >= 0 && d.force_min <= d.force_max))
+  if (limits_ok && !(d.force_min >= 0 && d.force_min <= d.force_max))
     bad("forces must satisfy 0 <= force_min <= force_max, got " +
         format_quantity(d.force_min, Dimension::force) + " and " +
         format_quantity(d.force_max, Dimension::force));
@@ -66,13 +83,22 @@ void validate_device(const DeviceSpec& d, Diagnostics& out) {
         format_quantity(d.pulley_distance, Dimension::length));
   if (!std::isfinite(d.extra_recline) || !std::isfinite(d.pull_extra_rotation))
     bad("extra_recline and extra_rotation must be finite");
+  std::unordered_map<std::string, std::size_t> first;
   for (std::size_t i = 0; i < d.planes.size(); ++i) {
     const PlaneSpec& p = d.planes[i];
     const std::string pl = "plane '" + p.name + "'";
     if (p.name.empty()) out.error(p.loc, pl, "name is empty");
-    for (std::size_t k = 0; k < i; ++k)
-      if (d.planes[k].name == p.name)
-        out.error(p.loc, pl, "name is used twice (also line " + std::to_string(d.planes[k].loc.line) + ")");
+    if (const auto [it, fresh] = first.emplace(p.name, i); !fresh)
+      out.error(p.loc, pl,
+                "name is used twice (also line " + std::to_string(d.planes[it->second].loc.line) + ")");
+    if (std::isfinite(p.point.x()) && std::isfinite(p.point.y()))
+      check_plausible(Quantity::position, p.point.cwiseAbs().maxCoeff(), p.loc, pl, "point", out);
+    if (std::isfinite(p.stiffness) && p.stiffness > 0)
+      check_plausible(Quantity::lin_stiffness, p.stiffness, p.loc, pl, "stiffness", out);
+    if (std::isfinite(p.damping) && p.damping >= 0)
+      check_plausible(Quantity::lin_damping, p.damping, p.loc, pl, "damping", out);
+    if (std::isfinite(p.friction) && p.friction >= 0)
+      check_plausible(Quantity::friction, p.friction, p.loc, pl, "friction", out);
     if (!(std::isfinite(p.stiffness) && p.stiffness > 0))
       out.error(p.loc, pl,
                 "stiffness must be > 0, got " + format_quantity(p.stiffness, Dimension::lin_stiffness));

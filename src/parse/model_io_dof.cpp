@@ -7,6 +7,8 @@
 
 #include "model_io_dof.hpp"
 
+#include "traction/model/plausibility.hpp"
+
 namespace traction::io {
 namespace {
 
@@ -197,20 +199,34 @@ void read_dof(const XmlContext& ctx, const tinyxml2::XMLElement* e, JointSpec& j
 }
 
 void read_joint(const XmlContext& ctx, const tinyxml2::XMLElement* e, ModelSpec& spec, const ReadState& st,
-                bool complete) {
+                bool complete, const std::unordered_map<std::string, std::size_t>* index) {
   Attrs a(ctx, e, "joint");
   const auto name = a.text("name", true);
   if (!name) return;
-  JointSpec* j = spec.find_joint(*name);
+  JointSpec* j = nullptr;
+  if (index) {
+    if (const auto it = index->find(*name); it != index->end()) j = &spec.joints[it->second];
+  } else {
+    j = spec.find_joint(*name);
+  }
   const std::string label = "joint '" + *name + "'";
   if (!j) {
     std::vector<std::string> known;
-    for (const auto& x : spec.joints) known.push_back(x.name);
+    for (const auto& x : spec.joints) {
+      if (known.size() == 20) {
+        known.push_back("... (" + std::to_string(spec.joints.size()) + " in all)");
+        break;
+      }
+      known.push_back(x.name);
+    }
     ctx.diags->error(a.loc(), label, "no such joint in the model (joints: " + join(known) + ")");
     return;
   }
   if (auto g = a.text("group", false)) j->group = *g;
-  if (auto shift = a.point("anchor_shift", false)) j->anchor_ref += *shift;
+  if (auto shift = a.point("anchor_shift", false))
+    if (check_plausible(Quantity::anchor_shift, shift->norm(), a.loc(), label, "attribute 'anchor_shift'",
+                        *ctx.diags))
+      j->anchor_ref += *shift;
   check_children(ctx, e, label, {"dof"});
   std::set<std::string> seen;
   for (const auto* d = e->FirstChildElement("dof"); d; d = d->NextSiblingElement("dof")) {

@@ -2,8 +2,10 @@
 // sensors, contacts, the halter, parameters, and for a derived model its
 // <extends>, <scale> and <set>. See docs/model-file-reference.md.
 #include <cmath>
+#include <unordered_map>
 
 #include "model_io_dof.hpp"
+#include "traction/model/plausibility.hpp"
 
 namespace traction::io {
 namespace {
@@ -79,17 +81,30 @@ std::optional<Vec2> body_point(Attrs& a, const ModelSpec& spec, const std::strin
   return b ? Vec2(b->com_ref + *off) : *off;
 }
 
+/// Names of one list to their index, kept up to date as elements are added,
+/// so that reading n elements stays linear.
+struct NameIndex {
+  std::unordered_map<std::string, std::size_t> ix;
+  std::size_t indexed = 0;
+};
+
 template <class T>
-void put_named(std::vector<T>& v, T x) {
-  for (auto& old : v)
-    if (old.name == x.name) {
-      old = std::move(x);
-      return;
-    }  // a derived model replaces
+void put_named(std::vector<T>& v, T x, NameIndex& n) {
+  for (; n.indexed < v.size(); ++n.indexed) n.ix.emplace(v[n.indexed].name, n.indexed);
+  if (const auto it = n.ix.find(x.name); it != n.ix.end()) {
+    v[it->second] = std::move(x);  // a derived model replaces
+    return;
+  }
+  n.ix.emplace(x.name, v.size());
   v.push_back(std::move(x));
+  n.indexed = v.size();
 }
 
-void read_ligament(const XmlContext& ctx, const tinyxml2::XMLElement* e, ModelSpec& spec) {
+struct Indices {
+  NameIndex ligaments, sensors, contacts, parameters;
+};
+
+void read_ligament(const XmlContext& ctx, const tinyxml2::XMLElement* e, ModelSpec& spec, NameIndex& ix) {
   Attrs a(ctx, e, "ligament");
   LigamentSpec l;
   l.name = a.text("name", true).value_or("");
@@ -109,10 +124,10 @@ void read_ligament(const XmlContext& ctx, const tinyxml2::XMLElement* e, ModelSp
   l.stiffness = *k * scale.value_or(1.0);
   l.damping = *c;
   l.slack_length = slack;
-  put_named(spec.ligaments, std::move(l));
+  put_named(spec.ligaments, std::move(l), ix);
 }
 
-void read_sensor(const XmlContext& ctx, const tinyxml2::XMLElement* e, ModelSpec& spec) {
+void read_sensor(const XmlContext& ctx, const tinyxml2::XMLElement* e, ModelSpec& spec, NameIndex& ix) {
   Attrs a(ctx, e, "sensor");
   SegmentSensorSpec s;
   s.name = a.text("name", true).value_or("");
@@ -129,6 +144,14 @@ void read_sensor(const XmlContext& ctx, const tinyxml2::XMLElement* e, ModelSpec
       a.error("depth and heights must be > 0, got " + format_quantity(v, Dimension::length));
       return;
     }
+  bool plausible = true;
+  plausible &=
+      check_plausible(Quantity::segment_size, *D, a.loc(), a.label(), "attribute 'depth'", *ctx.diags);
+  plausible &= check_plausible(Quantity::segment_size, *hu, a.loc(), a.label(), "attribute 'upper_height'",
+                               *ctx.diags);
+  plausible &= check_plausible(Quantity::segment_size, *hl, a.loc(), a.label(), "attribute 'lower_height'",
+                               *ctx.diags);
+  if (!plausible) return;
   // Endplate corners (spec §3): (±D/2, -h_upper/2) on the upper vertebra,
   // (±D/2, +h_lower/2) on the lower one, from each body's centre.
   const BodySpec* u = spec.find_body(s.upper);
@@ -138,10 +161,10 @@ void read_sensor(const XmlContext& ctx, const tinyxml2::XMLElement* e, ModelSpec
   s.pi_ref = cu + Vec2(-*D / 2, -*hu / 2);
   s.as_ref = cl + Vec2(*D / 2, *hl / 2);
   s.ps_ref = cl + Vec2(-*D / 2, *hl / 2);
-  put_named(spec.sensors, std::move(s));
+  put_named(spec.sensors, std::move(s), ix);
 }
 
-void read_contact(const XmlContext& ctx, const tinyxml2::XMLElement* e, ModelSpec& spec) {
+void read_contact(const XmlContext& ctx, const tinyxml2::XMLElement* e, ModelSpec& spec, NameIndex& ix) {
   Attrs a(ctx, e, "contact");
   ContactPointSpec c;
   c.name = a.text("name", true).value_or("");
@@ -152,7 +175,7 @@ void read_contact(const XmlContext& ctx, const tinyxml2::XMLElement* e, ModelSpe
   check_children(ctx, e, "contact '" + c.name + "'", {});
   if (!a.ok()) return;
   c.point_ref = *p;
-  put_named(spec.contacts, std::move(c));
+  put_named(spec.contacts, std::move(c), ix);
 }
 
 void read_halter(const XmlContext& ctx, const tinyxml2::XMLElement* e, ModelSpec& spec) {
@@ -170,7 +193,7 @@ void read_halter(const XmlContext& ctx, const tinyxml2::XMLElement* e, ModelSpec
   spec.halter = h;
 }
 
-void read_parameter(const XmlContext& ctx, const tinyxml2::XMLElement* e, ModelSpec& spec) {
+void read_parameter(const XmlContext& ctx, const tinyxml2::XMLElement* e, ModelSpec& spec, NameIndex& ix) {
   Attrs a(ctx, e, "parameter");
   ParameterSpec p;
   p.name = a.text("name", true).value_or("");
@@ -181,7 +204,7 @@ void read_parameter(const XmlContext& ctx, const tinyxml2::XMLElement* e, ModelS
   if (!v) return;
   p.value = v->first;
   p.unit = si_unit(v->second);
-  put_named(spec.parameters, std::move(p));
+  put_named(spec.parameters, std::move(p), ix);
 }
 
 // ---- derived models ---------------------------------------------------------
@@ -201,10 +224,21 @@ void apply_scale(const XmlContext& ctx, const tinyxml2::XMLElement* e, ModelSpec
 void apply_set(const XmlContext& ctx, const tinyxml2::XMLElement* e, ModelSpec& spec) {
   Attrs a(ctx, e, "set");
   const auto name = a.text("name", true);
-  const auto v = a.any_quantity("value", true);
-  if (!name || !v) return;
+  if (!name) {
+    a.text("value", false);
+    return;
+  }
+  // The value needs a unit of the parameter's dimension ("700 N/mm" for a
+  // stiffness; a bare number only for a dimensionless parameter).
+  const auto dim = parameter_dimension(spec, *name);
+  std::optional<double> v;
+  if (dim)
+    v = a.quantity("value", *dim, true);
+  else if (const auto any = a.any_quantity("value", true))
+    v = any->first;  // an unknown name: set_parameter says which names exist
+  if (!v) return;
   try {
-    set_parameter(spec, *name, v->first);
+    set_parameter(spec, *name, *v);
   } catch (const std::exception& ex) {
     a.error("'" + *name + "': " + ex.what());
   }
@@ -259,23 +293,27 @@ void read_traction_element(const XmlContext& ctx, const tinyxml2::XMLElement* t,
   for (const auto* e = t->FirstChildElement("curve"); e; e = e->NextSiblingElement("curve"))
     read_curve(ctx, e, st);
   std::set<std::string> joints_seen;
+  Indices ix;
+  std::unordered_map<std::string, std::size_t> joint_ix;
+  joint_ix.reserve(spec.joints.size());
+  for (std::size_t i = 0; i < spec.joints.size(); ++i) joint_ix.emplace(spec.joints[i].name, i);
   for (const auto* e = t->FirstChildElement(); e; e = e->NextSiblingElement()) {
     const std::string n = e->Name();
     if (n == "description")
       spec.description = e->GetText() ? e->GetText() : "";
     else if (n == "joint") {
-      read_joint(ctx, e, spec, st, !derived);
+      read_joint(ctx, e, spec, st, !derived, &joint_ix);
       if (e->Attribute("name")) joints_seen.insert(e->Attribute("name"));
     } else if (n == "ligament")
-      read_ligament(ctx, e, spec);
+      read_ligament(ctx, e, spec, ix.ligaments);
     else if (n == "sensor")
-      read_sensor(ctx, e, spec);
+      read_sensor(ctx, e, spec, ix.sensors);
     else if (n == "contact")
-      read_contact(ctx, e, spec);
+      read_contact(ctx, e, spec, ix.contacts);
     else if (n == "halter")
       read_halter(ctx, e, spec);
     else if (n == "parameter")
-      read_parameter(ctx, e, spec);
+      read_parameter(ctx, e, spec, ix.parameters);
   }
   if (!derived)
     for (const auto& j : spec.joints)

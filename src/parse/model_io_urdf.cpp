@@ -15,6 +15,7 @@
 #include <mutex>
 #include <regex>
 #include <sstream>
+#include <unordered_map>
 
 #include "model_io_xml.hpp"
 
@@ -188,15 +189,18 @@ RawTree from_tinyxml(const XmlContext& ctx, const tinyxml2::XMLElement* robot) {
 }
 
 /// The line of the link or joint a urdfdom message names ("Joint [C45] ...").
-SourceLoc locate_message(const std::string& msg, const RawTree& t, const SourceLoc& fallback) {
+using Where = std::unordered_map<std::string, SourceLoc>;
+Where element_lines(const RawTree& t) {
+  Where where;
+  for (const auto& j : t.joints) where.emplace(j.name, j.loc);  // a joint's name wins over a link's
+  for (const auto& l : t.links) where.emplace(l.name, l.loc);
+  return where;
+}
+
+SourceLoc locate_message(const std::string& msg, const Where& where, const SourceLoc& fallback) {
   static const std::regex bracket(R"(\[([^\]]+)\])");
-  for (std::sregex_iterator it(msg.begin(), msg.end(), bracket), end; it != end; ++it) {
-    const std::string n = (*it)[1];
-    for (const auto& j : t.joints)
-      if (j.name == n) return j.loc;
-    for (const auto& l : t.links)
-      if (l.name == n) return l.loc;
-  }
+  for (std::sregex_iterator it(msg.begin(), msg.end(), bracket), end; it != end; ++it)
+    if (const auto w = where.find((*it)[1]); w != where.end()) return w->second;
   return fallback;
 }
 
@@ -209,7 +213,11 @@ bool is_zero(const V3& v) { return v.cwiseAbs().maxCoeff() < 1e-12; }
 std::map<std::string, V3> link_frames(const RawTree& t) {
   std::map<std::string, V3> frame;
   std::set<std::string> children;
-  for (const auto& j : t.joints) children.insert(j.child);
+  std::unordered_map<std::string, std::vector<const RawJoint*>> joints_of;  // by parent, document order
+  for (const auto& j : t.joints) {
+    children.insert(j.child);
+    joints_of[j.parent].push_back(&j);
+  }
   std::deque<std::string> open;
   for (const auto& l : t.links)
     if (!children.count(l.name)) {
@@ -219,10 +227,12 @@ std::map<std::string, V3> link_frames(const RawTree& t) {
   while (!open.empty()) {
     const std::string p = open.front();
     open.pop_front();
-    for (const auto& j : t.joints)
-      if (j.parent == p && !frame.count(j.child)) {
-        frame[j.child] = frame[p] + j.xyz;
-        open.push_back(j.child);
+    const auto it = joints_of.find(p);
+    if (it == joints_of.end()) continue;
+    for (const RawJoint* j : it->second)
+      if (!frame.count(j->child)) {
+        frame[j->child] = frame[p] + j->xyz;
+        open.push_back(j->child);
       }
   }
   return frame;
@@ -295,11 +305,20 @@ void convert(const XmlContext& ctx, const RawTree& t, ModelSpec& spec) {
 
 void read_urdf_part(const XmlContext& ctx, const tinyxml2::XMLElement* robot, const std::string& xml_text,
                     ModelSpec& spec) {
+  std::size_t links = 0;
+  for (const auto* e = robot->FirstChildElement("link"); e; e = e->NextSiblingElement("link")) ++links;
+  if (links > kMaxLinks) {
+    ctx.diags->error(ctx.loc(robot), "urdf",
+                     std::to_string(links) + " links: at most " + std::to_string(kMaxLinks) +
+                         " bodies in one model (the limit; the cervical models have 14)");
+    return;
+  }
   Capture cap;
   const auto model = parse_with_urdfdom(xml_text, cap);
   const RawTree t = model ? from_urdfdom(*model, ctx, robot) : from_tinyxml(ctx, robot);
+  const Where where = cap.messages.empty() ? Where{} : element_lines(t);
   for (const auto& [msg, level] : cap.messages) {
-    const SourceLoc l = locate_message(msg, t, ctx.loc(robot));
+    const SourceLoc l = locate_message(msg, where, ctx.loc(robot));
     if (level >= console_bridge::CONSOLE_BRIDGE_LOG_ERROR)
       ctx.diags->error(l, "urdf", msg);
     else

@@ -3,6 +3,10 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <sstream>
 
 namespace traction::io {
@@ -179,21 +183,176 @@ void check_version(Attrs& a) {
             "); this build of traction cannot read it");
 }
 
+namespace {
+
+/// The first byte offset where `t` is not valid UTF-8 (overlong forms,
+/// surrogates and code points above U+10FFFF are invalid), or npos.
+std::size_t invalid_utf8_at(const std::string& t) {
+  const auto* s = reinterpret_cast<const unsigned char*>(t.data());
+  const std::size_t n = t.size();
+  for (std::size_t i = 0; i < n;) {
+    const unsigned c = s[i];
+    if (c < 0x80) {
+      ++i;
+      continue;
+    }
+    std::size_t len = 0;
+    unsigned cp = 0;
+    if ((c & 0xE0) == 0xC0) {
+      len = 2;
+      cp = c & 0x1F;
+    } else if ((c & 0xF0) == 0xE0) {
+      len = 3;
+      cp = c & 0x0F;
+    } else if ((c & 0xF8) == 0xF0) {
+      len = 4;
+      cp = c & 0x07;
+    } else {
+      return i;
+    }
+    if (i + len > n) return i;
+    for (std::size_t k = 1; k < len; ++k) {
+      if ((s[i + k] & 0xC0) != 0x80) return i;
+      cp = (cp << 6) | (s[i + k] & 0x3F);
+    }
+    const unsigned min = len == 2 ? 0x80 : len == 3 ? 0x800 : 0x10000;
+    if (cp < min || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return i;
+    i += len;
+  }
+  return std::string::npos;
+}
+
+int line_at(const std::string& t, std::size_t pos) {
+  int line = 1;
+  for (std::size_t i = 0; i < pos && i < t.size(); ++i) line += t[i] == '\n';
+  return line;
+}
+
+/// An entity reference other than XML's five and character references: XML
+/// needs a DTD to define it, and tinyxml2 would keep it as text.
+std::optional<std::pair<std::size_t, std::string>> undefined_entity(const std::string& t) {
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    if (t.compare(i, 4, "<!--") == 0) {  // comments and CDATA hold text, not references
+      i = t.find("-->", i + 4);
+      if (i == std::string::npos) return std::nullopt;
+      continue;
+    }
+    if (t.compare(i, 9, "<![CDATA[") == 0) {
+      i = t.find("]]>", i + 9);
+      if (i == std::string::npos) return std::nullopt;
+      continue;
+    }
+    if (t[i] != '&') continue;
+    const std::size_t semi = t.find(';', i);
+    const std::string name = semi == std::string::npos || semi - i > 32 ? "" : t.substr(i + 1, semi - i - 1);
+    if (name == "amp" || name == "lt" || name == "gt" || name == "quot" || name == "apos") continue;
+    if (!name.empty() && name[0] == '#') continue;  // &#65; and &#x41; (tinyxml2 checks them)
+    return std::make_pair(
+        i, name.empty() ? t.substr(i, std::min<std::size_t>(12, t.size() - i)) : "&" + name + ";");
+  }
+  return std::nullopt;
+}
+
+/// tinyxml2's error codes in the project's words.
+std::string xml_error_text(tinyxml2::XMLError e) {
+  switch (e) {
+    case tinyxml2::XML_ERROR_EMPTY_DOCUMENT:
+      return "the file is empty (no XML element)";
+    case tinyxml2::XML_ERROR_PARSING_ELEMENT:
+      return "malformed element (a tag is not closed, or a name is not valid XML)";
+    case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE:
+      return "malformed attribute (values need quotes, and an attribute may appear once per element)";
+    case tinyxml2::XML_ERROR_PARSING_TEXT:
+      return "malformed text (a '<' or '&' that starts no tag or reference)";
+    case tinyxml2::XML_ERROR_PARSING_CDATA:
+      return "malformed CDATA section";
+    case tinyxml2::XML_ERROR_PARSING_COMMENT:
+      return "malformed or unclosed comment";
+    case tinyxml2::XML_ERROR_PARSING_DECLARATION:
+      return "malformed XML declaration";
+    case tinyxml2::XML_ERROR_PARSING_UNKNOWN:
+      return "malformed markup (<!...> that is neither a comment nor CDATA)";
+    case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT:
+      return "a closing tag does not match the element it closes";
+    case tinyxml2::XML_ELEMENT_DEPTH_EXCEEDED:
+      return "elements are nested too deeply";
+    default:
+      return "the file is not well-formed XML (an element is not closed or text follows the root)";
+  }
+}
+
+}  // namespace
+
 bool load_xml(const XmlContext& ctx, tinyxml2::XMLDocument& doc, const std::string& path) {
-  const tinyxml2::XMLError rc = doc.LoadFile(path.c_str());
-  if (rc == tinyxml2::XML_ERROR_FILE_NOT_FOUND || rc == tinyxml2::XML_ERROR_FILE_COULD_NOT_BE_OPENED) {
+  std::error_code ec;
+  const auto size = std::filesystem::file_size(path, ec);
+  std::ifstream in(path, std::ios::binary);
+  if (ec || !in) {
     ctx.diags->error({ctx.file, 0}, "", "cannot open file");
     return false;
   }
-  if (rc != tinyxml2::XML_SUCCESS) {
-    const char* what = doc.ErrorStr();
-    ctx.diags->error({ctx.file, doc.ErrorLineNum()}, "",
-                     std::string("malformed XML: ") + (what ? what : "parse error"));
+  if (size > kMaxFileBytes) {
+    ctx.diags->error({ctx.file, 0}, "",
+                     "the file has " + std::to_string(size) + " bytes; at most " +
+                         std::to_string(kMaxFileBytes) + " are read");
     return false;
   }
-  if (!doc.RootElement()) {
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (text.size() > kMaxFileBytes) {
+    ctx.diags->error({ctx.file, 0}, "", "the file has more than " + std::to_string(kMaxFileBytes) + " bytes");
+    return false;
+  }
+  if (const std::size_t bad = invalid_utf8_at(text); bad != std::string::npos) {
+    ctx.diags->error({ctx.file, line_at(text, bad)}, "",
+                     "the file is not valid UTF-8 (byte " + std::to_string(bad + 1) + "); save it as UTF-8");
+    return false;
+  }
+  const tinyxml2::XMLError rc = doc.Parse(text.data(), text.size());
+  if (rc != tinyxml2::XML_SUCCESS) {
+    ctx.diags->error({ctx.file, doc.ErrorLineNum()}, "", "malformed XML: " + xml_error_text(rc));
+    return false;
+  }
+  const auto* root = doc.RootElement();
+  if (!root) {
     ctx.diags->error({ctx.file, 0}, "", "no root element");
     return false;
+  }
+  if (const auto* second = root->NextSiblingElement()) {
+    ctx.diags->error(ctx.loc(second), "",
+                     "a second root element <" + std::string(second->Name()) + "> after <" + root->Name() +
+                         "> (line " + std::to_string(root->GetLineNum()) + "); an XML file has one root");
+    return false;
+  }
+  if (const auto ent = undefined_entity(text)) {
+    ctx.diags->error(
+        {ctx.file, line_at(text, ent->first)}, "",
+        "undefined entity '" + ent->second + "' (only &amp; &lt; &gt; &quot; &apos; and &#N; are defined)");
+    return false;
+  }
+  // Limits (as MuJoCo's and Drake's parsers have): element count and name
+  // lengths, walked without recursion.
+  std::size_t elements = 0;
+  std::vector<const tinyxml2::XMLElement*> todo{root};
+  while (!todo.empty()) {
+    const auto* e = todo.back();
+    todo.pop_back();
+    if (++elements > kMaxElements) {
+      ctx.diags->error(ctx.loc(e), "",
+                       "more than " + std::to_string(kMaxElements) + " elements in one file (the limit)");
+      return false;
+    }
+    for (const auto* a = e->FirstAttribute(); a; a = a->Next()) {
+      const std::size_t len = std::strlen(a->Value());
+      const bool is_name = std::strcmp(a->Name(), "name") == 0;
+      if (len > (is_name ? kMaxNameBytes : kMaxAttributeBytes)) {
+        ctx.diags->error(ctx.loc(e), "<" + std::string(e->Name()) + ">",
+                         "attribute '" + std::string(a->Name()) + "' has " + std::to_string(len) +
+                             " bytes; at most " +
+                             std::to_string(is_name ? kMaxNameBytes : kMaxAttributeBytes));
+        return false;
+      }
+    }
+    for (const auto* c = e->LastChildElement(); c; c = c->PreviousSiblingElement()) todo.push_back(c);
   }
   return true;
 }

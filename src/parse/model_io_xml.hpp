@@ -21,6 +21,14 @@ namespace traction::io {
 /// Versions of the <traction> and <device> formats this build reads.
 inline constexpr int kFormatVersion = 1;
 
+// Limits of what one read accepts (docs/model-file-reference.md, "Limits").
+inline constexpr std::size_t kMaxFileBytes = 64u << 20;  ///< 64 MiB per file
+inline constexpr std::size_t kMaxElements = 1000000;     ///< XML elements per file
+inline constexpr std::size_t kMaxNameBytes = 256;        ///< a 'name' attribute
+inline constexpr std::size_t kMaxAttributeBytes = 4096;  ///< any other attribute
+inline constexpr std::size_t kMaxExtendsDepth = 64;      ///< <extends> levels
+inline constexpr std::size_t kMaxLinks = 10000;          ///< URDF links (bodies) of one model
+
 /// What every reader of one file shares: where messages go and how strict to be.
 struct XmlContext {
   std::string file;

@@ -1,6 +1,5 @@
 #include "report/atomic_file.hpp"
 
-#include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -9,33 +8,64 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "traction/model/durable_file.hpp"
+
 namespace traction::report {
 
+namespace fs = std::filesystem;
+
 void write_file_atomic(const std::string& path, const std::string& content) {
-  namespace fs = std::filesystem;
   const fs::path target(path);
   if (target.has_parent_path()) fs::create_directories(target.parent_path());
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd < 0) throw std::runtime_error("cannot write '" + tmp + "': " + std::strerror(errno));
-  std::size_t done = 0;
-  while (done < content.size()) {
-    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
-    if (n < 0) {
-      const int e = errno;
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      throw std::runtime_error("cannot write '" + tmp + "': " + std::strerror(e));
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  ::fsync(fd);
-  ::close(fd);
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+  write_file_durable(path, content);
+}
+
+namespace {
+std::string parent_of(const std::string& dir) {
+  const fs::path p = fs::path(dir).lexically_normal();
+  const fs::path parent = (p.has_filename() ? p : p.parent_path()).parent_path();
+  return parent.empty() ? "." : parent.string();
+}
+std::string without_slash(std::string d) {
+  while (d.size() > 1 && d.back() == '/') d.pop_back();
+  return d;
+}
+}  // namespace
+
+StagedDirectory::StagedDirectory(std::string final_dir) : final_(without_slash(std::move(final_dir))) {
+  std::error_code ec;
+  if (fs::exists(final_, ec) && !fs::is_directory(final_, ec))
+    throw std::runtime_error("cannot write outputs to '" + final_ + "': it exists and is not a directory");
+  const std::string parent = parent_of(final_);
+  fs::create_directories(parent, ec);
+  if (ec) throw std::runtime_error("cannot create directory '" + parent + "': " + ec.message());
+  staging_ = final_ + ".tmp." + std::to_string(::getpid());
+  fs::remove_all(staging_, ec);
+  if (!fs::create_directory(staging_, ec) || ec)
+    throw std::runtime_error("cannot write outputs to '" + final_ + "': cannot create '" + staging_ +
+                             "': " + (ec ? ec.message() : std::string("it exists")));
+}
+
+StagedDirectory::~StagedDirectory() {
+  if (committed_) return;
+  std::error_code ec;
+  fs::remove_all(staging_, ec);
+}
+
+void StagedDirectory::commit() {
+  std::error_code ec;
+  const std::string old = final_ + ".old." + std::to_string(::getpid());
+  const bool had = fs::exists(final_, ec);
+  if (had && std::rename(final_.c_str(), old.c_str()) != 0)
+    throw std::runtime_error("cannot replace '" + final_ + "': " + std::strerror(errno));
+  if (std::rename(staging_.c_str(), final_.c_str()) != 0) {
     const int e = errno;
-    ::unlink(tmp.c_str());
-    throw std::runtime_error("cannot rename '" + tmp + "' to '" + path + "': " + std::strerror(e));
+    if (had) std::rename(old.c_str(), final_.c_str());
+    throw std::runtime_error("cannot rename '" + staging_ + "' to '" + final_ + "': " + std::strerror(e));
   }
+  committed_ = true;
+  fsync_directory(parent_of(final_));
+  if (had) fs::remove_all(old, ec);
 }
 
 }  // namespace traction::report

@@ -1,6 +1,8 @@
 // The trial runner (spec §6–§7).
 #include "traction/sim/trial.hpp"
 
+#include "traction/model/plausibility.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -61,8 +63,9 @@ void check_ranges(const TrialSpec& t, std::vector<std::string>& warnings) {
   const DeviceSpec& d = t.device;
   std::ostringstream msg;
   const double eps = 1e-9;
-  if (!std::isfinite(t.angle) || !std::isfinite(t.force) || t.force < 0)
-    throw std::invalid_argument("traction angle and force must be finite and the force >= 0");
+  for (const auto& e : {plausibility_error(Quantity::traction_angle, t.angle),
+                        plausibility_error(Quantity::traction_force, t.force)})
+    if (!e.empty()) throw std::invalid_argument(e);
   if (t.angle < d.angle_min - eps || t.angle > d.angle_max + eps)
     msg << "traction angle " << rad2deg(t.angle) << " deg is outside device '" << d.name << "' range ["
         << rad2deg(d.angle_min) << ", " << rad2deg(d.angle_max) << "] deg";
@@ -133,9 +136,41 @@ std::vector<Pose2> poses_of(const SimState& s) {
 
 }  // namespace
 
+void validate_protocol(const Protocol& p) {
+  const std::string where = "protocol '" + p.name + "': ";
+  auto need = [&](Quantity q, double v, const char* field) {
+    if (const std::string e = plausibility_error(q, v, field); !e.empty())
+      throw std::invalid_argument(where + e);
+  };
+  need(Quantity::time_step, p.dt, "dt");
+  need(Quantity::protocol_time, p.settle_s, "settle_s");
+  need(Quantity::protocol_time, p.settle_max_s, "settle_max_s");
+  need(Quantity::protocol_time, p.baseline_window_s, "baseline_window_s");
+  need(Quantity::protocol_time, p.measure_window_s, "measure_window_s");
+  need(Quantity::rest_speed, p.rest_speed, "rest_speed");
+  if (p.profile.kind == LoadProfile::Kind::ramp_hold) {
+    need(Quantity::protocol_time, p.profile.ramp_s, "ramp_s");
+    need(Quantity::protocol_time, p.profile.hold_s, "hold_s");
+  } else {
+    need(Quantity::protocol_time, p.profile.on_s, "on_s");
+    need(Quantity::protocol_time, p.profile.period_s, "period_s");
+    need(Quantity::cycles, p.profile.cycles, "cycles");
+  }
+  const double duration = p.profile.duration();
+  need(Quantity::protocol_time, duration, "total traction time");
+  const double steps = (std::max(p.settle_s, p.settle_max_s) + duration) / p.dt;
+  if (!(steps <= kMaxTrialSteps)) {
+    std::ostringstream m;
+    m << where << "settling and traction need " << steps << " steps of " << p.dt << " s; at most "
+      << kMaxTrialSteps << " (use a larger time step or shorter times)";
+    throw std::invalid_argument(m.str());
+  }
+}
+
 TrialResult run_trial(const TrialSpec& spec, const ProgressFn& progress) {
   const auto wall0 = std::chrono::steady_clock::now();
   if (!spec.model) throw std::invalid_argument("run_trial: no model");
+  validate_protocol(spec.protocol);
   const Model& m = *spec.model;
   TrialResult r;
   check_ranges(spec, r.warnings);

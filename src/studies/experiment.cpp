@@ -41,6 +41,14 @@ ExperimentResults run_experiment_trials(const ExperimentStudyOptions& o,
     for (const auto& d : o.devices)
       for (double a : o.angles_deg)
         if (p.device == d && std::abs(p.angle_deg - a) < 1e-9) res.points.push_back(p);
+  if (res.points.empty()) {
+    std::string devs, angles;
+    for (const auto& d : o.devices) devs += (devs.empty() ? "" : ", ") + d;
+    for (double a : o.angles_deg) angles += (angles.empty() ? "" : ", ") + std::to_string(a).substr(0, 5);
+    throw std::invalid_argument("nothing to compare: '" + data.file +
+                                "' has no per-segment row for the devices (" + devs + ") at the angles (" +
+                                angles + ") deg");
+  }
   const Protocol protocol = o.use_override ? o.protocol_override : protocol_by_name(o.protocol);
   std::vector<TrialSpec> trials;
   for (const auto& name : o.models) {

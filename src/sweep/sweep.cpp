@@ -12,12 +12,16 @@
 #include <cstring>
 #include <exception>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
 #include "sweep_internal.hpp"
+#include "traction/model/durable_file.hpp"
 #include "traction/sweep/sweep.hpp"
 
 namespace traction {
@@ -51,53 +55,23 @@ class DirLock {
   int fd_ = -1;
 };
 
-void fsync_dir(const std::string& dir) {
-  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd < 0) sys_fail("cannot open directory", dir);
-  ::fsync(fd);
-  ::close(fd);
-}
-
-/// Temporary file in the same directory, fsync, rename, fsync the directory:
-/// after a crash the file is either absent or complete (and on disk).
+/// The library's durable writer (durable_file.hpp) for a file of `dir`.
 void write_durable(const std::string& dir, const std::string& name, const std::string& content) {
-  static std::atomic<unsigned> counter{0};
-  const std::string path = dir + "/" + name;
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) sys_fail("cannot write", tmp);
-  for (std::size_t done = 0; done < content.size();) {
-    const ssize_t n = ::write(fd, content.data() + done, content.size() - done);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const int e = errno;
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      errno = e;
-      sys_fail("cannot write", tmp);
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
-    ::unlink(tmp.c_str());
-    sys_fail("cannot write", tmp);
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int e = errno;
-    ::unlink(tmp.c_str());
-    errno = e;
-    sys_fail("cannot rename into", path);
-  }
-  fsync_dir(dir);
+  write_file_durable(dir + "/" + name, content);
 }
 
 /// One line appended with a single write(2) (O_APPEND): lines of concurrent
 /// writers do not interleave; a crash can at worst cut the last one.
 void append_line(const std::string& path, const std::string& header, const std::string& line) {
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
   if (fd < 0) sys_fail("cannot open", path);
   std::string text = line;
-  if (::lseek(fd, 0, SEEK_END) == 0) text = header + text;
+  const off_t end = ::lseek(fd, 0, SEEK_END);
+  char last = '\n';
+  if (end == 0)
+    text = header + text;
+  else if (end > 0 && ::pread(fd, &last, 1, end - 1) == 1 && last != '\n')
+    text = "\n" + text;  // a line torn by a crash ends here; the new one starts on its own line
   const ssize_t n = ::write(fd, text.data(), text.size());
   ::close(fd);
   if (n != static_cast<ssize_t>(text.size())) sys_fail("cannot append to", path);
@@ -133,9 +107,15 @@ SweepSummary run_sweep(const std::vector<SweepTrial>& trials, const SweepOptions
   const double t0 = now_s();
   const std::string dir = opt.out_dir, tdir = opt.out_dir + "/trials";
   fs::create_directories(tdir);
-  DirLock lock(dir);
-  remove_stale_temporaries(tdir);
-  remove_stale_temporaries(dir);
+  // A finished sweep on read-only media can still be read: no lock, no
+  // clean-up, and an error only if something would have to be run or written.
+  const bool writable = ::access(dir.c_str(), W_OK) == 0 && ::access(tdir.c_str(), W_OK) == 0;
+  std::optional<DirLock> lock;
+  if (writable) {
+    lock.emplace(dir);
+    remove_stale_temporaries(tdir);
+    remove_stale_temporaries(dir);
+  }
   auto log = [&](const std::string& m) {
     if (opt.log) opt.log(m);
   };
@@ -170,6 +150,9 @@ SweepSummary run_sweep(const std::vector<SweepTrial>& trials, const SweepOptions
     }
     pending.push_back(i);
   }
+  if (!pending.empty() && !writable)
+    throw std::runtime_error("sweep directory '" + dir + "' is read-only and " +
+                             std::to_string(pending.size()) + " trial(s) of the grid have no result in it");
   // Longest first: the last trials to finish are short, so workers end together.
   std::stable_sort(pending.begin(), pending.end(),
                    [&](int a, int b) { return cost(trials[a].spec) > cost(trials[b].spec); });
@@ -271,9 +254,27 @@ SweepSummary run_sweep(const std::vector<SweepTrial>& trials, const SweepOptions
       ++missing;
   }
   if (!sum.cancelled && missing > sum.not_run) sum.not_run = missing;
+  const std::string csv = dir + "/results.csv";
   if (sum.complete() && opt.write_csv) {
-    write_durable(dir, "results.csv", sweep_results_csv(sum.records));
-    sum.csv_path = dir + "/results.csv";
+    const std::string text = sweep_results_csv(sum.records);
+    if (writable) {
+      write_durable(dir, "results.csv", text);
+      sum.csv_path = csv;
+    } else {
+      std::ifstream in(csv, std::ios::binary);
+      const std::string old((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+      if (old == text)
+        sum.csv_path = csv;
+      else
+        log("results.csv is missing or out of date and '" + dir + "' is read-only: not written");
+    }
+  } else if (writable && fs::exists(csv)) {
+    // An incomplete run: a results.csv of an earlier, different run would be
+    // taken for this one's.
+    fs::remove(csv);
+    fsync_directory(dir);
+    log("removed the previous results.csv: this run is incomplete (it is written when every trial has a "
+        "result)");
   }
   sum.elapsed_s = now_s() - t0;
   return sum;

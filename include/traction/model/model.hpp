@@ -13,11 +13,13 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "traction/model/diagnostics.hpp"
 #include "traction/model/force_laws.hpp"
 #include "traction/model/geometry.hpp"
+#include "traction/model/units.hpp"
 
 namespace traction {
 
@@ -154,6 +156,10 @@ std::vector<std::string> scale_group_names();
 ///   halter.chin_fraction
 /// Throws std::invalid_argument naming what exists when the name is unknown.
 void set_parameter(ModelSpec& spec, const std::string& name, double value);
+/// The dimension a named parameter's value has (e.g. "C45.axial.k_neg" ->
+/// linear stiffness, "C23.theta.q0" -> angle, "halter.chin_fraction" ->
+/// dimensionless); nullopt for a name set_parameter would not accept.
+std::optional<Dimension> parameter_dimension(const ModelSpec& spec, const std::string& name);
 
 /// The compiled, validated model. Immutable; share it as shared_ptr<const Model>.
 class Model {
@@ -219,6 +225,7 @@ class Model {
   ModelSpec spec_;
   int base_ = -1, halter_body_ = -1;
   std::vector<int> joint_parent_, joint_child_, joint_order_, parent_joint_;
+  std::unordered_map<std::string, int> body_ix_, joint_ix_;  // names to indices (compile is linear)
   std::vector<std::array<ForceLawPtr, 3>> dof_law_;
   std::vector<Ligament> ligaments_;
   std::vector<Sensor> sensors_;

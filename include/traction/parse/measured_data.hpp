@@ -1,6 +1,7 @@
 // Measured disc-space changes in the experiment CSV layout
 // (models/data/segment_changes.csv: position, side, segment, angle_deg, change_mm).
 #pragma once
+#include <istream>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,7 +27,12 @@ struct MeasuredData {
 
 /// Reads the CSV. Throws ModelError naming the file and line of every bad row
 /// (wrong column count, unknown side, non-numeric value).
+/// Also rejected: a row given twice (same position, side, segment, angle),
+/// an unknown segment, |change| > 100 mm, an implausible angle, invalid UTF-8,
+/// and a file with no data rows (nothing to compare). A UTF-8 BOM is skipped.
 MeasuredData read_measured_csv(const std::string& path);
+/// The same from a stream (`path` names it in messages).
+MeasuredData parse_measured_csv(std::istream& in, const std::string& path);
 
 /// Resolves a data file by name on the model search path ("segment_changes.csv"
 /// -> ".../models/data/segment_changes.csv"), or returns an existing path as is.

@@ -46,6 +46,12 @@ struct Protocol {
 /// "ch45" (Chapters 4–5: 10 s ramp, 5 s hold) or "ch3" (Chapter 3: 60 s ramp,
 /// 5 s hold [hold chosen]). Throws std::invalid_argument for other names.
 Protocol protocol_by_name(const std::string& name);
+/// Checks every time of `p` against the plausibility ranges (time step,
+/// protocol times, rest speed, cycles) and that the trial needs at most
+/// kMaxTrialSteps steps. Throws std::invalid_argument naming the field, its
+/// value and the accepted range. run_trial calls it before any simulation.
+void validate_protocol(const Protocol& p);
+inline constexpr double kMaxTrialSteps = 1e8;
 std::vector<std::string> protocol_names();
 /// A short ramp/hold protocol for tests, benchmarks and quick looks: ch45's
 /// step and rest speed, a fixed settle of `settle_s` (settle_max_s = settle_s),

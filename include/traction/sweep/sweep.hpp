@@ -161,4 +161,11 @@ struct SweepGrid {
 /// Tags: "parameters" (the variant's label).
 std::vector<SweepTrial> expand_grid(const SweepGrid& g);
 
+/// Reads a grid file (JSON; docs/sweep.md). Throws std::invalid_argument (a
+/// bad field, a duplicate key, an implausible protocol, angle or force) or
+/// std::runtime_error (an unreadable file), naming the file.
+SweepGrid read_sweep_grid(const std::string& path);
+/// The same from the file's text (`file` names it in messages).
+SweepGrid parse_sweep_grid(const std::string& text, const std::string& file);
+
 }  // namespace traction

@@ -1,6 +1,7 @@
 #include "ode_chain.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -255,10 +256,18 @@ void OdeMultibody::move_to(const Scene& scene) {
     const JointCoords jc = joint_coords(model_, chain.joint, s);
     for (const DofLink& link : chain.links) {
       const double ode = link.position(), core = jc[link.dof];
-      if (std::abs(ode - core) > 1e-9)
-        throw std::logic_error("ODE backend: joint '" + model_.joint(chain.joint).name + "' " +
-                               dof_name(link.dof) + ": ODE measures " + std::to_string(ode) + ", the core " +
-                               std::to_string(core) + " at the initial poses");
+      if (std::abs(ode - core) > 1e-9) {
+        const JointSpec& j = model_.joint(chain.joint);
+        char nums[160];
+        std::snprintf(nums, sizeof nums, "%.9g in ODE and %.9g in the core (difference %.3g)", ode, core,
+                      ode - core);
+        throw std::invalid_argument("the ODE engine cannot represent joint '" + j.name + "' (" + j.parent +
+                                    " -> " + j.child + "): its " + dof_name(link.dof) +
+                                    " coordinate at the initial pose is " + nums +
+                                    "; check the joint's anchor (origin, anchor_shift) and the two bodies' "
+                                    "centres of mass and masses (docs/model-file-reference.md, plausibility "
+                                    "ranges), or run on Bullet");
+      }
     }
   }
 }
