@@ -6,6 +6,7 @@
 #               including the two 64-trial ch3-sweep runs (several minutes)
 #     --build   build directory (default: build-bench next to the sources)
 #   DISCOVER_ARGS  arguments for timing `traction discover` (default: --jobs 2 --out <tmp>)
+#   MUJOCO_ARGS    arguments for traction_mujoco_compare (default: 5 s simulated, 5 repetitions)
 set -euo pipefail
 src=$(cd "$(dirname "$0")/.." && pwd)
 build="$src/build-bench"
@@ -22,8 +23,26 @@ cores=$(nproc)
 echo "building in $build ..." >&2
 cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=Release -DTRACTION_BUILD_BENCHMARKS=ON > "$build.cmake.log" 2>&1 ||
   { cat "$build.cmake.log" >&2; exit 1; }
-cmake --build "$build" -j"$cores" --target traction_bench traction > "$build.build.log" 2>&1 ||
+targets="traction_bench traction"
+mujoco=0
+if grep -q '^TRACTION_BENCH_MUJOCO:BOOL=ON' "$build/CMakeCache.txt"; then
+  targets="$targets traction_mujoco_compare"
+  mujoco=1
+fi
+# shellcheck disable=SC2086
+cmake --build "$build" -j"$cores" --target $targets > "$build.build.log" 2>&1 ||
   { tail -30 "$build.build.log" >&2; exit 1; }
+
+# Against MuJoCo (docs/performance.md): Bullet, ODE and a MuJoCo model of the
+# same size, cost per simulated second, ratios and the per-phase breakdown.
+if [ $mujoco -eq 1 ]; then
+  echo "running the MuJoCo comparison ..." >&2
+  "$build/benchmarks/traction_mujoco_compare" ${MUJOCO_ARGS:-}
+  echo
+else
+  echo "MuJoCo comparison: not built (TRACTION_BENCH_MUJOCO=OFF: libmujoco-dev not found)"
+  echo
+fi
 
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT

@@ -1,5 +1,7 @@
 // ForceModel: the joints' laws, ligaments, chair contacts and the halter.
 #include "traction/mechanics/loads.hpp"
+#include "traction/mechanics/stability.hpp"
+#include "traction/model/phase_timer.hpp"
 
 #include <Eigen/Dense>
 #include <cmath>
@@ -69,46 +71,61 @@ Vec2 ForceModel::pull_direction_W(const SimState& s) const {
 
 LoadSet ForceModel::evaluate(const SimState& s) const {
   LoadSet out;
-  const Model& m = *model_;
-  for (int j = 0; j < m.joint_count(); ++j) {
-    bool any = false;
-    for (Dof d : kAllDofs) any = any || m.dof_law(j, d);
-    if (!any) continue;
-    const JointCoords c = joint_coords(m, j, s);
-    for (Dof d : kAllDofs) {
-      const ForceLawPtr& law = m.dof_law(j, d);
-      if (!law) continue;
-      const int i = static_cast<int>(d);
-      out.dofs.push_back({j, d, c.q[i], c.qd[i], law->evaluate(c.q[i], c.qd[i])});
-    }
-  }
-  for (std::size_t i = 0; i < m.ligaments().size(); ++i) {
-    const auto& l = m.ligaments()[i];
-    const BodyState& A = s.bodies[l.a];
-    const BodyState& B = s.bodies[l.b];
-    LineLoad ll;
-    ll.index = static_cast<int>(i);
-    ll.body_a = l.a;
-    ll.body_b = l.b;
-    ll.pa_W = A.pose.to_world(l.pa);
-    ll.pb_W = B.pose.to_world(l.pb);
-    const Vec2 d = ll.pb_W - ll.pa_W;
-    ll.length = d.norm();
-    const Vec2 u = ll.length > 0 ? Vec2(d / ll.length) : Vec2(0, 0);
-    ll.rate = u.dot(B.point_velocity(l.pb) - A.point_velocity(l.pa));
-    ll.eval = l.law.evaluate(ll.length, ll.rate);
-    out.lines.push_back(ll);
-  }
-  contact_loads(s, out, nullptr, nullptr);
-  halter_loads(s, out);
+  evaluate(s, out);
   return out;
 }
 
+void ForceModel::evaluate(const SimState& s, LoadSet& out) const {
+  out.dofs.clear();
+  out.lines.clear();
+  out.points.clear();
+  const Model& m = *model_;
+  {
+    ScopedPhase timer(Phase::core_forces);
+    for (int j = 0; j < m.joint_count(); ++j) {
+      bool any = false;
+      for (Dof d : kAllDofs) any = any || m.dof_law(j, d);
+      if (!any) continue;
+      const JointCoords c = joint_coords(m, j, s);
+      for (Dof d : kAllDofs) {
+        const ForceLawPtr& law = m.dof_law(j, d);
+        if (!law) continue;
+        const int i = static_cast<int>(d);
+        out.dofs.push_back({j, d, c.q[i], c.qd[i], law->evaluate(c.q[i], c.qd[i])});
+      }
+    }
+    for (std::size_t i = 0; i < m.ligaments().size(); ++i) {
+      const auto& l = m.ligaments()[i];
+      const BodyState& A = s.bodies[l.a];
+      const BodyState& B = s.bodies[l.b];
+      LineLoad ll;
+      ll.index = static_cast<int>(i);
+      ll.body_a = l.a;
+      ll.body_b = l.b;
+      ll.pa_W = A.pose.to_world(l.pa);
+      ll.pb_W = B.pose.to_world(l.pb);
+      const Vec2 d = ll.pb_W - ll.pa_W;
+      ll.length = d.norm();
+      const Vec2 u = ll.length > 0 ? Vec2(d / ll.length) : Vec2(0, 0);
+      ll.rate = u.dot(B.point_velocity(l.pb) - A.point_velocity(l.pa));
+      ll.eval = l.law.evaluate(ll.length, ll.rate);
+      out.lines.push_back(ll);
+    }
+  }
+  {
+    ScopedPhase contacts(Phase::contacts);
+    contact_loads(s, out, nullptr, nullptr);
+  }
+  ScopedPhase timer(Phase::core_forces);
+  halter_loads(s, out);
+}
+
 void ForceModel::commit(const SimState& s, double /*h*/) {
-  LoadSet scratch;
-  std::vector<double> next = anchor_;
-  contact_loads(s, scratch, &next, &contact_state_);
-  anchor_ = std::move(next);
+  ScopedPhase timer(Phase::contacts);
+  commit_loads_.points.clear();
+  next_anchor_ = anchor_;
+  contact_loads(s, commit_loads_, &next_anchor_, &contact_state_);
+  anchor_.swap(next_anchor_);
 }
 
 // Contact of a body point with a chair plane (spec §6):
@@ -231,24 +248,6 @@ double StiffnessEstimate::max_step(double safety) const {
   return safety * h;
 }
 
-namespace {
-
-/// Largest tangent stiffness and damping a law shows over the span a trial can
-/// reach: |q| <= 0.2 rad for rotations, 5 mm for translations (beyond every
-/// range-of-motion bound of the shipped models, so their limits count).
-std::pair<double, double> stiffest(const ForceLaw& law, bool rotational) {
-  const double span = rotational ? 0.2 : 0.005;
-  double k = 0, c = 0;
-  for (int i = -200; i <= 200; ++i) {
-    const LawEval e = law.evaluate(span * i / 200.0, 0.0);
-    k = std::max(k, e.stiffness);
-    c = std::max(c, e.damping);
-  }
-  return {k, c};
-}
-
-}  // namespace
-
 StiffnessEstimate estimate_stiffness(const ForceModel& f, const SimState& s0) {
   // K = sum k_i J_i^T J_i and C = sum c_i J_i^T J_i over every element, with
   // J_i the gradient of the element's coordinate (joint DOF, ligament length,
@@ -293,7 +292,8 @@ StiffnessEstimate estimate_stiffness(const ForceModel& f, const SimState& s0) {
     for (Dof d : kAllDofs) {
       const ForceLawPtr& law = m.dof_law(j, d);
       if (!law) continue;
-      const auto [k, c] = stiffest(*law, d == Dof::theta);
+      const LawBounds lb = trial_span_bounds(*law, d == Dof::theta);
+      const double k = lb.stiffness, c = lb.damping;
       add({m.joint_parent(j), m.joint_child(j)}, k, c,
           [&](const SimState& s) { return joint_coords(m, j, s).q[static_cast<int>(d)]; });
     }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -357,6 +358,61 @@ std::string TensionOnlyLaw::describe(bool /*rotational: a line element is always
 ForceLawPtr TensionOnlyLaw::scaled(double k_scale, double c_scale) const {
   require_scales("tension-only law", k_scale, c_scale);
   return std::make_shared<TensionOnlyLaw>(k * k_scale, c * c_scale, L0);
+}
+
+// ---- stiffness and damping bounds (ForceLaw::bounds) ----
+
+LawBounds ForceLaw::bounds(double q_lo, double q_hi) const {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  if (!std::isfinite(q_lo) || !std::isfinite(q_hi)) return {kInf, kInf};
+  LawBounds b;
+  for (int i = 0; i <= 400; ++i) {
+    const LawEval e = evaluate(q_lo + (q_hi - q_lo) * i / 400.0, 0.0);
+    b.stiffness = std::max(b.stiffness, e.stiffness);
+    b.damping = std::max(b.damping, e.damping);
+  }
+  return b;
+}
+
+LawBounds LinearLaw::bounds(double, double) const { return {std::max(0.0, k), std::max(0.0, c)}; }
+
+LawBounds BilinearLaw::bounds(double q_lo, double q_hi) const {
+  // k_neg applies at q <= q0, k_pos above.
+  double k = 0.0;
+  if (q_lo <= q0) k = std::max(k, k_neg);
+  if (q_hi > q0) k = std::max(k, k_pos);
+  return {k, std::max(0.0, c)};
+}
+
+LawBounds CurveLaw::bounds(double q_lo, double q_hi) const {
+  // The segments the interval touches (the end ones extend to infinity).
+  double k = 0.0;
+  for (std::size_t i = segment(q_lo), last = segment(q_hi); i <= last; ++i)
+    k = std::max(k, scale * (m_[i + 1] - m_[i]) / (q_[i + 1] - q_[i]));
+  return {k, std::max(0.0, c)};
+}
+
+LawBounds RangeLimit::bounds(double q_lo, double q_hi) const {
+  LawBounds b;
+  if (q_lo < q_min) b = {std::max(b.stiffness, k_lo), std::max(b.damping, c_lo)};
+  if (q_hi > q_max) b = {std::max(b.stiffness, k_hi), std::max(b.damping, c_hi)};
+  return b;
+}
+
+LawBounds SumLaw::bounds(double q_lo, double q_hi) const {
+  LawBounds b;
+  for (const auto& p : parts_) {
+    const LawBounds e = p->bounds(q_lo, q_hi);
+    b.stiffness += e.stiffness;
+    b.damping += e.damping;
+  }
+  return b;
+}
+
+LawBounds TensionOnlyLaw::bounds(double q_lo, double q_hi) const {
+  (void)q_lo;
+  if (!(q_hi > L0)) return {};  // slack over the whole interval
+  return {std::max(0.0, k), std::max(0.0, c)};
 }
 
 }  // namespace traction

@@ -67,6 +67,9 @@ class ForceModel {
 
   /// All loads at state s. Does not change the ForceModel.
   LoadSet evaluate(const SimState& s) const;
+  /// The same into `out`, reusing its storage (no allocation once it has
+  /// grown): what the backends call every internal step.
+  void evaluate(const SimState& s, LoadSet& out) const;
   /// Advances the run state that is not in the bodies (friction anchors) after
   /// an integration step of length h that ended at state s. Backends call it
   /// once after every internal step.
@@ -89,6 +92,9 @@ class ForceModel {
   std::vector<int> contact_plane_;  ///< plane index per contact
   std::vector<double> anchor_;      ///< friction anchor, tangent coordinate per contact
   std::vector<ContactState> contact_state_;
+  // commit's scratch (kept to avoid allocating every step)
+  LoadSet commit_loads_;
+  std::vector<double> next_anchor_;
   void contact_loads(const SimState& s, LoadSet& out, std::vector<double>* new_anchor,
                      std::vector<ContactState>* states) const;
   void halter_loads(const SimState& s, LoadSet& out) const;

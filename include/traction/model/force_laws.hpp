@@ -28,10 +28,29 @@ struct LawEval {
   }
 };
 
+/// Largest tangent stiffness and damping of a law over an interval of q
+/// (ForceLaw::bounds). Both >= 0; +inf when a law cannot bound them.
+struct LawBounds {
+  double stiffness = 0.0;  ///< N/m or N·m/rad
+  double damping = 0.0;    ///< N·s/m or N·m·s/rad
+};
+
 class ForceLaw {
  public:
   virtual ~ForceLaw() = default;
   virtual LawEval evaluate(double q, double qd) const = 0;
+  /// Bounds of the law's tangent stiffness and damping over q in [q_lo, q_hi]
+  /// (either end may be infinite) and any rate. Contract: for every q in the
+  /// interval and every qd, evaluate(q, qd).stiffness <= bounds(q_lo, q_hi).stiffness
+  /// and evaluate(q, qd).damping <= bounds(q_lo, q_hi).damping, and both are >= 0.
+  /// The engines' stable-step rule (explicit_stable, traction/mechanics/stability.hpp)
+  /// uses them to choose implicit or explicit realisation, so a tight bound keeps
+  /// an element explicit where it can be. The laws here return the exact maximum
+  /// (SumLaw the sum of its parts'). The default samples evaluate() at 401 points
+  /// of a finite interval (exact for piecewise-constant stiffness only when the
+  /// pieces are wider than the spacing) and returns +inf on an infinite one: a law
+  /// with a closed form should override it.
+  virtual LawBounds bounds(double q_lo, double q_hi) const;
   /// Stored elastic energy, J. E(q0) = 0 at the law's rest point.
   virtual double energy(double q) const = 0;
   /// Short kind name: "linear", "bilinear", "curve", "rom-limit", "sum".
@@ -52,6 +71,7 @@ class LinearLaw final : public ForceLaw {
  public:
   LinearLaw(double k, double c, double q0 = 0.0);
   LawEval evaluate(double q, double qd) const override;
+  LawBounds bounds(double q_lo, double q_hi) const override;
   double energy(double q) const override;
   std::string kind() const override { return "linear"; }
   std::string describe(bool rotational) const override;
@@ -69,6 +89,7 @@ class BilinearLaw final : public ForceLaw {
  public:
   BilinearLaw(double k_pos, double k_neg, double c, double q0 = 0.0);
   LawEval evaluate(double q, double qd) const override;
+  LawBounds bounds(double q_lo, double q_hi) const override;
   double energy(double q) const override;
   std::string kind() const override { return "bilinear"; }
   std::string describe(bool rotational) const override;
@@ -89,6 +110,7 @@ class CurveLaw final : public ForceLaw {
  public:
   CurveLaw(std::vector<double> q, std::vector<double> moment, double c, double scale = 1.0);
   LawEval evaluate(double q, double qd) const override;
+  LawBounds bounds(double q_lo, double q_hi) const override;
   double energy(double q) const override;
   std::string kind() const override { return "curve"; }
   std::string describe(bool rotational) const override;
@@ -115,6 +137,7 @@ class RangeLimit final : public ForceLaw {
  public:
   RangeLimit(double q_min, double q_max, double k_lo, double k_hi, double c_lo, double c_hi);
   LawEval evaluate(double q, double qd) const override;
+  LawBounds bounds(double q_lo, double q_hi) const override;
   double energy(double q) const override;
   std::string kind() const override { return "rom-limit"; }
   std::string describe(bool rotational) const override;
@@ -127,6 +150,7 @@ class SumLaw final : public ForceLaw {
  public:
   explicit SumLaw(std::vector<ForceLawPtr> parts);
   LawEval evaluate(double q, double qd) const override;
+  LawBounds bounds(double q_lo, double q_hi) const override;
   double energy(double q) const override;
   std::string kind() const override { return "sum"; }
   std::string describe(bool rotational) const override;
@@ -149,6 +173,7 @@ class TensionOnlyLaw final : public ForceLaw {
  public:
   TensionOnlyLaw(double k, double c, double slack_length);
   LawEval evaluate(double L, double Ld) const override;
+  LawBounds bounds(double q_lo, double q_hi) const override;
   double energy(double L) const override;
   std::string kind() const override { return "tension-only"; }
   std::string describe(bool rotational) const override;

@@ -127,22 +127,41 @@ class ImplicitStep {
   Eigen::MatrixXd minv_, M_, K_, C_, A_;
   Eigen::VectorXd v0_, dve_, rhs_, row_;
   std::vector<btScalar> unit_, out_, delta_;
-  std::vector<Vec2> pivot_W_;  ///< per joint, the child's anchor, world
+  std::vector<Vec2> pivot_W_;                      ///< per joint, the child's anchor, world
+  std::vector<Vec2> shear_axis_W_, axial_axis_W_;  ///< per joint, the parent's y and z, world
   btAlignedObjectArray<btScalar> scratch_r_;
   btAlignedObjectArray<btVector3> scratch_v_;
   btAlignedObjectArray<btMatrix3x3> scratch_m_;
-  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
+  Eigen::LLT<Eigen::MatrixXd> llt_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu_;  ///< only if A is not positive definite
+  Eigen::VectorXd dv_;
 
   /// M^-1 at the configuration of the last articulated-body pass (Bullet's,
   /// one column per DOF: used once, to classify the elements).
   void inverse_mass(btMultiBody& mb);
   /// M_ = sum over bodies of m Jv^T Jv + Ixx Jw^T Jw at s, from the core's
-  /// kinematics in the multibody's coordinates (needs prepare_pivots(s)).
+  /// kinematics in the multibody's coordinates (needs prepare_pivots(s)),
+  /// on its lower triangle (as K_, C_ and A_ each step).
   void mass_matrix(const SimState& s);
-  /// row_ = d(u . p)/dq for world point p on body b (sign +1) or its negative.
+  /// row_ += d(u . p)/dq for world point p on body b (sign +1) or its negative,
+  /// at the state of the last prepare_pivots.
   void add_point_row(const SimState& s, int b, const Vec2& p_W, const Vec2& u, double sign);
   void prepare_pivots(const SimState& s);
   void add_rank_one(double k, double c);
+  /// The DOFs row_ is nonzero on (a Jacobian row touches only the DOFs on a
+  /// body's path to the base): row_at marks them, clear_row zeroes them.
+  double& row_at(int q) {
+    if (!row_mark_[q]) {
+      row_mark_[q] = 1;
+      row_nz_.push_back(q);
+    }
+    return row_(q);
+  }
+  void clear_row();
+  /// A += w row_ row_^T (on the marked DOFs).
+  void add_outer(Eigen::MatrixXd& A, double w) const;
+  std::vector<char> row_mark_;
+  std::vector<int> row_nz_;
 };
 
 /// The substep count and the reasons, for describe().

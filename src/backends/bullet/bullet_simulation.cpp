@@ -21,6 +21,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "traction/model/phase_timer.hpp"
+
 namespace traction::bullet {
 
 BulletSimulation::BulletSimulation(ModelPtr model, const Scene& scene, const ForceModel& forces,
@@ -67,28 +69,31 @@ void BulletSimulation::integrate_one_step(const LoadSet* loads) {
   } else {
     // Semi-implicit Euler: accelerations from the forces at (q, qd), then
     // qd += h qdd inside this call, then q += h qd (new).
+    ScopedPhase timer(Phase::engine_step);
     mb.computeAccelerationsArticulatedBodyAlgorithmMultiDof(h_, scratch_r_, scratch_v_, scratch_m_,
                                                             /*isConstraintPass=*/false,
                                                             /*jointFeedbackInWorldSpace=*/false,
                                                             /*jointFeedbackInJointFrame=*/false);
   }
+  ScopedPhase timer(Phase::engine_step);
   mb.stepPositionsMultiDof(h_);
   mb.clearForcesAndTorques();
 }
 
 void BulletSimulation::step(ForceModel& forces) {
   for (int k = 0; k < choice_.n; ++k) {
-    if (implicit_) {
-      const LoadSet loads = forces.evaluate(state_);
-      apply_loads(*body_, *model_, map_, state_, loads);
-      integrate_one_step(&loads);
-    } else {
-      apply_loads(*body_, *model_, map_, state_, forces.evaluate(state_));
-      integrate_one_step(nullptr);
+    forces.evaluate(state_, loads_);
+    {
+      ScopedPhase timer(Phase::adapter);
+      apply_loads(*body_, *model_, map_, state_, loads_);
     }
+    integrate_one_step(implicit_ ? &loads_ : nullptr);
     ++internal_steps_;
     state_.t = static_cast<double>(internal_steps_) * h_;
-    reader_->read(*body_, state_);
+    {
+      ScopedPhase timer(Phase::adapter);
+      reader_->read(*body_, state_);
+    }
     forces.commit(state_, h_);
   }
 }

@@ -39,6 +39,7 @@ class BulletSimulation final : public Simulation {
   btAlignedObjectArray<btMatrix3x3> scratch_m_;
   std::unique_ptr<StateReader> reader_;
   std::unique_ptr<ImplicitStep> implicit_;  ///< null in the explicit mode
+  LoadSet loads_;                           ///< the core's loads of the step (storage reused)
 
   /// One internal step of length h_ with the forces applied so far (and, in
   /// the implicit mode, `loads`, the core's loads at state_ that were applied).

@@ -27,29 +27,17 @@
 #include <stdexcept>
 
 #include "bullet_internal.hpp"
+#include "traction/mechanics/stability.hpp"
+#include "traction/model/phase_timer.hpp"
 
 namespace traction::bullet {
 
 namespace {
 
-/// Largest tangent stiffness and damping a law shows over the span a trial can
-/// reach (|q| <= 0.2 rad, 5 mm: beyond every range-of-motion bound of the
-/// shipped models), as the core's estimate_stiffness samples it.
-std::pair<double, double> stiffest(const ForceLaw& law, bool rotational) {
-  const double span = rotational ? 0.2 : 0.005;
-  double k = 0, c = 0;
-  for (int i = -200; i <= 200; ++i) {
-    const LawEval e = law.evaluate(span * i / 200.0, 0.0);
-    k = std::max(k, e.stiffness);
-    c = std::max(c, e.damping);
-  }
-  return {k, c};
-}
-
 /// Symplectic Euler is stable for this element alone with the margin (8: the rule
-/// ODE's adapter uses to choose explicit elements).
+/// ODE's adapter uses to choose explicit elements): the core's rule.
 bool explicit_is_safe(double k, double c, double w, double h, double margin = 8) {
-  return margin * h * c * w < 2 && margin * (h * h * k * w + 2 * h * c * w) < 4;
+  return explicit_stable(k, c, w, h, margin);
 }
 
 /// Contacts are taken explicitly whenever symplectic Euler is stable for
@@ -102,13 +90,19 @@ ImplicitStep::ImplicitStep(const Model& m, const Scene& sc, const LinkMap& map, 
   C_.setZero(n_, n_);
   A_.setZero(n_, n_);
   v0_.setZero(n_);
+  dv_.setZero(n_);
   dve_.setZero(n_);
   rhs_.setZero(n_);
   row_.setZero(n_);
+  row_mark_.assign(n_, 0);
+  row_nz_.reserve(n_);
   unit_.assign(6 + n_, 0.0);
   out_.assign(6 + n_, 0.0);
   delta_.assign(6 + n_, 0.0);
   pivot_W_.resize(m.joint_count());
+  shear_axis_W_.resize(m.joint_count());
+  axial_axis_W_.resize(m.joint_count());
+  llt_ = Eigen::LLT<Eigen::MatrixXd>(n_);
   lu_ = Eigen::PartialPivLU<Eigen::MatrixXd>(n_);
 
   // M^-1 at the initial configuration: one articulated-body pass with dt = 0
@@ -121,7 +115,8 @@ ImplicitStep::ImplicitStep(const Model& m, const Scene& sc, const LinkMap& map, 
   // The core's M must be the inverse of Bullet's M^-1: a model element the
   // Jacobians below do not describe would make the implicit step wrong.
   mass_matrix(s);
-  const double err = (M_ * minv_ - Eigen::MatrixXd::Identity(n_, n_)).cwiseAbs().maxCoeff();
+  const Eigen::MatrixXd M_full = M_.selfadjointView<Eigen::Lower>();
+  const double err = (M_full * minv_ - Eigen::MatrixXd::Identity(n_, n_)).cwiseAbs().maxCoeff();
   if (!(err < 1e-8)) {
     std::ostringstream e;
     e << "bullet: the core's mass matrix is not the inverse of Bullet's M^-1 (max |M M^-1 - I| = " << err
@@ -137,7 +132,8 @@ ImplicitStep::ImplicitStep(const Model& m, const Scene& sc, const LinkMap& map, 
       const ForceLawPtr& law = m.dof_law(j, d);
       if (!law || dof_index_[j][i] < 0) continue;
       ++count_dofs_;
-      const auto [k, c] = stiffest(*law, d == Dof::theta);
+      const LawBounds lb = trial_span_bounds(*law, d == Dof::theta);
+      const double k = lb.stiffness, c = lb.damping;
       const int q = dof_index_[j][i];
       dof_implicit_[j][i] = !explicit_is_safe(k, c, minv_(q, q), h);
       count_dofs_implicit_ += dof_implicit_[j][i] ? 1 : 0;
@@ -147,7 +143,7 @@ ImplicitStep::ImplicitStep(const Model& m, const Scene& sc, const LinkMap& map, 
     const auto& l = m.ligaments()[i];
     const Vec2 pa = s.bodies[l.a].pose.to_world(l.pa), pb = s.bodies[l.b].pose.to_world(l.pb);
     const double L = (pb - pa).norm();
-    row_.setZero();
+    clear_row();
     if (L > 0) {
       const Vec2 u = (pb - pa) / L;
       add_point_row(s, l.b, pb, u, 1.0);
@@ -161,11 +157,11 @@ ImplicitStep::ImplicitStep(const Model& m, const Scene& sc, const LinkMap& map, 
     const auto& c = m.contacts()[i];
     const Scene::Plane& pl = contact_plane_[i];
     const Vec2 p = s.bodies[c.body].pose.to_world(c.point);
-    row_.setZero();
+    clear_row();
     add_point_row(s, c.body, p, pl.normal_W, 1.0);
     contact_implicit_[i][0] = !explicit_is_safe(pl.stiffness, pl.damping, w_of_row(), h, kContactMargin);
     if (pl.friction > 0) {
-      row_.setZero();
+      clear_row();
       add_point_row(s, c.body, p, tangent_of(pl.normal_W), 1.0);
       contact_implicit_[i][1] = !explicit_is_safe(pl.stiffness, pl.damping, w_of_row(), h, kContactMargin);
     }
@@ -193,59 +189,88 @@ void ImplicitStep::mass_matrix(const SimState& s) {
     const auto& B = model_.body(b);
     const Vec2 c = s.bodies[b].pose.p;  // the body frame is at the CoM
     for (const Vec2& u : {Vec2(1.0, 0.0), Vec2(0.0, 1.0)}) {
-      row_.setZero();
+      clear_row();
       add_point_row(s, b, c, u, 1.0);
-      M_.noalias() += B.mass * row_ * row_.transpose();
+      add_outer(M_, B.mass);
     }
     // The body turns by the sum of the theta rates on its path to the base.
-    row_.setZero();
+    clear_row();
     for (int j = parent_joint_[b]; j >= 0; j = parent_joint_[model_.joint_parent(j)]) {
       const int q = dof_index_[j][static_cast<int>(Dof::theta)];
-      if (q >= 0) row_(q) += 1.0;
+      if (q >= 0) row_at(q) += 1.0;
     }
-    M_.noalias() += B.inertia.x() * row_ * row_.transpose();
+    add_outer(M_, B.inertia.x());
   }
 }
 
 void ImplicitStep::prepare_pivots(const SimState& s) {
-  for (int j = 0; j < model_.joint_count(); ++j)
+  for (int j = 0; j < model_.joint_count(); ++j) {
     pivot_W_[j] = s.bodies[model_.joint_child(j)].pose.to_world(model_.anchor_in_child(j));
+    // The parent's y and z, world: what a joint's shear and axial move along.
+    const double th_parent = s.bodies[model_.joint_parent(j)].pose.theta;
+    shear_axis_W_[j] = rotate(th_parent, Vec2(1.0, 0.0));
+    axial_axis_W_[j] = rotate(th_parent, Vec2(0.0, 1.0));
+  }
 }
 
 void ImplicitStep::add_point_row(const SimState& s, int b, const Vec2& p_W, const Vec2& u, double sign) {
   // A joint's shear and axial move its child's subtree along the parent's y
   // and z; its theta turns the subtree about the child's anchor.
+  // (needs prepare_pivots(s))
+  (void)s;
   for (int j = parent_joint_[b]; j >= 0; j = parent_joint_[model_.joint_parent(j)]) {
-    const double th_parent = s.bodies[model_.joint_parent(j)].pose.theta;
     for (Dof d : kAllDofs) {
       const int q = dof_index_[j][static_cast<int>(d)];
       if (q < 0) continue;
       Vec2 dp;
       if (d == Dof::shear)
-        dp = rotate(th_parent, Vec2(1.0, 0.0));
+        dp = shear_axis_W_[j];
       else if (d == Dof::axial)
-        dp = rotate(th_parent, Vec2(0.0, 1.0));
+        dp = axial_axis_W_[j];
       else
         dp = omega_cross(1.0, p_W - pivot_W_[j]);
-      row_(q) += sign * u.dot(dp);
+      row_at(q) += sign * u.dot(dp);
     }
   }
 }
 
+void ImplicitStep::clear_row() {
+  for (int q : row_nz_) {
+    row_(q) = 0.0;
+    row_mark_[q] = 0;
+  }
+  row_nz_.clear();
+}
+
+void ImplicitStep::add_outer(Eigen::MatrixXd& A, double w) const {
+  // A += w row row^T on its lower triangle (M, K and C are symmetric; the
+  // solve reads the lower triangle only), over the entries row_ touches: the
+  // other entries would add exact zeros.
+  for (int j : row_nz_) {
+    const double wj = w * row_(j);
+    for (int i : row_nz_)
+      if (i >= j) A(i, j) += row_(i) * wj;
+  }
+}
+
 void ImplicitStep::add_rank_one(double k, double c) {
-  if (k != 0.0) K_.noalias() += k * row_ * row_.transpose();
-  if (c != 0.0) C_.noalias() += c * row_ * row_.transpose();
+  if (k != 0.0) add_outer(K_, k);
+  if (c != 0.0) add_outer(C_, c);
 }
 
 void ImplicitStep::advance_velocities(btMultiBody& mb, const SimState& s, const LoadSet& loads, double h) {
   const btScalar* vel = mb.getVelocityVector();
   for (int i = 0; i < n_; ++i) v0_(i) = vel[6 + i];
   // 1. The explicit step: v_e = v + h qdd(q, v, every applied load).
-  mb.computeAccelerationsArticulatedBodyAlgorithmMultiDof(h, scratch_r_, scratch_v_, scratch_m_, false, false,
-                                                          false);
+  {
+    ScopedPhase timer(Phase::engine_step);
+    mb.computeAccelerationsArticulatedBodyAlgorithmMultiDof(h, scratch_r_, scratch_v_, scratch_m_, false,
+                                                            false, false);
+  }
   if (!any_implicit_) return;  // nothing stiff: exactly the explicit mode's step
   vel = mb.getVelocityVector();
   for (int i = 0; i < n_; ++i) dve_(i) = vel[6 + i] - v0_(i);
+  ScopedPhase mass_timer(Phase::mass_matrix);
   // 2. M at q.
   prepare_pivots(s);
   mass_matrix(s);
@@ -264,11 +289,13 @@ void ImplicitStep::advance_velocities(btMultiBody& mb, const SimState& s, const 
     // zero (shortening fast) or slack it is locally constant.
     if (!line_implicit_[l.index] || !(l.eval.force < 0) || !(l.length > 0)) continue;
     const Vec2 u = (l.pb_W - l.pa_W) / l.length;
-    row_.setZero();
+    clear_row();
     add_point_row(s, l.body_b, l.pb_W, u, 1.0);
     add_point_row(s, l.body_a, l.pa_W, u, -1.0);
     add_rank_one(l.eval.stiffness, l.eval.damping);
   }
+  mass_timer.stop();
+  ScopedPhase contact_timer(Phase::contacts);
   // Contacts: the core pushes one PointLoad per contact with positive depth,
   // in the model's order, before the halter's; the same expressions decide it here.
   std::size_t next = 0;
@@ -286,25 +313,36 @@ void ImplicitStep::advance_velocities(btMultiBody& mb, const SimState& s, const 
     const double N = f.dot(n);
     if (!(N > 0)) continue;  // touching but separating faster than k d / c: no force, locally constant
     if (contact_implicit_[i][0]) {
-      row_.setZero();
+      clear_row();
       add_point_row(s, c.body, p, n, 1.0);
       add_rank_one(pl.stiffness, pl.damping);
     }
     // Friction: the anchor spring (k, c of the plane) while within mu N; at
     // the limit the force is mu N, applied explicitly.
     if (pl.friction > 0 && contact_implicit_[i][1] && std::abs(f.dot(t)) < pl.friction * N * (1 - 1e-9)) {
-      row_.setZero();
+      clear_row();
       add_point_row(s, c.body, p, t, 1.0);
       add_rank_one(pl.stiffness, pl.damping);
     }
   }
+  contact_timer.stop();
+  ScopedPhase solve_timer(Phase::factorisation);
   // 4. (M + h C + h^2 K) dv = M dv_e - h^2 K v.
+  // (M, K, C and A are held on their lower triangles.)
   A_ = M_ + h * C_ + (h * h) * K_;
-  rhs_.noalias() = M_ * dve_;
-  rhs_.noalias() -= (h * h) * (K_ * v0_);
-  lu_.compute(A_);
-  const Eigen::VectorXd dv = lu_.solve(rhs_);
-  for (int i = 0; i < n_; ++i) delta_[6 + i] = dv(i) - dve_(i);
+  rhs_.noalias() = M_.selfadjointView<Eigen::Lower>() * dve_;
+  rhs_.noalias() -= (h * h) * (K_.selfadjointView<Eigen::Lower>() * v0_);
+  // A is symmetric positive definite (M is, h C and h^2 K are sums of
+  // non-negative multiples of J^T J): one Cholesky factorisation, in place.
+  // (A law with a negative tangent would break that: then partial-pivot LU.)
+  llt_.compute(A_);
+  if (llt_.info() == Eigen::Success) {
+    dv_.noalias() = llt_.solve(rhs_);
+  } else {
+    lu_.compute(Eigen::MatrixXd(A_.selfadjointView<Eigen::Lower>()));
+    dv_.noalias() = lu_.solve(rhs_);
+  }
+  for (int i = 0; i < n_; ++i) delta_[6 + i] = dv_(i) - dve_(i);
   mb.applyDeltaVeeMultiDof(delta_.data(), 1.0);
 }
 

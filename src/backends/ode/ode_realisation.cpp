@@ -16,41 +16,6 @@ SoftConstraint soft_constraint(double f_elastic, double k, double c, double h, b
   return sc;
 }
 
-double max_stiffness(const ForceLaw& law) {
-  if (auto* l = dynamic_cast<const LinearLaw*>(&law)) return l->k;
-  if (auto* l = dynamic_cast<const BilinearLaw*>(&law)) return std::max(l->k_pos, l->k_neg);
-  if (auto* l = dynamic_cast<const RangeLimit*>(&law)) return std::max(l->k_lo, l->k_hi);
-  if (auto* l = dynamic_cast<const TensionOnlyLaw*>(&law)) return l->k;
-  if (auto* l = dynamic_cast<const CurveLaw*>(&law)) {
-    const auto& q = l->q_table();
-    const auto& M = l->m_table();
-    double slope = 0.0;
-    for (std::size_t i = 0; i + 1 < q.size(); ++i)
-      slope = std::max(slope, std::abs((M[i + 1] - M[i]) / (q[i + 1] - q[i])));
-    return std::abs(l->scale) * slope;
-  }
-  if (auto* l = dynamic_cast<const SumLaw*>(&law)) {
-    double k = 0.0;
-    for (const auto& p : l->parts()) k += max_stiffness(*p);
-    return k;
-  }
-  return std::numeric_limits<double>::infinity();
-}
-
-double max_damping(const ForceLaw& law) {
-  if (auto* l = dynamic_cast<const LinearLaw*>(&law)) return l->c;
-  if (auto* l = dynamic_cast<const BilinearLaw*>(&law)) return l->c;
-  if (auto* l = dynamic_cast<const RangeLimit*>(&law)) return std::max(l->c_lo, l->c_hi);
-  if (auto* l = dynamic_cast<const TensionOnlyLaw*>(&law)) return l->c;
-  if (auto* l = dynamic_cast<const CurveLaw*>(&law)) return l->c;
-  if (auto* l = dynamic_cast<const SumLaw*>(&law)) {
-    double c = 0.0;
-    for (const auto& p : l->parts()) c += max_damping(*p);
-    return c;
-  }
-  return std::numeric_limits<double>::infinity();
-}
-
 double free_inverse_mass(const Model& m, const SimState& s, int b, const Vec2& p_W, const Vec2& u) {
   if (b < 0 || b == m.base_body()) return 0.0;
   const BodySpec& body = m.body(b);
@@ -62,11 +27,6 @@ double free_inverse_mass(const Model& m, const SimState& s, int b, const Vec2& p
 double free_inverse_inertia(const Model& m, int b) {
   if (b < 0 || b == m.base_body()) return 0.0;
   return 1.0 / m.body(b).inertia.x();
-}
-
-bool explicit_stable(double k, double c, double w, double h, double margin) {
-  if (!std::isfinite(k) || !std::isfinite(c)) return false;
-  return h * c * w * margin < 2.0 && (h * h * k * w + 2.0 * h * c * w) * margin < 4.0;
 }
 
 int contact_substeps(const Model& m, const Scene& scene, const SimState& s, double dt, std::string* why) {

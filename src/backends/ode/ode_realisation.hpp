@@ -14,6 +14,7 @@
 #include <string>
 
 #include "traction/mechanics/kinematics.hpp"
+#include "traction/mechanics/stability.hpp"
 #include "traction/model/device.hpp"
 #include "traction/model/force_laws.hpp"
 #include "traction/model/model.hpp"
@@ -30,20 +31,15 @@ struct SoftConstraint {
 /// left to the caller (offset 0).
 SoftConstraint soft_constraint(double f_elastic, double k, double c, double h, bool with_elastic = true);
 
-/// Largest tangent stiffness and damping a law can have (over all q), for the
-/// choice between implicit and explicit. Unknown law kinds give infinity.
-double max_stiffness(const ForceLaw& law);
-double max_damping(const ForceLaw& law);
-
 /// Inverse effective mass, for a force along unit u at world point p_W on body
 /// b, of the body alone (unjointed): 1/m + (r x u)^2 / I. 0 for the base.
 /// Joints only raise effective masses, so this bounds an element's frequency.
 double free_inverse_mass(const Model& m, const SimState& s, int b, const Vec2& p_W, const Vec2& u);
 double free_inverse_inertia(const Model& m, int b);
 
-/// Symplectic Euler with stiffness k and damping c on inverse mass w is stable
-/// for h c w < 2 and h^2 k w + 2 h c w < 4; `margin` divides both limits.
-bool explicit_stable(double k, double c, double w, double h, double margin);
+/// The stable-step rule is the core's explicit_stable (traction/mechanics/stability.hpp),
+/// with each law's bounds over all q (ForceLaw::bounds).
+using traction::explicit_stable;
 
 /// Margins: an explicit joint law or ligament must pass with margin 8 (several
 /// can act on one body); a contact point with margin 2.

@@ -1,15 +1,18 @@
 #include "ode_simulation.hpp"
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
 #include "ode_library.hpp"
 #include "ode_realisation.hpp"
+#include "traction/model/phase_timer.hpp"
 
 namespace traction::ode_detail {
 
 namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
 /// Largest rest offset (|f_el/k|) realised through the stops; beyond it the
 /// elastic force is applied explicitly and only the tangent is implicit (ODE's
 /// hinge angle wraps at +-pi, and a huge offset means the linearisation is poor).
@@ -60,7 +63,8 @@ void OdeSimulation::choose_realisations(const ForceModel& forces) {
         const Vec2 u = rotate(P.theta, d == Dof::shear ? Vec2(1, 0) : Vec2(0, 1));
         w = free_inverse_mass(m, state_, c, anchor_W, u) + free_inverse_mass(m, state_, p, anchor_W, u);
       }
-      if (explicit_stable(max_stiffness(*law), max_damping(*law), w, h, kElementMargin))
+      if (const LawBounds lb = law->bounds(-kInf, kInf);
+          explicit_stable(lb.stiffness, lb.damping, w, h, kElementMargin))
         dof_how_[j][static_cast<int>(d)] = Realisation::explicit_force;
     }
   }
@@ -102,7 +106,9 @@ void OdeSimulation::step(ForceModel& forces) {
 
 void OdeSimulation::internal_step(ForceModel& forces, double h) {
   const Model& m = *model_;
-  const LoadSet loads = forces.evaluate(state_);
+  forces.evaluate(state_, loads_);
+  const LoadSet& loads = loads_;
+  ScopedPhase adapter_timer(Phase::adapter);
   for (auto& w : wrenches_) w = Wrench{};
   for (auto& s : dof_set_) s = {false, false, false};
 
@@ -122,11 +128,16 @@ void OdeSimulation::internal_step(ForceModel& forces, double h) {
     wrenches_[m.joint_child(chain.joint)].torque -= tau;
   }
   apply_wrenches();
-
-  dWorldStep(mb_->world(), h);
-
-  mb_->read_state(state_);
-  mb_->project(state_);
+  adapter_timer.stop();
+  {
+    ScopedPhase timer(Phase::engine_step);
+    dWorldStep(mb_->world(), h);
+  }
+  {
+    ScopedPhase timer(Phase::adapter);
+    mb_->read_state(state_);
+    mb_->project(state_);
+  }
   state_.t += h;
   forces.commit(state_, h);
 }

@@ -38,6 +38,7 @@ class OdeSimulation final : public Simulation {
   std::vector<std::array<Realisation, 3>> dof_how_;
   std::vector<LineElement> lines_;
   std::vector<Wrench> wrenches_;              ///< scratch, per body
+  LoadSet loads_;                             ///< scratch: the core's loads of the step
   std::vector<std::array<bool, 3>> dof_set_;  ///< scratch: stops set this step
 
   void choose_realisations(const ForceModel& forces);
