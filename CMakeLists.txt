@@ -17,6 +17,17 @@ option(TRACTION_BUILD_EXAMPLES "Build the examples" ON)
 option(TRACTION_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark; run by scripts/bench.sh, not by ctest)" ON)
 option(TRACTION_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(TRACTION_WERROR "Treat compiler warnings as errors (CI)" OFF)
+# Python bindings (docs/python.md): ON when pybind11 is found. Build for the
+# interpreter given by -DPython_EXECUTABLE (Debian's: /usr/bin/python3).
+if(DEFINED Python_EXECUTABLE AND NOT DEFINED PYTHON_EXECUTABLE)
+  set(PYTHON_EXECUTABLE ${Python_EXECUTABLE} CACHE FILEPATH "Python interpreter of the bindings")
+endif()
+find_package(pybind11 CONFIG QUIET)
+set(_traction_python_default OFF)
+if(pybind11_FOUND AND NOT TRACTION_SANITIZE)
+  set(_traction_python_default ON)  # a sanitized module would need the runtime preloaded into python
+endif()
+option(TRACTION_WITH_PYTHON "Build the Python bindings (pybind11, numpy)" ${_traction_python_default})
 
 if(TRACTION_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
@@ -53,6 +64,9 @@ if(TRACTION_BUILD_TESTS)
 endif()
 if(TRACTION_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
+endif()
+if(TRACTION_WITH_PYTHON)
+  add_subdirectory(python)
 endif()
 
 # ---- install and the exported package -------------------------------------

@@ -1,9 +1,9 @@
 // traction effects [--json]: the candidate-effect library of `discover`.
 #include <cstdio>
 #include <iostream>
-#include <nlohmann/json.hpp>
 
 #include "cli/registry.hpp"
+#include "report/effects_report.hpp"
 #include "traction/analysis/effects.hpp"
 
 namespace traction::cli {
@@ -17,26 +17,7 @@ void add_effects_command(CLI::App& app, const CommandContext& ctx) {
   c->callback([json, rc] {
     const auto all = effect_registry().all();
     if (*json) {
-      nlohmann::ordered_json out = nlohmann::ordered_json::array();
-      for (const auto& e : all) {
-        nlohmann::ordered_json x;
-        x["name"] = e->name();
-        x["summary"] = e->summary();
-        x["source"] = e->source();
-        x["smooth"] = e->smooth();
-        auto ps = nlohmann::ordered_json::array();
-        for (const auto& p : e->parameters())
-          ps.push_back({{"name", p.name},
-                        {"unit", p.unit},
-                        {"doc", p.doc},
-                        {"lower", p.lower},
-                        {"upper", p.upper},
-                        {"neutral", p.neutral},
-                        {"step", p.step}});
-        x["parameters"] = ps;
-        out.push_back(x);
-      }
-      std::cout << out.dump(2) << "\n";
+      std::cout << report::effects_json().dump(2) << "\n";
     } else {
       for (const auto& e : all) {
         std::printf("%s\n  %s\n", e->name().c_str(), e->summary().c_str());
