@@ -28,7 +28,7 @@ def test_sweep_matches_cli_and_resumes(cli, tmp_path, quick):
                            engines=["ode"], protocols=[quick], jobs=1)
     assert again["computed"] == 0 and again["skipped"] == 2
     r30 = traction.run_trial(angle_deg=30, protocol=quick, engine="ode")
-    rec = next(r for r in s["records"] if r["summary"]["angle_deg"] == 30)
+    rec = next(r for r in s["records"] if abs(r["summary"]["angle_deg"] - 30) < 1e-9)
     assert rec["summary"]["c2c7"]["posterior_mm"] == pytest.approx(r30.c2c7.posterior_mm, abs=1e-9)
 
 

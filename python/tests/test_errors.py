@@ -62,13 +62,14 @@ def test_inputs_out_of_range():
         traction.run_trial(force_n=1000, protocol="quick")
 
 
-def test_invalid_edit_is_reported_with_the_element(tmp_path):
+def test_invalid_edit_is_reported_with_the_element_and_line():
     spec = traction.load_model("model2")
-    spec.set("C45.axial.k_neg", -400e3)  # a stiffness must be > 0
+    lig = spec.ligaments[0]
+    spec.set(f"ligament.{lig}.k", -5.0)  # accepted by set, rejected by validation
     problems = spec.validate()
-    with pytest.raises(traction.ModelError):
+    assert problems and any(lig in p and re.search(r"model2\.urdf:\d+", p) for p in problems), problems
+    with pytest.raises(traction.ModelError, match=r"model2\.urdf:\d+"):
         traction.run_trial(model=spec, protocol="quick")
-    assert problems and any("C45" in p for p in problems)
 
 
 def test_bad_measured_data_has_file_and_line(tmp_path):

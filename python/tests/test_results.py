@@ -26,11 +26,13 @@ def test_series_shapes(result):
 def test_series_units(result):
     s = result.series
     p = traction.protocol("quick")
-    # seconds: negative while settling, then the profile (ramp + hold) of the protocol
-    assert s.t_s[0] < 0 and s.t_s[-1] == pytest.approx(p.ramp_s + p.hold_s, abs=0.2)
-    # newtons: the full target force during the hold, none while settling
+    # seconds since the start of traction, every 36 steps of 1/360 s, to the end of ramp + hold
+    np.testing.assert_allclose(np.diff(s.t_s), 0.1, rtol=1e-6)
+    assert s.t_s[-1] == pytest.approx(p.ramp_s + p.hold_s, abs=0.11)
+    # newtons: the ramp (linear from 0 to 148 N over ramp_s), then the full force
+    ramp = s.t_s <= p.ramp_s
+    np.testing.assert_allclose(s.force_n[ramp], 148.0 * s.t_s[ramp] / p.ramp_s, rtol=1e-9)
     assert s.force_n[-1] == pytest.approx(148.0)
-    assert np.all(s.force_n[s.t_s < 0] == 0)
     # millimetres: the last recorded C2-C7 change is close to the measured mean
     # over the last window (a few tenths of a mm; metres would be 1000x smaller)
     assert abs(s.c2c7_posterior_mm[-1] - result.c2c7.posterior_mm) < 0.05 * max(1.0, abs(result.c2c7.posterior_mm))

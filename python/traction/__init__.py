@@ -122,7 +122,7 @@ class Movement:
 class Series:
     """The time series of a trial (numpy arrays; one row per recorded step).
 
-    t_s (n,): time since the start of traction, s (negative while settling);
+    t_s (n,): time since the start of traction, s;
     force_n (n,): traction force, N; hip_deg (n,): hip angle, deg;
     anterior_mm, posterior_mm (n, len(segments)): change of each segment from
     baseline, mm; c2c7_anterior_mm, c2c7_posterior_mm (n,): their sums.
