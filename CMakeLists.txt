@@ -20,6 +20,17 @@ option(TRACTION_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(TRACTION_WITH_MPI "Build the MPI runner (traction::mpi, the traction-mpi command; docs/cluster.md)" OFF)
 option(TRACTION_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(TRACTION_FUZZ "Build the libFuzzer targets in fuzz/ (clang only, with ASan/UBSan; scripts/fuzz.sh)" OFF)
+# Python bindings (docs/python.md): ON when pybind11 is found. Build for the
+# interpreter given by -DPython_EXECUTABLE (Debian's: /usr/bin/python3).
+if(DEFINED Python_EXECUTABLE AND NOT DEFINED PYTHON_EXECUTABLE)
+  set(PYTHON_EXECUTABLE ${Python_EXECUTABLE} CACHE FILEPATH "Python interpreter of the bindings")
+endif()
+find_package(pybind11 CONFIG QUIET)
+set(_traction_python_default OFF)
+if(pybind11_FOUND AND NOT TRACTION_SANITIZE)
+  set(_traction_python_default ON)  # a sanitized module would need the runtime preloaded into python
+endif()
+option(TRACTION_WITH_PYTHON "Build the Python bindings (pybind11, numpy)" ${_traction_python_default})
 
 if(TRACTION_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
@@ -69,6 +80,9 @@ if(TRACTION_BUILD_BENCHMARKS)
 endif()
 if(TRACTION_FUZZ)
   add_subdirectory(fuzz)
+endif()
+if(TRACTION_WITH_PYTHON)
+  add_subdirectory(python)
 endif()
 
 # ---- install and the exported package -------------------------------------
