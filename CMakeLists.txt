@@ -17,6 +17,14 @@ option(TRACTION_BUILD_EXAMPLES "Build the examples" ON)
 option(TRACTION_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark; run by scripts/bench.sh, not by ctest)" ON)
 option(TRACTION_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(TRACTION_WERROR "Treat compiler warnings as errors (CI)" OFF)
+option(TRACTION_SHARED_LIBS "Build the libraries as shared libraries (with a SOVERSION)" OFF)
+set(BUILD_SHARED_LIBS ${TRACTION_SHARED_LIBS})
+# The ABI changes with the minor version while the major is 0 (the CMake
+# package is SameMinorVersion-compatible too).
+set(TRACTION_SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+# An installed tree is relocatable: the programs find their libraries and
+# models relative to their own location.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 if(TRACTION_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
@@ -37,6 +45,17 @@ set(TRACTION_INSTALL_MODELS_DIR "${CMAKE_INSTALL_FULL_DATADIR}/traction/models")
 add_compile_options(-Wall -Wextra -Wshadow)
 if(TRACTION_WERROR)
   add_compile_options(-Werror)
+endif()
+
+# Provenance recorded in every output (src/report/provenance.cpp): the git
+# commit the build was configured from, when it is a checkout (read at
+# configure time: re-run cmake after a commit to refresh it).
+set(TRACTION_GIT_COMMIT "")
+find_package(Git QUIET)
+if(GIT_FOUND AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/.git")
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short=12 HEAD
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
+    OUTPUT_VARIABLE TRACTION_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
 endif()
 
 include(cmake/TractionLayers.cmake)
@@ -66,6 +85,18 @@ configure_package_config_file(cmake/tractionConfig.cmake.in
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/traction)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/tractionConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
+# pkg-config (the core libraries; prefix-relative, so it moves with the prefix).
+configure_file(cmake/traction.pc.in ${CMAKE_CURRENT_BINARY_DIR}/traction.pc @ONLY)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/traction.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+# The man page, made from the command's help texts (scripts/make-manpage.sh).
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/traction.1
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/make-manpage.sh $<TARGET_FILE:traction> ${PROJECT_VERSION}
+          ${CMAKE_CURRENT_BINARY_DIR}/traction.1
+  DEPENDS traction ${CMAKE_CURRENT_SOURCE_DIR}/scripts/make-manpage.sh
+  COMMENT "man page traction.1 from the help texts")
+add_custom_target(traction_manpage ALL DEPENDS ${CMAKE_CURRENT_BINARY_DIR}/traction.1)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/traction.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 OPTIONAL)
+install(FILES LICENSE CITATION.cff DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/traction)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/tractionConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/tractionConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/traction)

@@ -33,7 +33,8 @@ function(traction_add_layer name)
 
   add_library(traction_${name} ${_sources})
   add_library(traction::${name} ALIAS traction_${name})
-  set_target_properties(traction_${name} PROPERTIES EXPORT_NAME ${name} OUTPUT_NAME traction_${name})
+  set_target_properties(traction_${name} PROPERTIES EXPORT_NAME ${name} OUTPUT_NAME traction_${name}
+    VERSION ${PROJECT_VERSION} SOVERSION ${TRACTION_SOVERSION})
   target_compile_features(traction_${name} PUBLIC cxx_std_20)
   target_include_directories(traction_${name} PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>

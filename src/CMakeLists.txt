@@ -42,8 +42,11 @@ add_subdirectory(backends)
 
 # report: result files, figures (SVG) and the calibration/discovery reports.
 find_package(nlohmann_json 3 REQUIRED)
-traction_add_layer(report DIRS report LAYERS model mechanics parse sim analysis INTERNAL
+traction_add_layer(report DIRS report LAYERS model mechanics parse sim sweep analysis INTERNAL
   PUBLIC_DEPS nlohmann_json::nlohmann_json)
+# The provenance of every output (version, commit, build type, engines).
+set_source_files_properties(report/provenance.cpp PROPERTIES COMPILE_DEFINITIONS
+  "TRACTION_VERSION_STRING=\"${PROJECT_VERSION}\";TRACTION_GIT_COMMIT=\"${TRACTION_GIT_COMMIT}\";TRACTION_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\";TRACTION_BULLET_VERSION=\"${TRACTION_BULLET_VERSION}\";TRACTION_ODE_VERSION=\"${TRACTION_ODE_VERSION}\"")
 # studies: the seed's studies as programs that write their reports.
 traction_add_layer(studies DIRS studies LAYERS model mechanics parse sim sweep analysis report INTERNAL)
 

@@ -41,5 +41,5 @@ file(GLOB TRACTION_SCRIPT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cl
 foreach(_t IN LISTS TRACTION_SCRIPT_TESTS)
   get_filename_component(_n ${_t} NAME_WE)
   add_test(NAME cli.${_n} COMMAND bash ${_t} $<TARGET_FILE:traction> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
-  set_tests_properties(cli.${_n} PROPERTIES LABELS cli)
+  set_tests_properties(cli.${_n} PROPERTIES LABELS cli SKIP_RETURN_CODE 77)  # 77: a tool it needs is missing
 endforeach()

@@ -12,5 +12,5 @@ cmake --build build-asan -j"${JOBS:-2}" --target traction traction_test_model tr
 export ASAN_OPTIONS="detect_leaks=1:strict_string_checks=1:check_initialization_order=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 export LSAN_OPTIONS="suppressions=$PWD/.ci/lsan.supp:print_suppressions=0"
-ctest --test-dir build-asan -R 'Fuzz|ModelIo|Validation|^cli\.' -E 'install_consumer' \
+ctest --test-dir build-asan -R 'Fuzz|ModelIo|Validation|^cli\.' -E 'install_consumer|browser_view' \
   --output-on-failure --no-tests=error -j"${JOBS:-2}"

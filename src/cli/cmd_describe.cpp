@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "cli/commands.hpp"
@@ -135,15 +136,83 @@ void describe_device(std::ostream& o, const std::string& path) {
       << format_quantity(p.damping, Dimension::lin_damping) << ", friction " << p.friction << "\n";
 }
 
-int describe(const std::string& what) {
+nlohmann::ordered_json vec_mm(const Vec2& v) { return {v[0] * 1e3, v[1] * 1e3}; }
+
+nlohmann::ordered_json model_json(const std::string& path) {
+  const ModelPtr m = load_model(path);
+  const ModelSpec& s = m->spec();
+  nlohmann::ordered_json j;
+  j["kind"] = "model";
+  j["name"] = s.name;
+  j["path"] = path;
+  j["format_version"] = s.version;
+  j["description"] = s.description;
+  j["units"] = "mm, kg, deg; reference coordinates";
+  j["moving_mass_kg"] = m->moving_mass();
+  for (const auto& b : s.bodies)
+    j["bodies"].push_back(
+        {{"name", b.name}, {"mass_kg", b.mass}, {"com_mm", vec_mm(b.com_ref)}, {"is_base", b.is_base}});
+  for (const auto& jt : s.joints)
+    j["joints"].push_back({{"name", jt.name},
+                           {"parent", jt.parent},
+                           {"child", jt.child},
+                           {"kind", jt.kind},
+                           {"group", jt.group},
+                           {"anchor_mm", vec_mm(jt.anchor_ref)}});
+  for (const auto& c : s.contacts)
+    j["contacts"].push_back(
+        {{"name", c.name}, {"body", c.body}, {"point_mm", vec_mm(c.point_ref)}, {"plane", c.plane}});
+  for (const auto& p : s.parameters)
+    j["parameters"].push_back({{"name", p.name}, {"value", p.value}, {"unit", p.unit}, {"doc", p.doc}});
+  return j;
+}
+
+nlohmann::ordered_json device_json(const std::string& path) {
+  const DeviceSpec d = load_device(path);
+  nlohmann::ordered_json j;
+  j["kind"] = "device";
+  j["name"] = d.name;
+  j["path"] = path;
+  j["description"] = d.description;
+  j["recline_by_angle"] = d.recline_by_angle;
+  j["extra_recline_deg"] = rad2deg(d.extra_recline);
+  j["vertex_mm"] = vec_mm(d.vertex_ref);
+  j["pull"] = {{"direction", d.pull == PullMode::vertical ? "vertical" : "rotated_forward"},
+               {"extra_rotation_deg", rad2deg(d.pull_extra_rotation)},
+               {"pulley_distance_m", d.pulley_distance}};
+  j["angle_range_deg"] = {rad2deg(d.angle_min), rad2deg(d.angle_max)};
+  j["force_range_N"] = {d.force_min, d.force_max};
+  for (const auto& p : d.planes)
+    j["planes"].push_back({{"name", p.name},
+                           {"point_mm", vec_mm(p.point)},
+                           {"normal", {p.normal.x(), p.normal.y()}},
+                           {"stiffness_N_per_m", p.stiffness},
+                           {"damping_N_s_per_m", p.damping},
+                           {"friction", p.friction}});
+  return j;
+}
+
+int describe(const std::string& what, bool json) {
   // A name is looked up as a model first; a path is described by what it holds.
   std::string path;
   try {
     path = resolve_model_path(what);
-  } catch (const std::exception&) {
-    path = resolve_device_path(what);
+  } catch (const std::exception& model_error) {
+    try {
+      path = resolve_device_path(what);
+    } catch (const std::exception& device_error) {
+      std::string dirs;
+      for (const auto& d : model_search_path()) dirs += (dirs.empty() ? "" : ", ") + d;
+      throw std::runtime_error("'" + what + "' is neither a model nor a device (search path: " +
+                               (dirs.empty() ? std::string("empty") : dirs) +
+                               "; set TRACTION_MODEL_PATH to add directories). " + model_error.what() + ". " +
+                               device_error.what());
+    }
   }
-  if (file_kind(path) == FileKind::device)
+  const bool device = file_kind(path) == FileKind::device;
+  if (json)
+    std::cout << (device ? device_json(path) : model_json(path)).dump(2) << "\n";
+  else if (device)
     describe_device(std::cout, path);
   else
     describe_model(std::cout, path);
@@ -158,7 +227,9 @@ void add_describe_command(CLI::App& app, int& rc) {
   auto what = std::make_shared<std::string>();
   cmd->add_option("MODEL", *what, "model (or device) name or path, e.g. model2, models/model1.urdf, inclined")
       ->required();
-  cmd->callback([what, &rc] { rc = describe(*what); });
+  auto json = std::make_shared<bool>(false);
+  cmd->add_flag("--json", *json, "print the model or device as JSON (mm, kg, deg)");
+  cmd->callback([what, json, &rc] { rc = describe(*what, *json); });
 }
 
 }  // namespace traction::cli

@@ -1,10 +1,12 @@
 // traction run: one trial, its summary, time series and pictures.
+#include <cmath>
 #include <iostream>
 #include <memory>
 
 #include "cli/commands.hpp"
 #include "cli/model_options.hpp"
 #include "report/trial_output.hpp"
+#include "report/trial_view.hpp"
 #include "traction/parse/model_io.hpp"
 #include "traction/sim/trial.hpp"
 
@@ -14,9 +16,9 @@ namespace {
 struct RunOptions {
   ModelOptions model;
   std::string device = "inclined", engine = "bullet", protocol = "ch45", out;
-  double angle_deg = 30, force = 148, dt = 0;
+  double angle_deg = 30, force = 148, dt = 0, rate_hz = 10;
   int substeps = 0;
-  bool json = false, allow_out_of_range = false;
+  bool json = false, allow_out_of_range = false, view = false;
 };
 
 int run(const RunOptions& o) {
@@ -30,13 +32,19 @@ int run(const RunOptions& o) {
   t.engine = o.engine;
   t.substeps = o.substeps;
   t.allow_out_of_range = o.allow_out_of_range;
+  if (o.view && o.out.empty())
+    throw CLI::ValidationError("--view", "needs --out DIR (the page is DIR/view.html)");
+  if (!(o.rate_hz > 0))
+    throw CLI::ValidationError("--rate", "rate " + std::to_string(o.rate_hz) + " Hz must be > 0");
+  t.series_stride = std::max(1, static_cast<int>(std::lround(1.0 / (o.rate_hz * t.protocol.dt))));
   ProgressLine progress("traction run " + t.model->name() + " " + t.device.name + " " +
                         std::to_string(int(o.angle_deg)) + " deg");
   const TrialResult r = run_trial(t, [&](double f, double ts) { progress(f, ts); });
   for (const auto& w : r.warnings) std::cerr << "traction: warning: " << w << "\n";
   if (!o.out.empty()) report::write_trial_outputs(o.out, *t.model, r);
+  if (o.view) report::write_trial_view({o.out}, {o.out}, "traction trial: " + o.out, o.out + "/view.html");
   if (o.json) {
-    std::cout << report::summary_json(r).dump(2) << "\n";
+    std::cout << report::summary_json(r, t.model.get()).dump(2) << "\n";
   } else {
     std::printf("%s on %s, %s at %.1f deg, %.1f N, protocol %s, %d substeps per %.5f s step\n",
                 r.model.c_str(), r.engine.c_str(), r.device.c_str(), o.angle_deg, o.force, r.protocol.c_str(),
@@ -47,6 +55,14 @@ int run(const RunOptions& o) {
                   r.changes.segments[i].posterior * 1e3);
     std::printf("%-6s %12.4f %12.4f\n", "C2-C7", r.changes.c2c7.anterior * 1e3,
                 r.changes.c2c7.posterior * 1e3);
+    for (const auto& c : report::cycles_json(r)) {
+      const auto& h = c["hold_mean_c2c7"];
+      std::printf(
+          "cycle %d: C2-C7 peak %+.4f / %+.4f mm, hold mean %+.4f / %+.4f mm (anterior / posterior)\n",
+          c["cycle"].get<int>(), c["peak_c2c7"]["anterior_mm"].get<double>(),
+          c["peak_c2c7"]["posterior_mm"].get<double>(), h.is_object() ? h["anterior_mm"].get<double>() : NAN,
+          h.is_object() ? h["posterior_mm"].get<double>() : NAN);
+    }
     std::printf("settled %.2f s (%s, fastest %.3g mm/s in the baseline window)\n", r.settle_time_s,
                 r.settled ? "at rest" : "NOT at rest", r.max_body_speed_settle * 1e3);
     std::printf(
@@ -54,7 +70,8 @@ int run(const RunOptions& o) {
         rad2deg(r.movement.trunk_lean), r.movement.head_displacement * 1e3,
         r.movement.left_backrest ? "yes" : "no", r.max_body_speed_end * 1e3, r.wall_time_s);
     if (!o.out.empty())
-      std::printf("wrote %s/{summary.json,series.csv,time_response.svg,spine.svg}\n", o.out.c_str());
+      std::printf("wrote %s/{summary.json,series.csv,poses.csv,scene.json,time_response.svg,spine.svg%s}\n",
+                  o.out.c_str(), o.view ? ",view.html" : "");
   }
   return 0;
 }
@@ -72,7 +89,10 @@ void add_run_command(CLI::App& app, int& rc) {
       ->capture_default_str();
   c->add_option("--dt", o->dt, "time step, s (default: the protocol's, 1/360)");
   c->add_option("--substeps", o->substeps, "internal steps per time step (default: the engine's choice)");
-  c->add_option("--out", o->out, "directory for summary.json, series.csv and the figures");
+  c->add_option("--out", o->out, "directory for summary.json, series.csv, poses.csv and the figures");
+  c->add_option("--rate", o->rate_hz, "output rate of series.csv and poses.csv, Hz (rounded to whole steps)")
+      ->capture_default_str();
+  c->add_flag("--view", o->view, "also write DIR/view.html, a page that plays the trial (needs --out)");
   c->add_flag("--json", o->json, "print the summary as JSON on stdout");
   c->add_flag("--allow-out-of-range", o->allow_out_of_range, "run outside the device's angle/force ranges");
   c->callback([o, &rc] { rc = run(*o); });

@@ -250,7 +250,7 @@ int run(const SweepCliOptions& o) {
     return 1;
   }
   std::printf("wrote %s\n", s.csv_path.c_str());
-  return s.failed ? 2 : 0;
+  return s.failed ? 3 : 0;  // exit codes: cli/usage_errors.hpp
 }
 
 void add_sweep_command(CLI::App& app, const CommandContext& ctx) {

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 
 #include "cli/commands.hpp"
@@ -23,8 +24,9 @@ std::string find_file(const std::string& arg) {
   return resolve_device_path(arg);  // throws, listing where it looked
 }
 
-int validate_files(const std::vector<std::string>& files, bool strict) {
+int validate_files(const std::vector<std::string>& files, bool strict, bool json) {
   int failed = 0;
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
   for (const auto& f : files) {
     Diagnostics d;
     try {
@@ -32,9 +34,23 @@ int validate_files(const std::vector<std::string>& files, bool strict) {
     } catch (const std::exception& e) {
       d.error({f, 0}, "", e.what());
     }
-    for (const auto& item : d.items()) std::cerr << item.str() << "\n";
+    if (json) {
+      nlohmann::ordered_json items = nlohmann::ordered_json::array();
+      for (const auto& item : d.items())
+        items.push_back({{"severity", item.severity == Severity::error ? "error" : "warning"},
+                         {"file", item.loc.file},
+                         {"line", item.loc.line},
+                         {"element", item.element},
+                         {"message", item.message},
+                         {"text", item.str()}});
+      out.push_back({{"file", f}, {"ok", !d.has_errors()}, {"diagnostics", items}});
+    } else {
+      for (const auto& item : d.items()) std::cerr << item.str() << "\n";
+    }
     if (d.has_errors()) ++failed;
   }
+  if (json) std::cout << out.dump(2) << "\n";
+  if (json) return failed ? 1 : 0;
   if (failed) {
     std::cerr << failed << " of " << files.size() << " file(s) have errors\n";
     return 1;
@@ -53,7 +69,9 @@ void add_validate_command(CLI::App& app, int& rc) {
   cmd->add_option("FILE", *files, "model files (.urdf, derived .xml), device files (.xml), or their names")
       ->required();
   cmd->add_flag("--strict", *strict, "treat unknown elements and attributes as errors");
-  cmd->callback([files, strict, &rc] { rc = validate_files(*files, *strict); });
+  auto json = std::make_shared<bool>(false);
+  cmd->add_flag("--json", *json, "print [{file, ok, diagnostics}] as JSON on stdout");
+  cmd->callback([files, strict, json, &rc] { rc = validate_files(*files, *strict, *json); });
 }
 
 }  // namespace traction::cli

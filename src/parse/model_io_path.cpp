@@ -1,6 +1,8 @@
-// Finding models and devices by name: $TRACTION_MODEL_PATH, then the source
-// tree's models/ (so a build tree works without installing), then the
-// installed share/traction/models.
+// Finding models and devices by name: $TRACTION_MODEL_PATH, then the models
+// of the running program's own prefix (<exe dir>/../share/traction/models, so
+// an installed tree works wherever it is moved: then nothing else is searched),
+// else the source tree's models/ (so a build tree works without installing)
+// and the configure-time install directory.
 #include <tinyxml2.h>
 
 #include <algorithm>
@@ -78,6 +80,15 @@ std::vector<std::string> list_in(const std::string& sub, const std::vector<std::
   return {names.begin(), names.end()};
 }
 
+/// <dir of the running executable>/../share/traction/models, "" if it does not exist.
+std::string prefix_models_dir() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (ec) return "";
+  const fs::path d = exe.parent_path().parent_path() / "share" / "traction" / "models";
+  return is_dir(d) ? d.lexically_normal().string() : "";
+}
+
 }  // namespace
 
 std::vector<std::string> model_search_path() {
@@ -89,6 +100,11 @@ std::vector<std::string> model_search_path() {
       if (end > start) dirs.push_back(s.substr(start, end - start));
       start = end + 1;
     }
+  }
+  static const std::string own = prefix_models_dir();
+  if (!own.empty()) {  // an installed program: its own prefix only
+    if (std::find(dirs.begin(), dirs.end(), own) == dirs.end()) dirs.push_back(own);
+    return dirs;
   }
   for (const char* d : {TRACTION_SOURCE_MODELS_DIR, TRACTION_INSTALL_MODELS_DIR})
     if (*d && is_dir(d) && std::find(dirs.begin(), dirs.end(), d) == dirs.end()) dirs.push_back(d);

@@ -15,6 +15,7 @@ struct Series {
   std::string color = "#1f77b4";
   bool dashed = false;
   bool markers = false;
+  std::vector<double> err{};  ///< optional ± spread per point (NaN = none), drawn as bars
 };
 
 struct LinePlot {
@@ -33,7 +34,7 @@ struct BarSeries {
   std::vector<double> reference;  ///< optional, same length as values (NaN = none)
 };
 struct BarChart {
-  std::string title, ylabel, reference_label = "measured";
+  std::string title, ylabel, xlabel = "segment", reference_label = "measured";
   std::vector<std::string> categories;
   std::vector<BarSeries> series;
   int width = 640, height = 400;
@@ -43,9 +44,13 @@ struct BarChart {
 /// A colour from a fixed palette.
 std::string palette(int i);
 
+/// "C23" -> "C2–C3" (a segment's name for readers); other names unchanged.
+std::string segment_label(const std::string& name);
+
 /// The spine in the sagittal plane at baseline (grey) and during traction
 /// (blue), each vertebra drawn as its endplates and its disc-height sensors,
-/// in chair coordinates, with the pull direction.
+/// in chair coordinates, with the pull direction, a scale bar per panel, the
+/// enlargement of the right panel and the vertebrae's names.
 std::string spine_picture_svg(const Model& m, const TrialResult& r, const std::string& title);
 
 }  // namespace traction::report

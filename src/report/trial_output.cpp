@@ -1,11 +1,14 @@
 #include "report/trial_output.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 
 #include "report/atomic_file.hpp"
+#include "report/provenance.hpp"
 #include "report/report_format.hpp"
 #include "report/svg_plot.hpp"
+#include "report/trial_view.hpp"
 
 namespace traction::report {
 
@@ -21,21 +24,55 @@ void add_sums_json(nlohmann::ordered_json& j, const SeparationSummary& changes) 
 
 nlohmann::ordered_json study_json(const std::string& study, const std::string& model,
                                   const std::string& engine, const std::string& protocol, double ramp_s,
-                                  double hold_s) {
+                                  double hold_s, const Model* m) {
   nlohmann::ordered_json js;
   js["study"] = study;
   js["model"] = model;
   js["engine"] = engine;
   js["protocol"] = {{"name", protocol}, {"ramp_s", ramp_s}, {"hold_s", hold_s}};
+  js["provenance"] = provenance_json(m);
   return js;
 }
 
-nlohmann::ordered_json summary_json(const TrialResult& r) {
+nlohmann::ordered_json cycles_json(const TrialResult& r) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  if (r.protocol != "intermittent") return out;
+  const LoadProfile pr = protocol_by_name(r.protocol).profile;
+  for (int c = 0; c < pr.cycles; ++c) {
+    const double t0 = c * pr.period_s, t1 = t0 + pr.on_s;
+    SidePair peak{-1e300, -1e300}, hold_sum;
+    int n_on = 0, n_hold = 0;
+    for (const auto& row : r.series) {
+      if (row.t <= t0 || row.t > t1 + 1e-9) continue;
+      SidePair tot;
+      for (const auto& x : row.change) tot += x;
+      peak.anterior = std::max(peak.anterior, tot.anterior);
+      peak.posterior = std::max(peak.posterior, tot.posterior);
+      ++n_on;
+      if (pr.fraction(row.t) >= 1.0 - 1e-12) {  // the hold: the force at its target
+        hold_sum += tot;
+        ++n_hold;
+      }
+    }
+    if (!n_on) continue;
+    nlohmann::ordered_json j;
+    j["cycle"] = c + 1;
+    j["on_s"] = {t0, t1};
+    j["peak_c2c7"] = sides_json(peak);
+    j["hold_mean_c2c7"] = n_hold ? sides_json({hold_sum.anterior / n_hold, hold_sum.posterior / n_hold})
+                                 : nlohmann::ordered_json();
+    j["rows"] = n_on;
+    out.push_back(j);
+  }
+  return out;
+}
+
+nlohmann::ordered_json summary_json(const TrialResult& r, const Model* m) {
   nlohmann::ordered_json j;
   j["engine"] = r.engine;
   j["model"] = r.model;
   j["device"] = r.device;
-  j["angle_deg"] = rad2deg(r.angle);
+  j["angle_deg"] = angle_deg_value(r.angle);
   j["force_N"] = r.force;
   j["protocol"] = r.protocol;
   j["dt_s"] = r.dt;
@@ -56,14 +93,24 @@ nlohmann::ordered_json summary_json(const TrialResult& r) {
                  {"max_body_speed_mm_s", r.max_body_speed_settle * kMm},
                  {"fastest_body", r.fastest_body_settle},
                  {"at_rest", r.settled}};
+  if (r.protocol == "intermittent") {
+    j["cycles"] = cycles_json(r);
+    j["cycles_note"] =
+        "segments/c2c7 above are the last measurement window, in the off phase; per cycle: the peak and the "
+        "mean over the hold (force at its target) of the C2-C7 change, from the time series";
+  }
   j["warnings"] = r.warnings;
   j["wall_time_s"] = r.wall_time_s;
+  j["series_csv"] = {
+      {"t_s", "time since the start of traction, s"},
+      {"changes", "change of each disc space from the baseline (before traction), mm; + opens"},
+      {"rows", r.series.size()}};
+  j["provenance"] = provenance_json(m);
   return j;
 }
 
 std::string series_csv(const TrialResult& r) {
   std::ostringstream o;
-  o << "# traction time series; t from the start of traction; changes from baseline\n";
   o << "t_s,force_N,hip_deg";
   for (const auto& n : r.changes.names) o << "," << n << "_anterior_mm," << n << "_posterior_mm";
   o << ",c2c7_anterior_mm,c2c7_posterior_mm\n";
@@ -84,8 +131,10 @@ std::string series_csv(const TrialResult& r) {
 }
 
 void write_trial_outputs(const std::string& dir, const Model& m, const TrialResult& r) {
-  write_file_atomic(dir + "/summary.json", summary_json(r).dump(2) + "\n");
+  write_file_atomic(dir + "/summary.json", summary_json(r, &m).dump(2) + "\n");
   write_file_atomic(dir + "/series.csv", series_csv(r));
+  write_file_atomic(dir + "/poses.csv", poses_csv(m, r));
+  write_file_atomic(dir + "/scene.json", scene_json(m, r).dump(1) + "\n");
   LinePlot p;
   std::ostringstream t;
   t << r.model << ", " << r.device << " " << rad2deg(r.angle) << " deg, " << r.force << " N (" << r.engine

@@ -240,6 +240,9 @@ TrialResult run_trial(const TrialSpec& spec, const ProgressFn& progress) {
       row.force = forces.traction_force();
       row.change = difference(h, r.baseline);
       row.hip_angle = hip >= 0 ? joint_coords(m, hip, s).q[2] : 0.0;
+      row.poses = poses_of(s);
+      row.apex_W = forces.apex_W(s);
+      row.pull_dir_W = forces.pull_direction_W(s);
       r.series.push_back(std::move(row));
     }
     if (progress && (n_settle_min + k) % report_every == 0) progress(double(n_settle_min + k) / n_total, s.t);

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "report/atomic_file.hpp"
+#include "report/provenance.hpp"
 #include "report/report_format.hpp"
 #include "report/svg_plot.hpp"
 #include "report/trial_output.hpp"
@@ -252,8 +253,8 @@ std::string write_experiment_report(const ExperimentStudyOptions& o, const Exper
   md << "## Figures\n\n";
   for (const auto& f : figs) md << "![" << f << "](" << f << ")\n\n";
   md << "## How this was made\n\n```\n"
-     << (o.command_line.empty() ? "(library call)" : o.command_line)
-     << "\n```\n\nAll numbers: `results.csv`, `rmse.csv`, `results.json`.\n";
+     << (o.command_line.empty() ? "(library call)" : o.command_line) << "\n```\n\n"
+     << provenance_markdown() << "\n\nAll numbers: `results.csv`, `rmse.csv`, `results.json`.\n";
   write_file_atomic(o.out + "/report.md", md.str());
   return o.out + "/report.md";
 }

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "report/atomic_file.hpp"
+#include "report/provenance.hpp"
 #include "report/report_format.hpp"
 #include "report/svg_plot.hpp"
 #include "studies/ch3_sweep.hpp"
@@ -377,8 +378,8 @@ FindingsResult run_findings_study(const FindingsOptions& o,
   md << " deg. \"Increases with angle\" = positive least-squares slope and the last angle above the "
         "first.\n\n"
      << "## How this was made\n\n```\n"
-     << (o.command_line.empty() ? "(library call)" : o.command_line)
-     << "\n```\n\nAll numbers: `findings.json`.\n";
+     << (o.command_line.empty() ? "(library call)" : o.command_line) << "\n```\n\n"
+     << provenance_markdown() << "\n\nAll numbers: `findings.json`.\n";
   write_file_atomic(o.out + "/findings.json", findings_json(out).dump(2) + "\n");
   write_file_atomic(o.out + "/report.md", md.str());
   out.report_path = o.out + "/report.md";

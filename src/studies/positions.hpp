@@ -16,14 +16,20 @@ struct PositionsStudyOptions {
   std::vector<double> angles_deg{10, 20, 30, 40};
   double force = 148;
   std::string data = "segment_changes.csv";  ///< measured data (Tables 7/8)
+  /// C2–C7 mean ± SD of the 3 subjects tested in both devices (Table 6); optional
+  std::string spread_data = "c2c7_space_change_n3.csv";
+  /// Devices compared (names or files); the answer compares the first two.
+  /// "supine" (models/devices/supine.xml) may be added: it has no measured data.
+  std::vector<std::string> devices{"inclined", "sitting"};
   std::string out = "results/positions";
   std::string command_line;  ///< recorded in the report
   int jobs = 0;              ///< worker threads (0: one per core); results do not depend on it
 };
 
-/// Runs the study, writes report.md, figures (SVG), results.csv/json and every
-/// trial's own outputs under `out`. Progress goes to `progress` (fraction, label).
-/// Returns the path of report.md.
+/// Runs the study, writes report.md, figures (SVG), results.csv/json, every
+/// trial's own outputs and its page (trials/<device>_<angle>/view.html) and a
+/// side-by-side page per angle (compare_<angle>.html) under `out`. Progress goes to `progress` (fraction,
+/// label). Returns the path of report.md.
 std::string run_positions_study(const PositionsStudyOptions& o,
                                 const std::function<void(double, const std::string&)>& progress = {});
 

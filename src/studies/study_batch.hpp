@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "report/provenance.hpp"
 #include "traction/sim/batch.hpp"
 
 namespace traction::report {
@@ -58,8 +59,8 @@ inline std::string how_made_section(const std::string& command_line, const std::
   std::snprintf(b, sizeof b, ". Wall time: %.1f s for %zu trials, %.2f s per trial on average.\n",
                 total_wall_s, trial_wall_s.size(), trial_wall_s.empty() ? 0.0 : sum / trial_wall_s.size());
   return "## How this was made\n\n```\n" +
-         (command_line.empty() ? std::string("(library call)") : command_line) +
-         "\n```\n\nAll numbers are in " + files +
+         (command_line.empty() ? std::string("(library call)") : command_line) + "\n```\n\n" +
+         provenance_markdown() + "\n\nAll numbers are in " + files +
          (trials_written ? "; each trial's summary, time series and pictures are under `trials/`" : "") + b;
 }
 

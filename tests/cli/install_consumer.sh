@@ -50,4 +50,47 @@ cmake --build "$work/consumer" -j"$jobs"
 out="$("$work/consumer/consumer")" || { echo "$out"; echo "consumer failed"; exit 1; }
 echo "$out"
 grep -q '^force -3 N$' <<<"$out"
+
+# Components: an OPTIONAL one that was not built is reported, not fatal; a REQUIRED one is fatal.
+mkdir -p "$work/comp"
+cat >"$work/comp/CMakeLists.txt" <<'CM'
+cmake_minimum_required(VERSION 3.22)
+project(comp LANGUAGES CXX)
+find_package(traction REQUIRED COMPONENTS core OPTIONAL_COMPONENTS nosuchcomponent)
+message(STATUS "core_FOUND=${traction_core_FOUND} nosuch_FOUND=${traction_nosuchcomponent_FOUND}")
+CM
+cmake -S "$work/comp" -B "$work/comp/b1" -DCMAKE_PREFIX_PATH="$prefix" >"$work/comp1.log" 2>&1 \
+  || { cat "$work/comp1.log"; echo "OPTIONAL_COMPONENTS: a missing optional component failed find_package"; exit 1; }
+grep -q "core_FOUND=TRUE nosuch_FOUND=FALSE" "$work/comp1.log" || { cat "$work/comp1.log"; echo "traction_<c>_FOUND not set"; exit 1; }
+sed -i 's/COMPONENTS core OPTIONAL_COMPONENTS nosuchcomponent/COMPONENTS core nosuchcomponent/' "$work/comp/CMakeLists.txt"
+if cmake -S "$work/comp" -B "$work/comp/b2" -DCMAKE_PREFIX_PATH="$prefix" >"$work/comp2.log" 2>&1; then
+  echo "a missing REQUIRED component did not fail find_package"; exit 1
+fi
+
+# pkg-config and the man page.
+PKG_CONFIG_PATH="$(ls -d "$prefix"/lib*/pkgconfig | head -1)" pkg-config --exists traction || { echo "no traction.pc"; exit 1; }
+inc="$(PKG_CONFIG_PATH="$(ls -d "$prefix"/lib*/pkgconfig | head -1)" pkg-config --variable=includedir traction)"
+test -f "$inc/traction/traction.hpp" || { echo "traction.pc: includedir $inc has no traction/traction.hpp"; exit 1; }
+if [ -f "$build/traction.1" ]; then test -f "$prefix/share/man/man1/traction.1" || { echo "man page not installed"; exit 1; }; fi
+
+# Relocatable: move the prefix away from where it was installed; the moved
+# command finds its models under its own prefix, and searches neither the
+# source tree nor the old prefix.
+moved="$work/moved"
+mv "$prefix" "$moved"
+tool="$moved/bin/$(basename "$exe")"
+out="$("$tool" describe nosuchmodel 2>&1)" && { echo "describe of a missing model succeeded"; exit 1; }
+grep -qF "$moved/share/traction/models" <<<"$out" || { echo "moved tool does not search its prefix: $out"; exit 1; }
+if grep -qF "$src_abs/models" <<<"$out"; then echo "installed tool searches the source tree: $out"; exit 1; fi
+if grep -qF "$prefix/" <<<"$out"; then echo "installed tool searches the old prefix: $out"; exit 1; fi
+"$tool" describe model2 | grep -qF "$moved/share/traction/models/model2.urdf" \
+  || { echo "moved tool did not read model2 from its prefix"; exit 1; }
+"$tool" describe inclined --json | grep -qF "\"path\": \"$moved/share/traction/models/devices/inclined.xml\"" \
+  || { echo "moved tool did not read the inclined device from its prefix"; exit 1; }
+mkdir -p "$work/extra/devices"
+sed 's/name="inclined"/name="mydevice"/' "$moved/share/traction/models/devices/inclined.xml" >"$work/extra/devices/mydevice.xml"
+TRACTION_MODEL_PATH="$work/extra" "$tool" describe mydevice | grep -q "device mydevice" \
+  || { echo "TRACTION_MODEL_PATH not searched by the moved tool"; exit 1; }
+echo "relocated install OK: $moved"
+
 echo "install consumer OK (components: ${components:-none})"

@@ -62,7 +62,7 @@ struct TrialSpec {
   std::string engine = "bullet";
   int substeps = 0;                 ///< 0 = the backend's choice
   bool allow_out_of_range = false;  ///< run outside the device's angle/force ranges (with a warning)
-  int series_stride = 36;           ///< record the time series every N steps (0 = none)
+  int series_stride = 36;           ///< record the time series and poses every N steps (0 = none)
 };
 
 struct Movement {
@@ -78,6 +78,9 @@ struct SeriesRow {
   double force = 0.0;            ///< N
   std::vector<SidePair> change;  ///< per segment, change from baseline, m
   double hip_angle = 0.0;        ///< rad
+  std::vector<Pose2> poses;      ///< every body's pose (the base included), world
+  Vec2 apex_W{0, 0};             ///< the halter's apex (where the pull line starts), world
+  Vec2 pull_dir_W{0, 1};         ///< unit direction of the pull line at that time, world
 };
 
 struct TrialResult {

@@ -11,6 +11,7 @@ add_library(traction_bullet
   state_readback.cpp
   substep_rule.cpp)
 add_library(traction::bullet ALIAS traction_bullet)
+set_target_properties(traction_bullet PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${TRACTION_SOVERSION})
 set_target_properties(traction_bullet PROPERTIES EXPORT_NAME bullet OUTPUT_NAME traction_bullet)
 target_link_libraries(traction_bullet PUBLIC traction::sim PkgConfig::BULLET)
 install(TARGETS traction_bullet EXPORT tractionTargets

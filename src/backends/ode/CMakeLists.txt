@@ -7,6 +7,7 @@ add_library(traction_ode
   ode_realisation.cpp
   ode_simulation.cpp)
 add_library(traction::ode ALIAS traction_ode)
+set_target_properties(traction_ode PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${TRACTION_SOVERSION})
 set_target_properties(traction_ode PROPERTIES EXPORT_NAME ode OUTPUT_NAME traction_ode)
 target_link_libraries(traction_ode PUBLIC traction::sim PRIVATE PkgConfig::ODE)
 install(TARGETS traction_ode EXPORT tractionTargets
