@@ -48,7 +48,7 @@ std::string version_text() {
   o << "git commit: " << (*git_commit() ? git_commit() : "(not built from a git checkout)") << "\n";
   o << "build type: " << (*TRACTION_BUILD_TYPE ? TRACTION_BUILD_TYPE : "(none)") << "\n";
   o << "bullet: " << (*TRACTION_BULLET_VERSION ? TRACTION_BULLET_VERSION : "(not built)") << "\n";
-  o << "ode: " << (*TRACTION_ODE_VERSION ? TRACTION_ODE_VERSION : "(not built)") << "\n";
+  o << "ode: " << (*TRACTION_ODE_VERSION ? TRACTION_ODE_VERSION : "(not built)");
   return o.str();
 }
 

@@ -222,7 +222,7 @@ std::string spine_picture_svg(const Model& m, const TrialResult& r, const std::s
     double bar_m;  ///< scale bar length
     const char* bar_label;
   };
-  const Panel panels[2] = {{10, 40, 400, 540, 520, {-0.12, 1.0}, "whole subject (chair frame)", 0.1, "10 cm"},
+  const Panel panels[2] = {{10, 40, 400, 540, 520, {-0.12, 1.08}, "whole subject (chair frame)", 0.1, "10 cm"},
                            {420,
                             40,
                             470,

@@ -1,6 +1,7 @@
 #include "report/trial_output.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -72,7 +73,11 @@ nlohmann::ordered_json summary_json(const TrialResult& r, const Model* m) {
   j["engine"] = r.engine;
   j["model"] = r.model;
   j["device"] = r.device;
-  j["angle_deg"] = angle_deg_value(r.angle);
+  const double angle = angle_deg_value(r.angle);  // 30, not 29.999999999999996 or 30.0
+  if (angle == std::floor(angle) && std::abs(angle) < 1e6)
+    j["angle_deg"] = static_cast<long long>(angle);
+  else
+    j["angle_deg"] = angle;
   j["force_N"] = r.force;
   j["protocol"] = r.protocol;
   j["dt_s"] = r.dt;

@@ -312,7 +312,9 @@ void write_answer(std::ostringstream& md, const Study& st) {
        << (side ? ", the back" : ", the front") << ")**: in the simulation the "
        << (2 * sim_more >= n ? A : B) << " position opens it more, at "
        << (2 * sim_more >= n ? sim_more : n - sim_more) << " of " << n << " angles";
-    if (nm) md << "; the measurements say " << A << " at " << meas_more << " of " << nm;
+    if (nm)
+      md << "; in the measurements the " << (2 * meas_more >= nm ? A : B) << " position, at "
+         << (2 * meas_more >= nm ? meas_more : nm - meas_more) << " of " << nm;
     md << ".\n";
   }
   md << "\n![c2c7_posterior_vs_angle.svg](c2c7_posterior_vs_angle.svg)\n\n*Figure 1. "

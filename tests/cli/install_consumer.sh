@@ -83,14 +83,17 @@ out="$("$tool" describe nosuchmodel 2>&1)" && { echo "describe of a missing mode
 grep -qF "$moved/share/traction/models" <<<"$out" || { echo "moved tool does not search its prefix: $out"; exit 1; }
 if grep -qF "$src_abs/models" <<<"$out"; then echo "installed tool searches the source tree: $out"; exit 1; fi
 if grep -qF "$prefix/" <<<"$out"; then echo "installed tool searches the old prefix: $out"; exit 1; fi
-"$tool" describe model2 | grep -qF "$moved/share/traction/models/model2.urdf" \
-  || { echo "moved tool did not read model2 from its prefix"; exit 1; }
-"$tool" describe inclined --json | grep -qF "\"path\": \"$moved/share/traction/models/devices/inclined.xml\"" \
-  || { echo "moved tool did not read the inclined device from its prefix"; exit 1; }
+# (outputs captured first: grep -q closing the pipe early would fail the command under pipefail)
+out="$("$tool" describe model2)"
+grep -qF "$moved/share/traction/models/model2.urdf" <<<"$out" \
+  || { echo "moved tool did not read model2 from its prefix: $out"; exit 1; }
+out="$("$tool" describe inclined --json)"
+grep -qF "\"path\": \"$moved/share/traction/models/devices/inclined.xml\"" <<<"$out" \
+  || { echo "moved tool did not read the inclined device from its prefix: $out"; exit 1; }
 mkdir -p "$work/extra/devices"
 sed 's/name="inclined"/name="mydevice"/' "$moved/share/traction/models/devices/inclined.xml" >"$work/extra/devices/mydevice.xml"
-TRACTION_MODEL_PATH="$work/extra" "$tool" describe mydevice | grep -q "device mydevice" \
-  || { echo "TRACTION_MODEL_PATH not searched by the moved tool"; exit 1; }
+out="$(TRACTION_MODEL_PATH="$work/extra" "$tool" describe mydevice)"
+grep -q "device mydevice" <<<"$out" || { echo "TRACTION_MODEL_PATH not searched by the moved tool: $out"; exit 1; }
 echo "relocated install OK: $moved"
 
 echo "install consumer OK (components: ${components:-none})"
