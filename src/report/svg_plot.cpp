@@ -222,16 +222,17 @@ std::string spine_picture_svg(const Model& m, const TrialResult& r, const std::s
     double bar_m;  ///< scale bar length
     const char* bar_label;
   };
-  const Panel panels[2] = {{10, 40, 400, 540, 520, {-0.12, 1.08}, "whole subject (chair frame)", 0.1, "10 cm"},
-                           {420,
-                            40,
-                            470,
-                            540,
-                            2600,
-                            {-0.185, 1.19},
-                            "cervical spine, 5\u00d7 the left panel, C7 held in place",
-                            0.02,
-                            "2 cm"}};
+  const Panel panels[2] = {
+      {10, 40, 400, 540, 520, {-0.12, 1.08}, "whole subject (chair frame)", 0.1, "10 cm"},
+      {420,
+       40,
+       470,
+       540,
+       2600,
+       {-0.185, 1.19},
+       "cervical spine, 5\u00d7 the left panel, C7 held in place",
+       0.02,
+       "2 cm"}};
   Vec2 shift{0, 0};  // added to chair coordinates (the enlarged panel follows C7)
   auto P = [&](const Panel& p, const Vec2& q_W, bool chair_frame) {
     const Vec2 c = (chair_frame ? q_W : r.scene.world_to_chair(q_W)) + shift;
