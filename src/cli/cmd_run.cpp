@@ -67,7 +67,10 @@ void add_run_command(CLI::App& app, int& rc) {
   c->add_option("--device", o->device, "device name (sitting, inclined) or file")->capture_default_str();
   c->add_option("--angle", o->angle_deg, "traction angle, deg")->capture_default_str();
   c->add_option("--force", o->force, "traction force, N")->capture_default_str();
-  c->add_option("--engine", o->engine, "physics engine (bullet, ode)")->capture_default_str();
+  c->add_option(
+       "--engine", o->engine,
+       "physics engine (bullet, ode, simbody; simbody's accuracy: TRACTION_SIMBODY_ACCURACY, default 1e-6)")
+      ->capture_default_str();
   c->add_option("--protocol", o->protocol, "ch45 (10 s ramp, 5 s hold), ch3 (60 s ramp), intermittent")
       ->capture_default_str();
   c->add_option("--dt", o->dt, "time step, s (default: the protocol's, 1/360)");
