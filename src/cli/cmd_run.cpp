@@ -48,7 +48,8 @@ int run(const RunOptions& o) {
   if (out) {
     report::write_trial_outputs(out->path(), *t.model, r);
     if (o.view)
-      report::write_trial_view({out->path()}, {o.out}, "traction trial: " + o.out, out->path() + "/view.html");
+      report::write_trial_view({out->path()}, {o.out}, "traction trial: " + o.out,
+                               out->path() + "/view.html");
     out->commit();
   }
   if (o.json) {
@@ -98,7 +99,10 @@ void add_run_command(CLI::App& app, int& rc) {
   c->add_option("--force", o->force, "traction force, N")
       ->capture_default_str()
       ->check(plausible_number("--force", Quantity::traction_force));
-  c->add_option("--engine", o->engine, "physics engine (bullet, ode)")->capture_default_str();
+  c->add_option(
+       "--engine", o->engine,
+       "physics engine (bullet, ode, simbody; simbody's accuracy: TRACTION_SIMBODY_ACCURACY, default 1e-6)")
+      ->capture_default_str();
   c->add_option("--protocol", o->protocol, "ch45 (10 s ramp, 5 s hold), ch3 (60 s ramp), intermittent")
       ->capture_default_str();
   c->add_option("--dt", o->dt, "time step, s (default: the protocol's, 1/360)")
