@@ -17,15 +17,21 @@ option(TRACTION_BUILD_EXAMPLES "Build the examples" ON)
 option(TRACTION_BUILD_BENCHMARKS "Build the benchmarks (Google Benchmark; run by scripts/bench.sh, not by ctest)" ON)
 option(TRACTION_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(TRACTION_WERROR "Treat compiler warnings as errors (CI)" OFF)
-# Python bindings (docs/python.md): ON when pybind11 is found. Build for the
-# interpreter given by -DPython_EXECUTABLE (Debian's: /usr/bin/python3).
+# Python bindings (docs/python.md): ON when pybind11 is found. Built for the
+# interpreter given by -DPython_EXECUTABLE, else Debian's /usr/bin/python3
+# (the one Debian's pybind11, numpy and pytest are for; an interpreter first
+# on PATH, e.g. pyenv's, may lack them).
 if(DEFINED Python_EXECUTABLE AND NOT DEFINED PYTHON_EXECUTABLE)
   set(PYTHON_EXECUTABLE ${Python_EXECUTABLE} CACHE FILEPATH "Python interpreter of the bindings")
+elseif(NOT DEFINED PYTHON_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python interpreter of the bindings")
 endif()
-find_package(pybind11 CONFIG QUIET)
 set(_traction_python_default OFF)
-if(pybind11_FOUND AND NOT TRACTION_SANITIZE)
-  set(_traction_python_default ON)  # a sanitized module would need the runtime preloaded into python
+if(NOT DEFINED TRACTION_WITH_PYTHON OR TRACTION_WITH_PYTHON)
+  find_package(pybind11 CONFIG QUIET)
+  if(pybind11_FOUND AND NOT TRACTION_SANITIZE)
+    set(_traction_python_default ON)  # a sanitized module would need the runtime preloaded into python
+  endif()
 endif()
 option(TRACTION_WITH_PYTHON "Build the Python bindings (pybind11, numpy)" ${_traction_python_default})
 

@@ -220,33 +220,51 @@ void bind_model(py::module_& m) {
       .def_property_readonly("segments", [](const ModelSpec& s) { return names_of(s.sensors); })
       .def(
           "scale", [](ModelSpec& s, const std::string& g, double f) { scale_group(s, g, f); },
+          "Scale a parameter group's stiffness (and ROM stiffness; not damping) by factor (> 0).\n"
+          "group: rotational, axial, tension, compression, shear, ligament, hip or all_disc.\n"
+          "Raises ValueError for an unknown group or a factor <= 0.",
           py::arg("group"), py::arg("factor"))
       .def(
           "set",
           [](ModelSpec& s, const std::string& name, const py::handle& value) {
             set_parameter(s, name, si_value(name, value));
           },
+          "Set a named parameter: JOINT.DOF.PARAM (e.g. C45.axial.k_neg, hip.theta.k; PARAM k, k_pos,\n"
+          "k_neg, c, q0, scale, rom_min, rom_max, rom_k_lo, rom_k_hi), ligament.NAME.PARAM (k, c, slack)\n"
+          "or halter.chin_fraction. value: a number in SI units (N/m, Nm/rad, N.s/m, m, rad), or a string\n"
+          "with its unit, e.g. '63.5 N/mm', '1.5 Nm/deg', whose dimension must be the parameter's.\n"
+          "Raises ValueError naming what exists for an unknown name, or for a wrong unit.",
           py::arg("name"), py::arg("value"))
-      .def("get", &get_parameter, py::arg("name"))
-      .def("copy", [](const ModelSpec& s) { return ModelSpec(s); })
+      .def("get", &get_parameter, "The value of a set() name, SI units.", py::arg("name"))
+      .def(
+          "copy", [](const ModelSpec& s) { return ModelSpec(s); }, "An independent copy.")
       .def("__copy__", [](const ModelSpec& s) { return ModelSpec(s); })
       .def("__deepcopy__", [](const ModelSpec& s, py::handle) { return ModelSpec(s); })
-      .def("validate",
-           [](const ModelSpec& s) {
-             Diagnostics d;
-             Model::validate(s, d);
-             std::vector<std::string> out;
-             for (const auto& x : d.items()) out.push_back(x.str());
-             return out;
-           })
-      .def("check", [](const ModelSpec& s) { Model::compile(s); })
-      .def("describe", &describe_spec);
+      .def(
+          "validate",
+          [](const ModelSpec& s) {
+            Diagnostics d;
+            Model::validate(s, d);
+            std::vector<std::string> out;
+            for (const auto& x : d.items()) out.push_back(x.str());
+            return out;
+          },
+          "Every problem of the spec, one 'file:line: error: element: message' each ([] if valid).")
+      .def(
+          "check", [](const ModelSpec& s) { Model::compile(s); },
+          "Raise ModelError (every problem, with file:line) if the spec is invalid.")
+      .def("describe", &describe_spec,
+           "What the model contains, as data in display units (mm, deg, kg, kg.cm2; laws as text in "
+           "N/mm, Nm/deg): bodies, joints with each DOF's mode, law and ROM, ligaments, sensors, "
+           "contacts, halter, parameters, moving_mass_kg; every element with its source file and line.");
 
   py::class_<DeviceSpec>(m, "Device", "A traction device (chair placement, planes, pull direction)")
       .def_readonly("name", &DeviceSpec::name)
       .def_readonly("description", &DeviceSpec::description)
       .def_property_readonly("file", [](const DeviceSpec& d) { return d.loc.file; })
-      .def("describe", &describe_device);
+      .def("describe", &describe_device,
+           "The device as data: recline, pull, vertex (mm), pulley distance (mm), allowed angle (deg) "
+           "and force (N) ranges, planes (mm, N/mm, N.s/mm), each with its source file and line.");
 
   m.def(
       "load_model",
@@ -273,7 +291,8 @@ void bind_model(py::module_& m) {
     LoadOptions o;
     o.strict = strict;
     std::vector<std::string> out;
-    for (const auto& x : validate_file(path, o).items()) out.push_back(x.str());
+    const Diagnostics d = validate_file(path, o);
+    for (const auto& x : d.items()) out.push_back(x.str());
     return out;
   });
   m.def("list_models", &list_models);
