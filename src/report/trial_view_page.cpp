@@ -130,7 +130,7 @@ function buildTrial(tr, k, root) {
     " N, protocol " + s.protocol + ", engine " + s.engine;
   box.appendChild(h);
   const views = [];
-  ["whole subject and chair", "cervical spine, enlarged (follows C7)"].forEach(function (cap, vi) {
+  ["whole subject and chair", "cervical spine, enlarged (follows the neck)"].forEach(function (cap, vi) {
     const p = document.createElement("div");
     p.className = "panel";
     box.appendChild(p);
@@ -166,7 +166,9 @@ function buildTrial(tr, k, root) {
       nlo = [Math.min(nlo[0], w[0]), Math.min(nlo[1], w[1])]; nhi = [Math.max(nhi[0], w[0]), Math.max(nhi[1], w[1])];
     });
   });
-  const cx = (nlo[0] + nhi[0]) / 2, cy = (nlo[1] + nhi[1]) / 2;
+  const ks0 = Object.keys(T.vert);
+  const cx = ks0.reduce(function (a, b) { return a + P0[b][0] / ks0.length; }, 0);
+  const cy = ks0.reduce(function (a, b) { return a + P0[b][1] / ks0.length; }, 0);
   const half = Math.max(nhi[0] - nlo[0], nhi[1] - nlo[1]) / 2 + 0.045;
   T.neck = [cx - half * 1.1, cy - half * 1.15, cx + half * 1.1, cy + half * 1.15];
   T.c7 = sc.bodies.findIndex(function (b) { return b.name === "C7"; });
@@ -256,7 +258,14 @@ function drawTrial(T, f, mag, magRot) {
     let vb;
     if (vi === 0) vb = T.whole;
     else {
-      const c7 = T.c7 >= 0 ? T.c7 : 0, d = [P[c7][0] - tr.frames.poses[0][c7][0], P[c7][1] - tr.frames.poses[0][c7][1]];
+      // Centred on the drawn vertebrae, so the neck stays in view at any magnification.
+      const ks = Object.keys(T.vert);
+      let c = [0, 0], c0 = [0, 0];
+      ks.forEach(function (b) {
+        c = [c[0] + P[b][0] / ks.length, c[1] + P[b][1] / ks.length];
+        c0 = [c0[0] + tr.frames.poses[0][b][0] / ks.length, c0[1] + tr.frames.poses[0][b][1] / ks.length];
+      });
+      const d = [c[0] - c0[0], c[1] - c0[1]];
       vb = [T.neck[0] + d[0], T.neck[1] + d[1], T.neck[2] + d[0], T.neck[3] + d[1]];
     }
     const w = vb[2] - vb[0], h = vb[3] - vb[1];
