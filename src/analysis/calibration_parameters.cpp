@@ -47,12 +47,37 @@ double get_parameter(const ModelSpec& spec, const std::string& name) {
     unknown(name, "expected JOINT.DOF.PARAM, ligament.NAME.PARAM or halter.PARAM");
   const std::string head = name.substr(0, dot1), rest = name.substr(dot1 + 1);
   if (head == "halter") {
-    if (rest != "chin_fraction") unknown(name, "the halter has chin_fraction");
-    return spec.halter.chin_fraction;
+    const HalterSpec& h = spec.halter;
+    if (rest == "chin_fraction") return h.chin_fraction;
+    if (rest == "pretension") return h.pretension;
+    if (rest == "occiput_y") return h.occiput_ref[0];
+    if (rest == "occiput_z") return h.occiput_ref[1];
+    if (rest == "chin_y") return h.chin_ref[0];
+    if (rest == "chin_z") return h.chin_ref[1];
+    unknown(name, "the halter has chin_fraction, pretension, occiput_y, occiput_z, chin_y, chin_z");
   }
   const auto dot2 = rest.find('.');
   if (dot2 == std::string::npos) unknown(name, "expected three parts separated by '.'");
   const std::string mid = rest.substr(0, dot2), param = rest.substr(dot2 + 1);
+  if (head == "muscle") {
+    for (const auto& m : spec.muscles)
+      if (m.name == mid) {
+        if (param == "preload") return m.preload;
+        if (param == "gain") return m.gain;
+        unknown(name, "a muscle has preload, gain");
+      }
+    unknown(name, "no muscle '" + mid + "'");
+  }
+  if (head == "tone") {
+    for (const auto& t : spec.tones)
+      if (t.name == mid) {
+        if (param == "k") return t.stiffness;
+        if (param == "c") return t.damping;
+        if (param == "rest") return t.rest;
+        unknown(name, "a tone has k, c, rest");
+      }
+    unknown(name, "no tone '" + mid + "'");
+  }
   if (head == "ligament") {
     for (const auto& l : spec.ligaments)
       if (l.name == mid) {
@@ -100,9 +125,29 @@ FreeParameter free_parameter(const ModelSpec& base, const std::string& name) {
     relative_group(name.substr(6));
   } else {
     p.initial = get_parameter(base, name);  // throws for an unknown name
+    const bool is_muscle = name.rfind("muscle.", 0) == 0, is_tone = name.rfind("tone.", 0) == 0;
+    auto ends = [&](const char* tail) {
+      const std::string t(tail);
+      return name.size() >= t.size() && name.compare(name.size() - t.size(), t.size(), t) == 0;
+    };
     if (name == "halter.chin_fraction") {
       p.lower = 0.0;
       p.upper = 1.0;
+    } else if (name == "halter.pretension") {  // issue 13 bounds (docs/chosen-values.md)
+      p.lower = 0.0;
+      p.upper = 40.0;
+    } else if (name.rfind("halter.", 0) == 0) {  // a strap point: +-25 mm
+      p.lower = p.initial - 0.025;
+      p.upper = p.initial + 0.025;
+    } else if (is_muscle && ends(".preload")) {  // Patwardhan et al. 2000: 0-250 N
+      p.lower = 0.0;
+      p.upper = 250.0;
+    } else if (is_muscle && ends(".gain")) {
+      p.lower = 0.0;
+      p.upper = 1.5;
+    } else if (is_tone && ends(".k")) {  // 0-5 Nm/deg
+      p.lower = 0.0;
+      p.upper = 5.0 * 180.0 / 3.14159265358979323846;
     } else if (p.initial > 0) {
       p.lower = 0.1 * p.initial;
       p.upper = 10.0 * p.initial;

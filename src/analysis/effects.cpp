@@ -333,9 +333,13 @@ class HalterSplit final : public SimpleEffect {
   HalterSplit()
       : SimpleEffect(
             "halter_split",
-            "moves share of the pull between chin and occiput in the split halter (+ = more at the chin)",
-            "seed §3.2.2 (split halter, 50/50 default [chosen]); spec §6",
-            {{"chin_shift", "", "added to the chin fraction of the pull", -0.3, 0.3, 0.0, 0.05}}) {}
+            "moves share of the pull between chin and occiput in the split halter (+ = more at the chin) "
+            "over its whole range: chin fraction = clamp(base + shift, 0, 1); - = occiput-dominant, the "
+            "resultant behind the spine line, a flexing couple",
+            "seed §3.2.2 (split halter, 50/50 default [chosen]); spec §6; the chin share is a fraction: "
+            "[0, 1] by definition (issue 13; was +-0.3)",
+            {{"chin_shift", "", "added to the chin fraction of the pull (clamped to [0, 1])", -1.0, 1.0, 0.0,
+              0.05}}) {}
   std::string applicable(const ModelSpec& s) const override {
     return s.halter.mode == HalterMode::split ? std::string{}
                                               : std::string("the halter is not the split model");
@@ -360,6 +364,194 @@ class CorShift final : public SimpleEffect {
   }
 };
 
+// ---- physiology (issue 13) -----------------------------------------------------
+
+/// The spine chain from the halter's body down: each body with the anchor
+/// (centre of rotation) of the joint below it, ending with the first body
+/// whose joint below is not a spine joint (C7 on the trunk).
+std::vector<std::pair<std::string, Vec2>> spine_path(const ModelSpec& s) {
+  std::vector<std::pair<std::string, Vec2>> out;
+  std::string b = s.halter.body;
+  for (std::size_t guard = 0; guard <= s.joints.size(); ++guard) {
+    const JointSpec* below = nullptr;
+    for (const auto& j : s.joints)
+      if (j.child == b) below = &j;
+    if (!below) break;
+    out.emplace_back(b, below->anchor_ref);
+    if (below->group != "spine") break;
+    b = below->parent;
+  }
+  return out;
+}
+
+constexpr const char* kFollower = "follower";
+
+/// The follower muscle of the effects: the one named "follower", else a new one
+/// through the centres of rotation of the spine chain (every piece of it runs
+/// from one joint's centre to the next, so at the reference pose it loads each
+/// joint along the line through its centre: a follower load).
+MuscleSpec& follower(ModelSpec& s) {
+  if (MuscleSpec* m = s.find_muscle(kFollower)) return *m;
+  MuscleSpec m;
+  m.name = kFollower;
+  for (const auto& [body, p] : spine_path(s)) m.via.push_back({body, p, {}});
+  s.muscles.push_back(std::move(m));
+  return s.muscles.back();
+}
+
+std::string follower_applicable(const ModelSpec& s) {
+  for (const auto& m : s.muscles)
+    if (m.name == kFollower) return {};
+  if (spine_path(s).size() < 2) return "no spine chain below the halter's body '" + s.halter.body + "'";
+  return {};
+}
+
+class FollowerPreload final : public SimpleEffect {
+ public:
+  FollowerPreload()
+      : SimpleEffect(
+            "follower_preload",
+            "a constant compressive follower load along the column (a muscle line through every "
+            "intervertebral centre of rotation, halter body to C7), as neck-muscle co-activation that "
+            "does not depend on the pull",
+            "Patwardhan et al. 2000, Spine 25:1548-1554 (cervical follower loads up to 250 N carried "
+            "without buckling; 0-250 N is the range used in cervical specimen testing)",
+            {{"preload", "N", "follower tension (compression of every disc)", 0.0, 250.0, 0.0, 25.0}}) {}
+  std::string applicable(const ModelSpec& s) const override { return follower_applicable(s); }
+  void apply(ModelSpec& s, const std::vector<double>& v) const override { follower(s).preload += v[0]; }
+};
+
+class CoContraction final : public SimpleEffect {
+ public:
+  CoContraction()
+      : SimpleEffect(
+            "co_contraction",
+            "neck-muscle co-contraction that follows the pull: a follower line through every "
+            "intervertebral centre of rotation with tension = gain x the halter's pull",
+            "follower path as Patwardhan et al. 2000 (Spine 25:1548); bound [chosen]: up to 1.5 x the pull, "
+            "i.e. <= 240 N at the seed's 160 N, inside the 0-250 N follower range of that study; muscle "
+            "activity during traction: the seed assumes none (§4.2.1, §5.2), the data's ~0 axial opening "
+            "(docs/validation.md §1) asks for it",
+            {{"gain", "", "muscle tension per newton of halter pull", 0.0, 1.5, 0.0, 0.1}}) {}
+  std::string applicable(const ModelSpec& s) const override { return follower_applicable(s); }
+  void apply(ModelSpec& s, const std::vector<double>& v) const override { follower(s).gain += v[0]; }
+};
+
+constexpr const char* kHeadTone = "head_tone";
+
+class HeadSupport final : public SimpleEffect {
+ public:
+  HeadSupport()
+      : SimpleEffect(
+            "head_support",
+            "postural tone holding the head's angle relative to the trunk at the reference (upright) pose: "
+            "a rotational spring-damper head-trunk of stiffness k (damping 0.2 s x k), so the reclined "
+            "head does not sag into extension while settling",
+            "bound [chosen]: 0-5 Nm/deg, from the head's gravity moment (4.5-5 kg at ~5 cm, 2-2.5 Nm) per "
+            "degree of sag it must prevent (1-0.5 deg); neck muscles hold the head in vivo (seed §2.1.4)",
+            {{"stiffness", "Nm/deg", "head-trunk postural stiffness", 0.0, 5.0, 0.0, 0.25}}) {}
+  std::string applicable(const ModelSpec& s) const override {
+    if (!const_cast<ModelSpec&>(s).find_body(s.halter.body)) return "no halter body";
+    if (!const_cast<ModelSpec&>(s).find_body("trunk")) return "no body 'trunk'";
+    return {};
+  }
+  void apply(ModelSpec& s, const std::vector<double>& v) const override {
+    const double k = v[0] / kDeg;  // Nm/rad
+    if (ToneSpec* t = s.find_tone(kHeadTone)) {
+      t->stiffness += k;
+      t->damping += 0.2 * k;
+      return;
+    }
+    ToneSpec t;
+    t.name = kHeadTone;
+    t.body = s.halter.body;
+    t.reference = "trunk";
+    t.stiffness = k;
+    t.damping = 0.2 * k;
+    s.tones.push_back(t);
+  }
+};
+
+class HalterPretension final : public SimpleEffect {
+ public:
+  HalterPretension()
+      : SimpleEffect("halter_pretension",
+                     "the halter's pull before the ramp (held during settling and the baseline radiograph); "
+                     "the traction force never falls below it",
+                     "bound [chosen]: 0-40 N (up to a quarter of the seed's 100-160 N; seed §3.2, Tables 7/8 "
+                     "'before' radiographs taken with the halter on)",
+                     {{"pretension", "N", "halter pull before the ramp", 0.0, 40.0, 0.0, 5.0}}) {}
+  void apply(ModelSpec& s, const std::vector<double>& v) const override { s.halter.pretension += v[0]; }
+};
+
+class OcciputPosition final : public SimpleEffect {
+ public:
+  OcciputPosition()
+      : SimpleEffect("occiput_position",
+                     "moves the halter's occiput strap point (anterior y, up z): where the occipital pad "
+                     "bears on the skull",
+                     "bound [chosen]: +-25 mm, about the half-width of the occipital pad / the spread of the "
+                     "inion-to-opisthion region; spec §6 point (-0.220, 1.280) m",
+                     {{"dy", "mm", "anterior shift of the occiput point", -25.0, 25.0, 0.0, 5.0},
+                      {"dz", "mm", "upward shift of the occiput point", -25.0, 25.0, 0.0, 5.0}}) {}
+  void apply(ModelSpec& s, const std::vector<double>& v) const override {
+    s.halter.occiput_ref += Vec2(v[0] * kMm, v[1] * kMm);
+  }
+};
+
+class LigamentSlack final : public SimpleEffect {
+ public:
+  LigamentSlack()
+      : SimpleEffect("ligament_slack",
+                     "a toe region: every ligament line is slack for this much stretch beyond its reference "
+                     "length (+) before it pulls",
+                     "Yoganandan, Kumaresan & Pintar 2001, Clin Biomech 16:1-27 (cervical ligaments' "
+                     "toe region before the linear part); bound [chosen] 0-3 mm",
+                     {{"toe", "mm", "slack added to every ligament's rest length", 0.0, 3.0, 0.0, 0.5}},
+                     /*smooth=*/false) {}
+  std::string applicable(const ModelSpec& s) const override {
+    return s.ligaments.empty() ? std::string("the model has no ligaments") : std::string{};
+  }
+  void apply(ModelSpec& s, const std::vector<double>& v) const override {
+    for (auto& l : s.ligaments) {
+      const double L0 = l.slack_length ? *l.slack_length : (l.point_b_ref - l.point_a_ref).norm();
+      l.slack_length = L0 + v[0] * kMm;
+    }
+  }
+};
+
+class HipRange final : public SimpleEffect {
+ public:
+  HipRange()
+      : SimpleEffect("hip_range",
+                     "scales the hip's flexion range (how far the sitting trunk may lean forward off the "
+                     "backrest before the range limit holds it); the seed's 10 Nm/rad is kept",
+                     "seed §4.5.1 / §5.4.1 (forward lean of the sitting subject); bound [chosen] 0.25-1.5 x "
+                     "the base's range (5-30 deg for the shipped 20 deg)",
+                     {{"factor", "", "hip rom_min / the base's", 0.25, 1.5, 1.0, -0.1}}, /*smooth=*/false) {}
+  std::string applicable(const ModelSpec& s) const override {
+    for (const auto& j : s.joints)
+      if (j.group == "hip" && j.dof(Dof::theta).rom && j.dof(Dof::theta).rom->q_min < 0) return {};
+    return "the model has no hip flexion range";
+  }
+  void apply(ModelSpec& s, const std::vector<double>& v) const override {
+    for (auto& j : s.joints)
+      if (j.group == "hip" && j.dof(Dof::theta).rom) j.dof(Dof::theta).rom->q_min *= v[0];
+  }
+};
+
+class ApCorShift final : public SimpleEffect {
+ public:
+  ApCorShift()
+      : SimpleEffect("ap_cor_shift",
+                     "moves every intervertebral centre of rotation anteriorly (+) or posteriorly (-)",
+                     "Amevo, Worth & Bogduk 1991, Clin Biomech 6:111-117 (instantaneous axes of rotation of "
+                     "the cervical segments scatter a few mm about the mean); bound [chosen] +-5 mm",
+                     {{"shift", "mm", "anterior shift of the COR", -5.0, 5.0, 0.0, 1.0}}) {}
+  void apply(ModelSpec& s, const std::vector<double>& v) const override {
+    for (JointSpec* j : disc_joints(s)) j->anchor_ref[0] += v[0] * kMm;
+  }
+};
 }  // namespace
 
 std::vector<EffectPtr> builtin_effects() {
@@ -386,6 +578,20 @@ std::vector<EffectPtr> builtin_effects() {
       std::make_shared<RomScale>(),
       std::make_shared<HalterSplit>(),
       std::make_shared<CorShift>(),
+      std::make_shared<GroupScale>(
+          "rotational_scale", "rotational",
+          "scales the intervertebral flexion/extension (theta) stiffness alone, ROM stiffness with it",
+          "seed §5.2.3 (in-vivo x10 of de Jager's curves); bound 0.1-3 x the base's (model2-calibrated "
+          "sits at 0.14 x model2)",
+          0.1, 3.0, -0.1, "theta stiffness / the base's"),
+      std::make_shared<FollowerPreload>(),
+      std::make_shared<CoContraction>(),
+      std::make_shared<HeadSupport>(),
+      std::make_shared<HalterPretension>(),
+      std::make_shared<OcciputPosition>(),
+      std::make_shared<LigamentSlack>(),
+      std::make_shared<HipRange>(),
+      std::make_shared<ApCorShift>(),
   };
 }
 

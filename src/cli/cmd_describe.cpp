@@ -93,7 +93,27 @@ void print_attachments(std::ostream& o, const ModelSpec& s) {
   const HalterSpec& h = s.halter;
   o << "halter: on " << h.body << ", " << (h.mode == HalterMode::split ? "split" : "sling")
     << ", chin fraction " << h.chin_fraction << ", chin " << mm(h.chin_ref) << ", occiput "
-    << mm(h.occiput_ref) << ", apex " << mm(h.apex_ref) << "\n";
+    << mm(h.occiput_ref) << ", apex " << mm(h.apex_ref)
+    << (h.pretension > 0 ? ", pre-tension " + format_quantity(h.pretension, Dimension::force) : std::string())
+    << "\n";
+  if (!s.muscles.empty()) {
+    o << "muscles (" << s.muscles.size()
+      << "): tension = preload + gain x halter pull, along the via points\n";
+    for (const auto& m : s.muscles) {
+      o << "  " << m.name << ": preload " << format_quantity(m.preload, Dimension::force) << ", gain "
+        << m.gain << ", via";
+      for (const auto& v : m.via) o << " " << v.body << " " << mm(v.point_ref);
+      o << "\n";
+    }
+  }
+  if (!s.tones.empty()) {
+    o << "tones (" << s.tones.size() << "): rotational spring-damper holding a body's angle to a reference\n";
+    for (const auto& t : s.tones)
+      o << "  " << t.name << ": " << t.body << " to " << t.reference << ", stiffness "
+        << format_quantity(t.stiffness, Dimension::rot_stiffness) << ", damping "
+        << format_quantity(t.damping, Dimension::rot_damping) << ", rest "
+        << format_quantity(t.rest, Dimension::angle) << "\n";
+  }
   o << "parameters (" << s.parameters.size() << "):\n";
   for (const auto& p : s.parameters)
     o << "  " << p.name << " = " << p.value << (p.unit.empty() ? "" : " " + p.unit)

@@ -2,6 +2,7 @@
 #include "traction/mechanics/loads.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -101,7 +102,60 @@ LoadSet ForceModel::evaluate(const SimState& s) const {
   }
   contact_loads(s, out, nullptr, nullptr);
   halter_loads(s, out);
+  muscle_loads(s, out);
+  tone_loads(s, out);
   return out;
+}
+
+double ForceModel::halter_force() const {
+  // The halter's pre-tension holds before the ramp; the pull never falls below it.
+  return std::max(traction_force_, model_->spec().halter.pretension);
+}
+
+// Muscle / follower line (docs/theory.md): one tension T = preload + gain F_h
+// along every piece of the path between consecutive guide points on different
+// bodies; each piece pulls its two guide points together (compression of the
+// column between them). Net force on the whole path is zero; on a body with
+// guide points i (ends excluded) it is T (u_{i,i+1} - u_{i-1,i}).
+void ForceModel::muscle_loads(const SimState& s, LoadSet& out) const {
+  const Model& m = *model_;
+  if (m.muscles().empty()) return;
+  const double F = halter_force();
+  for (const auto& mu : m.muscles()) {
+    const double T = mu.preload + mu.gain * F;
+    if (!(T > 0)) continue;
+    for (std::size_t i = 0; i + 1 < mu.bodies.size(); ++i) {
+      const int a = mu.bodies[i], b = mu.bodies[i + 1];
+      if (a == b) continue;
+      const Vec2 pa = s.bodies[a].pose.to_world(mu.points[i]);
+      const Vec2 pb = s.bodies[b].pose.to_world(mu.points[i + 1]);
+      const Vec2 d = pb - pa;
+      const double L = d.norm();
+      if (!(L > 0)) continue;
+      const Vec2 u = d / L;
+      out.points.push_back({a, pa, T * u});
+      out.points.push_back({b, pb, -T * u});
+    }
+  }
+}
+
+// Postural tone (docs/theory.md): tau = -k (dtheta - rest) - c domega on the
+// body, -tau on the reference, each as a couple of two point forces (zero net
+// force) so that every backend applies it through the point-load path.
+void ForceModel::tone_loads(const SimState& s, LoadSet& out) const {
+  const Model& m = *model_;
+  for (const auto& t : m.tones()) {
+    const BodyState& B = s.bodies[t.body];
+    const BodyState& R = s.bodies[t.reference];
+    const double tau = -t.k * (B.pose.theta - R.pose.theta - t.rest) - t.c * (B.omega - R.omega);
+    if (tau == 0.0) continue;
+    constexpr double a = 0.05;  // half the couple's arm, m (any value gives the same couple)
+    const Vec2 e(a, 0.0), f(0.0, tau / (2 * a));
+    out.points.push_back({t.body, B.pose.p + e, f});
+    out.points.push_back({t.body, B.pose.p - e, -f});
+    out.points.push_back({t.reference, R.pose.p + e, -f});
+    out.points.push_back({t.reference, R.pose.p - e, f});
+  }
 }
 
 void ForceModel::commit(const SimState& s, double /*h*/) {
@@ -196,7 +250,8 @@ std::pair<double, double> sling_tensions(const Vec2& chin, const Vec2& occ, doub
 }  // namespace
 
 void ForceModel::halter_loads(const SimState& s, LoadSet& out) const {
-  if (traction_force_ == 0.0) return;
+  const double F = halter_force();
+  if (F == 0.0) return;
   const Model& m = *model_;
   const HalterSpec& hs = m.spec().halter;
   const int h = m.halter_body();
@@ -204,7 +259,6 @@ void ForceModel::halter_loads(const SimState& s, LoadSet& out) const {
   const Vec2 chin = P.to_world(m.to_body(h, hs.chin_ref));
   const Vec2 occ = P.to_world(m.to_body(h, hs.occiput_ref));
   const Vec2 d = pull_direction_W(s);
-  const double F = traction_force_;
   if (hs.mode == HalterMode::split) {
     out.points.push_back({h, chin, F * hs.chin_fraction * d});
     out.points.push_back({h, occ, F * (1 - hs.chin_fraction) * d});
@@ -301,6 +355,9 @@ StiffnessEstimate estimate_stiffness(const ForceModel& f, const SimState& s0) {
     add({l.a, l.b}, l.law.k, l.law.c, [&](const SimState& s) {
       return (s.bodies[l.b].pose.to_world(l.pb) - s.bodies[l.a].pose.to_world(l.pa)).norm();
     });
+  for (const auto& t : m.tones())
+    add({t.body, t.reference}, t.k, t.c,
+        [&](const SimState& s) { return s.bodies[t.body].pose.theta - s.bodies[t.reference].pose.theta; });
   for (const auto& ct : m.contacts())
     for (const auto& pl : sc.planes) {
       if (pl.name != ct.plane) continue;

@@ -43,6 +43,8 @@ T* find_named(std::vector<T>& v, const std::string& n) {
 BodySpec* ModelSpec::find_body(const std::string& n) { return find_named(bodies, n); }
 JointSpec* ModelSpec::find_joint(const std::string& n) { return find_named(joints, n); }
 LigamentSpec* ModelSpec::find_ligament(const std::string& n) { return find_named(ligaments, n); }
+MuscleSpec* ModelSpec::find_muscle(const std::string& n) { return find_named(muscles, n); }
+ToneSpec* ModelSpec::find_tone(const std::string& n) { return find_named(tones, n); }
 
 std::shared_ptr<const Model> Model::compile(ModelSpec spec, Diagnostics* warnings) {
   Diagnostics d;
@@ -108,6 +110,17 @@ Model::Model(ModelSpec spec) : spec_(std::move(spec)) {
     contacts_.push_back({b, to_body(b, c.point_ref), c.plane});
   }
   halter_body_ = body_index(spec_.halter.body);
+  for (const auto& mu : spec_.muscles) {
+    Muscle c{{}, {}, mu.preload, mu.gain};
+    for (const auto& v : mu.via) {
+      const int b = body_index(v.body);
+      c.bodies.push_back(b);
+      c.points.push_back(to_body(b, v.point_ref));
+    }
+    muscles_.push_back(std::move(c));
+  }
+  for (const auto& t : spec_.tones)
+    tones_.push_back({body_index(t.body), body_index(t.reference), t.stiffness, t.damping, t.rest});
 }
 
 int Model::body_index(const std::string& name) const {

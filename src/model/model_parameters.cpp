@@ -146,12 +146,29 @@ void set_parameter(ModelSpec& spec, const std::string& name, double value) {
   if (!std::isfinite(value)) throw std::invalid_argument("parameter '" + name + "' must be finite");
   const auto dot1 = name.find('.');
   if (dot1 == std::string::npos)
-    unknown(name, "expected JOINT.DOF.PARAM, ligament.NAME.PARAM or halter.PARAM");
+    unknown(name,
+            "expected JOINT.DOF.PARAM, ligament.NAME.PARAM, muscle.NAME.PARAM, tone.NAME.PARAM or "
+            "halter.PARAM");
   const std::string head = name.substr(0, dot1), rest = name.substr(dot1 + 1);
   if (head == "halter") {
-    if (rest != "chin_fraction") unknown(name, "the halter has chin_fraction");
-    if (value < 0 || value > 1) throw std::invalid_argument("halter.chin_fraction must be in [0, 1]");
-    spec.halter.chin_fraction = value;
+    HalterSpec& h = spec.halter;
+    if (rest == "chin_fraction") {
+      if (value < 0 || value > 1) throw std::invalid_argument("halter.chin_fraction must be in [0, 1]");
+      h.chin_fraction = value;
+    } else if (rest == "pretension") {
+      if (value < 0) throw std::invalid_argument("halter.pretension must be >= 0 N");
+      h.pretension = value;
+    } else if (rest == "occiput_y") {
+      h.occiput_ref[0] = value;
+    } else if (rest == "occiput_z") {
+      h.occiput_ref[1] = value;
+    } else if (rest == "chin_y") {
+      h.chin_ref[0] = value;
+    } else if (rest == "chin_z") {
+      h.chin_ref[1] = value;
+    } else {
+      unknown(name, "the halter has chin_fraction, pretension, occiput_y, occiput_z, chin_y, chin_z");
+    }
     return;
   }
   const auto dot2 = rest.find('.');
@@ -168,6 +185,31 @@ void set_parameter(ModelSpec& spec, const std::string& name, double value) {
       l->slack_length = value;
     else
       unknown(name, "a ligament has k, c, slack");
+    return;
+  }
+  if (head == "muscle") {
+    MuscleSpec* mu = spec.find_muscle(mid);
+    if (!mu) unknown(name, "no muscle '" + mid + "'");
+    if (value < 0) throw std::invalid_argument("parameter '" + name + "' must be >= 0");
+    if (param == "preload")
+      mu->preload = value;
+    else if (param == "gain")
+      mu->gain = value;
+    else
+      unknown(name, "a muscle has preload, gain");
+    return;
+  }
+  if (head == "tone") {
+    ToneSpec* t = spec.find_tone(mid);
+    if (!t) unknown(name, "no tone '" + mid + "'");
+    if (param == "k")
+      t->stiffness = value;
+    else if (param == "c")
+      t->damping = value;
+    else if (param == "rest")
+      t->rest = value;
+    else
+      unknown(name, "a tone has k, c, rest");
     return;
   }
   JointSpec* j = spec.find_joint(head);

@@ -293,6 +293,48 @@ void check_halter(const ModelSpec& s, Diagnostics& out) {
     out.error(loc, "halter", "chin_fraction must be in [0, 1], got " + std::to_string(h.chin_fraction));
   if (!finite(h.chin_ref) || !finite(h.occiput_ref) || !finite(h.apex_ref))
     out.error(loc, "halter", "points must be finite");
+  if (!(std::isfinite(h.pretension) && h.pretension >= 0))
+    out.error(loc, "halter",
+              "pretension must be >= 0, got " + format_quantity(h.pretension, Dimension::force));
+}
+
+void check_muscles(const ModelSpec& s, Diagnostics& out) {
+  check_unique(s.muscles, "muscle", out);
+  for (const auto& m : s.muscles) {
+    const std::string el = "muscle " + q(m.name);
+    if (m.via.size() < 2)
+      out.error(m.loc, el, "needs at least two <via> points, got " + std::to_string(m.via.size()));
+    for (std::size_t i = 0; i < m.via.size(); ++i) {
+      const auto& v = m.via[i];
+      const SourceLoc loc = v.loc.line > 0 ? v.loc : m.loc;
+      need_body(s, v.body, "via", loc, el, out);
+      if (!finite(v.point_ref)) out.error(loc, el, "via point must be finite");
+      if (i > 0 && finite(v.point_ref) && finite(m.via[i - 1].point_ref) &&
+          (v.point_ref - m.via[i - 1].point_ref).norm() < 1e-9)
+        out.error(loc, el, "via point coincides with the previous one: the line has no direction");
+    }
+    if (!(std::isfinite(m.preload) && m.preload >= 0))
+      out.error(m.loc, el, "preload must be >= 0, got " + format_quantity(m.preload, Dimension::force));
+    if (!(std::isfinite(m.gain) && m.gain >= 0 && m.gain <= 10))
+      out.error(m.loc, el, "gain must be in [0, 10], got " + std::to_string(m.gain));
+  }
+}
+
+void check_tones(const ModelSpec& s, Diagnostics& out) {
+  check_unique(s.tones, "tone", out);
+  for (const auto& t : s.tones) {
+    const std::string el = "tone " + q(t.name);
+    need_body(s, t.body, "its", t.loc, el, out);
+    need_body(s, t.reference, "reference", t.loc, el, out);
+    if (t.body == t.reference) out.error(t.loc, el, "body and reference are the same body " + q(t.body));
+    if (!(std::isfinite(t.stiffness) && t.stiffness >= 0))
+      out.error(t.loc, el,
+                "stiffness must be >= 0, got " + format_quantity(t.stiffness, Dimension::rot_stiffness));
+    if (!(std::isfinite(t.damping) && t.damping >= 0))
+      out.error(t.loc, el, "damping must be >= 0, got " + format_quantity(t.damping, Dimension::rot_damping));
+    if (!(std::isfinite(t.rest) && std::abs(t.rest) <= 1.0))
+      out.error(t.loc, el, "rest must be within +-1 rad, got " + format_quantity(t.rest, Dimension::angle));
+  }
 }
 
 void check_parameters(const ModelSpec& s, Diagnostics& out) {
@@ -318,6 +360,8 @@ void Model::validate(const ModelSpec& spec, Diagnostics& out) {
   check_sensors(spec, out);
   check_contacts(spec, out);
   check_halter(spec, out);
+  check_muscles(spec, out);
+  check_tones(spec, out);
   check_parameters(spec, out);
 }
 

@@ -166,8 +166,78 @@ void read_halter(const XmlContext& ctx, const tinyxml2::XMLElement* e, ModelSpec
   if (auto p = a.point("chin", true)) h.chin_ref = *p;
   if (auto p = a.point("occiput", true)) h.occiput_ref = *p;
   if (auto p = a.point("apex", h.mode == HalterMode::sling)) h.apex_ref = *p;
+  if (auto f = a.quantity("pretension", Dimension::force, false)) {
+    if (!(std::isfinite(*f) && *f >= 0))
+      a.error("pretension must be >= 0, got " + format_quantity(*f, Dimension::force));
+    else
+      h.pretension = *f;
+  }
   check_children(ctx, e, "halter", {});
   spec.halter = h;
+}
+
+void read_muscle(const XmlContext& ctx, const tinyxml2::XMLElement* e, ModelSpec& spec) {
+  Attrs a(ctx, e, "muscle");
+  MuscleSpec mu;
+  mu.name = a.text("name", true).value_or("");
+  mu.loc = a.loc();
+  const auto pre = a.quantity("preload", Dimension::force, false);
+  const auto gain = a.quantity("gain", Dimension::dimensionless, false);
+  const std::string label = "muscle '" + mu.name + "'";
+  check_children(ctx, e, label, {"via"});
+  bool ok = a.ok();
+  if (pre && !(std::isfinite(*pre) && *pre >= 0)) {
+    a.error("preload must be >= 0, got " + format_quantity(*pre, Dimension::force));
+    ok = false;
+  }
+  if (gain && !(std::isfinite(*gain) && *gain >= 0 && *gain <= 10)) {
+    a.error("gain must be in [0, 10], got " + std::to_string(*gain));
+    ok = false;
+  }
+  for (const auto* v = e->FirstChildElement("via"); v; v = v->NextSiblingElement("via")) {
+    Attrs va(ctx, v, label);
+    MuscleViaSpec via;
+    via.loc = va.loc();
+    via.body = va.text("body", true).value_or("");
+    const auto p = body_point(va, spec, via.body, "at", "offset");
+    check_children(ctx, v, label, {});
+    if (!va.ok() || !p) {
+      ok = false;
+      continue;
+    }
+    via.point_ref = *p;
+    mu.via.push_back(std::move(via));
+  }
+  if (!ok) return;
+  mu.preload = pre.value_or(0.0);
+  mu.gain = gain.value_or(0.0);
+  put_named(spec.muscles, std::move(mu));
+}
+
+void read_tone(const XmlContext& ctx, const tinyxml2::XMLElement* e, ModelSpec& spec) {
+  Attrs a(ctx, e, "tone");
+  ToneSpec t;
+  t.name = a.text("name", true).value_or("");
+  t.loc = a.loc();
+  t.body = a.text("body", true).value_or("");
+  t.reference = a.text("reference", true).value_or("");
+  const auto k = a.quantity("stiffness", Dimension::rot_stiffness, true);
+  const auto c = a.quantity("damping", Dimension::rot_damping, true);
+  const auto rest = a.quantity("rest", Dimension::angle, false);
+  check_children(ctx, e, "tone '" + t.name + "'", {});
+  if (!a.ok()) return;
+  if (!(std::isfinite(*k) && *k >= 0)) {
+    a.error("stiffness must be >= 0, got " + format_quantity(*k, Dimension::rot_stiffness));
+    return;
+  }
+  if (!(std::isfinite(*c) && *c >= 0)) {
+    a.error("damping must be >= 0, got " + format_quantity(*c, Dimension::rot_damping));
+    return;
+  }
+  t.stiffness = *k;
+  t.damping = *c;
+  t.rest = rest.value_or(0.0);
+  put_named(spec.tones, std::move(t));
 }
 
 void read_parameter(const XmlContext& ctx, const tinyxml2::XMLElement* e, ModelSpec& spec) {
@@ -252,9 +322,10 @@ void read_traction_element(const XmlContext& ctx, const tinyxml2::XMLElement* t,
   check_children(
       ctx, t, "traction",
       derived ? std::initializer_list<const char*>{"description", "extends", "joint", "curve", "ligament",
-                                                   "sensor", "contact", "halter", "parameter", "scale", "set"}
+                                                   "sensor", "contact", "halter", "muscle", "tone",
+                                                   "parameter", "scale", "set"}
               : std::initializer_list<const char*>{"description", "joint", "curve", "ligament", "sensor",
-                                                   "contact", "halter", "parameter"});
+                                                   "contact", "halter", "muscle", "tone", "parameter"});
   // Curves first: a <dof> may name a curve defined further down.
   for (const auto* e = t->FirstChildElement("curve"); e; e = e->NextSiblingElement("curve"))
     read_curve(ctx, e, st);
@@ -274,6 +345,10 @@ void read_traction_element(const XmlContext& ctx, const tinyxml2::XMLElement* t,
       read_contact(ctx, e, spec);
     else if (n == "halter")
       read_halter(ctx, e, spec);
+    else if (n == "muscle")
+      read_muscle(ctx, e, spec);
+    else if (n == "tone")
+      read_tone(ctx, e, spec);
     else if (n == "parameter")
       read_parameter(ctx, e, spec);
   }

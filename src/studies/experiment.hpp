@@ -13,7 +13,7 @@
 namespace traction::report {
 
 struct ExperimentStudyOptions {
-  std::vector<std::string> models{"model1-ch5", "model1-modified", "model2", "model2-calibrated"};
+  std::vector<std::string> models{"model1-ch5", "model1-modified", "model2", "model2-calibrated", "model3"};
   std::string engine = "ode";
   std::string protocol = "ch45";
   Protocol protocol_override;  ///< used instead of `protocol` when use_override (tests: a short protocol)

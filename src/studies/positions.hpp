@@ -10,7 +10,8 @@
 namespace traction::report {
 
 struct PositionsStudyOptions {
-  std::string model = "model2-calibrated";  ///< the project's calibration (models/model2-calibrated.xml)
+  std::string model =
+      "model3";  ///< Model 3 (models/model3.xml): better than model2-calibrated, docs/validation.md
   std::string engine = "bullet";
   std::string protocol = "ch45";
   std::vector<double> angles_deg{10, 20, 30, 40};

@@ -121,6 +121,111 @@ TEST_F(Loads, InternalLoadsBalance) {
   EXPECT_NEAR(M, 0.0, 1e-9);
 }
 
+// ---- issue 13: muscle / follower line, postural tone, halter pre-tension ------
+
+namespace {
+ModelPtr chain_with_physiology(double preload, double gain, double tone_k, double tone_c, double pretension) {
+  ModelSpec spec = test::chain_spec();
+  MuscleSpec mu;
+  mu.name = "follower";
+  mu.via = {{"head", {0.01, 0.15}, {}}, {"a", {0.0, 0.05}, {}}, {"ground", {0.0, 0.0}, {}}};
+  mu.preload = preload;
+  mu.gain = gain;
+  spec.muscles.push_back(mu);
+  ToneSpec t;
+  t.name = "tone";
+  t.body = "head";
+  t.reference = "a";
+  t.stiffness = tone_k;
+  t.damping = tone_c;
+  spec.tones.push_back(t);
+  spec.halter.pretension = pretension;
+  return Model::compile(spec);
+}
+}  // namespace
+
+TEST_F(Loads, MuscleTensionIsPreloadPlusGainTimesThePull) {
+  const ModelPtr mm = chain_with_physiology(50, 0.5, 1.0, 0.0, 0.0);
+  ForceModel f(mm, scene);
+  SimState s = at_rest(scene);
+  s.bodies[2].pose.theta += 0.1;  // bend: the line still pulls the guide points together
+  f.fix_pulley(s);
+  for (double F : {0.0, 100.0}) {
+    f.set_traction_force(F);
+    const LoadSet ls = f.evaluate(s);
+    // Points: halter (2, when pulling), muscle (2 per piece x 2 pieces), tone couples (4).
+    const std::size_t halter = F > 0 ? 2 : 0;
+    ASSERT_EQ(ls.points.size(), halter + 4 + 4);
+    const double T = 50 + 0.5 * F;
+    for (std::size_t k = 0; k < 4; ++k) EXPECT_NEAR(ls.points[halter + k].f_W.norm(), T, 1e-9);
+    // Each piece pulls its two ends toward each other (compression of the column).
+    const Vec2 pa = ls.points[halter].p_W, pb = ls.points[halter + 1].p_W;
+    EXPECT_GT(ls.points[halter].f_W.dot(pb - pa), 0.0);
+    EXPECT_LT(ls.points[halter + 1].f_W.dot(pb - pa), 0.0);
+  }
+}
+
+TEST_F(Loads, ToneIsAPureCoupleMinusKTimesTheRelativeAngle) {
+  const double k = 3.0, c = 0.4;
+  const ModelPtr mm = chain_with_physiology(0, 0, k, c, 0.0);
+  ForceModel f(mm, scene);
+  SimState s = at_rest(scene);
+  const int head = mm->body_index("head"), a = mm->body_index("a");
+  s.bodies[head].pose.theta += 0.07;
+  s.bodies[head].omega = 0.5;
+  s.bodies[a].omega = 0.1;
+  LoadSet ls = f.evaluate(s);
+  ASSERT_EQ(ls.points.size(), 4u);
+  const auto w = ls.wrenches(*mm, s);
+  const double tau = -k * 0.07 - c * (0.5 - 0.1);
+  EXPECT_NEAR(w[head].torque, tau, 1e-12);
+  EXPECT_NEAR(w[a].torque, -tau, 1e-12);
+  EXPECT_NEAR(w[head].force.norm(), 0.0, 1e-12);
+  EXPECT_NEAR(w[a].force.norm(), 0.0, 1e-12);
+}
+
+TEST_F(Loads, PhysiologyLoadsAreInternal) {
+  const ModelPtr mm = chain_with_physiology(80, 0.7, 2.0, 0.3, 0.0);
+  ForceModel f(mm, scene);
+  SimState s = at_rest(scene);
+  s.bodies[1].pose.p += Vec2(0.001, 0.0005);
+  s.bodies[2].pose.theta += 0.05;
+  f.set_traction_force(120);
+  LoadSet ls = f.evaluate(s);
+  LoadSet muscle_and_tone;
+  const std::size_t halter = 2;  // no contact touches at this state
+  ASSERT_EQ(ls.points.size(), halter + 4 + 4);
+  muscle_and_tone.points.assign(ls.points.begin() + halter, ls.points.end());
+  // The last via is on the base; summed over every body (the base too) the muscle and the tone balance.
+  const auto w = muscle_and_tone.wrenches(*mm, s);
+  Vec2 F{0, 0};
+  double M = 0;
+  for (int b = 0; b < mm->body_count(); ++b) {
+    F += w[b].force;
+    M += w[b].torque + cross(s.bodies[b].pose.p, w[b].force);
+  }
+  EXPECT_NEAR(F.norm(), 0.0, 1e-9);
+  EXPECT_NEAR(M, 0.0, 1e-9);
+}
+
+TEST_F(Loads, HalterPretensionActsBeforeTheRampAndIsAFloor) {
+  const ModelPtr mm = chain_with_physiology(0, 0, 1.0, 0.0, 20.0);
+  ForceModel f(mm, scene);
+  SimState s = at_rest(scene);
+  f.fix_pulley(s);
+  auto pull = [&](double F) {
+    f.set_traction_force(F);
+    Vec2 sum{0, 0};
+    const LoadSet ls = f.evaluate(s);
+    EXPECT_EQ(ls.points.size(), 2u);  // at rest: no tone couple, no muscle tension
+    for (const auto& p : ls.points) sum += p.f_W;
+    return sum.norm();
+  };
+  EXPECT_NEAR(pull(0.0), 20.0, 1e-9);
+  EXPECT_NEAR(pull(10.0), 20.0, 1e-9);
+  EXPECT_NEAR(pull(148.0), 148.0, 1e-9);
+}
+
 TEST(StiffnessEstimate, SingleSpringMassMatchesClosedForm) {
   ModelSpec s;
   s.name = "spring-mass";

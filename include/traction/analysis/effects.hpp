@@ -91,7 +91,10 @@ struct EffectRegistrar {
 
 /// The built-in effects (what effect_registry() starts with):
 ///   posterior_ligaments, shear_freedom, nonlinear_rotation, compression_stiffness,
-///   disc_stiffness_scale, hip_stiffness, rom_scale, halter_split, cor_shift.
+///   disc_stiffness_scale, hip_stiffness, rom_scale, halter_split, cor_shift,
+/// and the physiology of issue 13: rotational_scale, follower_preload,
+///   co_contraction, head_support, halter_pretension,
+///   occiput_position, ligament_slack, hip_range, ap_cor_shift.
 std::vector<EffectPtr> builtin_effects();
 
 }  // namespace traction

@@ -40,7 +40,7 @@ struct PointLoad {
 struct LoadSet {
   std::vector<DofLoad> dofs;
   std::vector<LineLoad> lines;
-  std::vector<PointLoad> points;  ///< contacts and halter
+  std::vector<PointLoad> points;  ///< contacts (first, in the model's order), halter, muscles, tone couples
   /// Everything as body wrenches (world, about each CoM), for explicit backends.
   std::vector<Wrench> wrenches(const Model& m, const SimState& s) const;
 };
@@ -92,6 +92,10 @@ class ForceModel {
   void contact_loads(const SimState& s, LoadSet& out, std::vector<double>* new_anchor,
                      std::vector<ContactState>* states) const;
   void halter_loads(const SimState& s, LoadSet& out) const;
+  void muscle_loads(const SimState& s, LoadSet& out) const;
+  void tone_loads(const SimState& s, LoadSet& out) const;
+  /// The halter's pull now: max(traction force, halter pre-tension), N.
+  double halter_force() const;
 };
 
 /// Linearised stiffness of a placed model (every force law of the ForceModel

@@ -104,6 +104,45 @@ struct HalterSpec {
   Vec2 chin_ref{-0.050, 1.200}, occiput_ref{-0.220, 1.280}, apex_ref{-0.140, 1.550};
   HalterMode mode = HalterMode::split;
   double chin_fraction = 0.5;  ///< split mode: share of the pull at the chin
+  /// Pull the halter already carries before the ramp (N, >= 0; default 0): it
+  /// acts during settling and the baseline, and the traction force never falls
+  /// below it (halter force = max(pretension, F(t))). docs/theory.md.
+  double pretension = 0.0;
+  SourceLoc loc;
+};
+
+/// One guide point of a muscle's path: a point fixed in a body.
+struct MuscleViaSpec {
+  std::string body;
+  Vec2 point_ref{0, 0};  ///< reference world coordinates, m
+  SourceLoc loc;
+};
+
+/// A muscle / follower line (issue 13): a cable through guide points on
+/// consecutive bodies that pulls each pair of neighbouring guide points
+/// together with the same tension
+///   T(t) = preload + gain * F_halter(t)          (N; tension >= 0 always)
+/// so that co-contraction follows the pull (gain) on top of a constant
+/// follower preload. Not a ligament: no ligament group scales it.
+/// docs/theory.md "Muscle / follower line".
+struct MuscleSpec {
+  std::string name;
+  std::vector<MuscleViaSpec> via;  ///< at least two, on at least two bodies
+  double preload = 0.0;            ///< N, >= 0
+  double gain = 0.0;               ///< plain, >= 0: tension per newton of halter pull
+  SourceLoc loc;
+};
+
+/// Postural tone (issue 13): a rotational spring-damper that holds a body's
+/// angle relative to a reference body at a rest angle,
+///   tau = -k (theta_body - theta_ref - rest) - c (omega_body - omega_ref)
+/// applied as equal and opposite couples. docs/theory.md "Postural tone".
+struct ToneSpec {
+  std::string name;
+  std::string body, reference;  ///< the held body (head) and what it is held to (trunk)
+  double stiffness = 0.0;       ///< Nm/rad, >= 0 (0: no tone)
+  double damping = 0.0;         ///< Nm.s/rad, >= 0
+  double rest = 0.0;            ///< rad: relative angle held (0 = the reference pose)
   SourceLoc loc;
 };
 
@@ -129,6 +168,8 @@ struct ModelSpec {
   std::vector<SegmentSensorSpec> sensors;
   std::vector<ContactPointSpec> contacts;
   HalterSpec halter;
+  std::vector<MuscleSpec> muscles;  ///< muscle / follower lines (none in Models 1 and 2)
+  std::vector<ToneSpec> tones;      ///< postural tone elements (none in Models 1 and 2)
   /// Named scalars recorded with the model (e.g. rotational_scale = 10,
   /// ligament_scale = 0.75) for reporting; they are already applied to the laws.
   std::vector<ParameterSpec> parameters;
@@ -136,6 +177,8 @@ struct ModelSpec {
   BodySpec* find_body(const std::string& n);
   JointSpec* find_joint(const std::string& n);
   LigamentSpec* find_ligament(const std::string& n);
+  MuscleSpec* find_muscle(const std::string& n);
+  ToneSpec* find_tone(const std::string& n);
 };
 
 /// Parameter groups for `--scale GROUP=FACTOR` (issue 3): rotational (theta
@@ -151,7 +194,10 @@ std::vector<std::string> scale_group_names();
 ///                     PARAM one of k, k_pos, k_neg, c, q0, scale (curve),
 ///                     rom_min, rom_max, rom_k_lo, rom_k_hi
 ///   ligament.NAME.PARAM   PARAM one of k, c, slack
-///   halter.chin_fraction
+///   halter.chin_fraction, halter.pretension (N), halter.occiput_y,
+///   halter.occiput_z, halter.chin_y, halter.chin_z (m, reference world)
+///   muscle.NAME.PARAM     PARAM one of preload (N), gain
+///   tone.NAME.PARAM       PARAM one of k (Nm/rad), c (Nm.s/rad), rest (rad)
 /// Throws std::invalid_argument naming what exists when the name is unknown.
 void set_parameter(ModelSpec& spec, const std::string& name, double value);
 
@@ -209,6 +255,17 @@ class Model {
     std::string plane;
   };  ///< body-frame point
   const std::vector<Contact>& contacts() const { return contacts_; }
+  struct Muscle {
+    std::vector<int> bodies;
+    std::vector<Vec2> points;  ///< body-frame guide points
+    double preload, gain;
+  };
+  const std::vector<Muscle>& muscles() const { return muscles_; }
+  struct Tone {
+    int body, reference;
+    double k, c, rest;
+  };
+  const std::vector<Tone>& tones() const { return tones_; }
   int halter_body() const { return halter_body_; }
 
   /// Total mass of the moving bodies, kg.
@@ -223,6 +280,8 @@ class Model {
   std::vector<Ligament> ligaments_;
   std::vector<Sensor> sensors_;
   std::vector<Contact> contacts_;
+  std::vector<Muscle> muscles_;
+  std::vector<Tone> tones_;
 };
 using ModelPtr = std::shared_ptr<const Model>;
 

@@ -1,0 +1,168 @@
+// Hidden-effect tests of the physiology candidates of issue 13 (follower
+// preload, co-contraction, head support, halter pre-tension, occiput position,
+// ligament slack, hip range, anterior-posterior COR shift, rotational scale)
+// on the ODE engine: zero-noise synthetic data from `model2-calibrated` with one
+// hidden effect (the quick protocol, 10° and 40°, both devices), then the
+// workflow, restricted to the hidden effect and two physically close rivals,
+// must name it and recover its value. Kept small for CI: three candidates per
+// run, one effect named, few bootstrap resamples.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "traction/analysis/discrepancy.hpp"
+#include "traction/analysis/effects.hpp"
+#include "traction/sim/backend.hpp"
+
+using namespace traction;
+
+namespace {
+
+bool have_ode() {
+  register_builtin_backends();
+  for (const auto& n : available_backends())
+    if (n == "ode") return true;
+  return false;
+}
+
+PredictOptions quick() {
+  PredictOptions p;
+  p.engine = "ode";
+  p.protocol = quick_protocol();
+  p.jobs = 2;
+  return p;
+}
+
+const char* kBase = "model2-calibrated";
+
+const ModelSpec& base() {
+  static const ModelSpec b = load_model_spec(kBase);
+  return b;
+}
+
+std::shared_ptr<EvaluationCache> shared_cache() {
+  static auto c = std::make_shared<EvaluationCache>();
+  return c;
+}
+
+std::vector<FitPoint> synth(const std::string& effect, const std::vector<double>& values) {
+  SynthOptions o;
+  o.model = kBase;
+  if (!effect.empty()) o.effects = {{effect, values}};
+  o.noise_mm = 0.0;
+  o.seed = 1;
+  o.angles_deg = {10, 40};
+  o.predict = quick();
+  return fit_points(synthesize(o));
+}
+
+struct Hidden {
+  const char* effect;
+  std::vector<double> values;
+  double tolerance;  ///< on the first value
+  std::vector<std::string> rivals;
+};
+
+}  // namespace
+
+#define REQUIRE_ODE() \
+  if (!have_ode()) GTEST_SKIP() << "ODE backend not built"
+
+TEST(PhysiologyEffects, ShippedWithBoundsSourcesAndUnits) {
+  for (const char* n :
+       {"follower_preload", "co_contraction", "head_support", "halter_pretension", "occiput_position",
+        "ligament_slack", "hip_range", "ap_cor_shift", "rotational_scale"}) {
+    const EffectPtr e = effect_registry().find(n);
+    ASSERT_TRUE(e) << n;
+    EXPECT_FALSE(e->source().empty()) << n;
+    EXPECT_FALSE(e->summary().empty()) << n;
+    for (const auto& p : e->parameters()) {
+      EXPECT_LE(p.lower, p.neutral) << n;
+      EXPECT_GE(p.upper, p.neutral) << n;
+      EXPECT_GE(p.upper, p.neutral + p.step) << n;
+      EXPECT_LE(p.lower, p.neutral + p.step) << n;
+    }
+  }
+  // The halter's chin share spans its whole range [0, 1].
+  const auto hs = effect_registry().get("halter_split")->parameters().at(0);
+  EXPECT_EQ(hs.lower, -1.0);
+  EXPECT_EQ(hs.upper, 1.0);
+}
+
+TEST(PhysiologyEffects, FollowerRunsThroughEveryCentreOfRotation) {
+  ModelSpec s = load_model_spec("model2");
+  apply_effect(s, *effect_registry().get("co_contraction"), {0.5});
+  apply_effect(s, *effect_registry().get("follower_preload"), {100.0});
+  ASSERT_EQ(s.muscles.size(), 1u);  // both act on the one follower line
+  const MuscleSpec& m = s.muscles[0];
+  EXPECT_EQ(m.gain, 0.5);
+  EXPECT_EQ(m.preload, 100.0);
+  ASSERT_EQ(m.via.size(), 8u);  // C0 ... C7
+  EXPECT_EQ(m.via.front().body, "C0");
+  EXPECT_EQ(m.via.back().body, "C7");
+  for (const auto& v : m.via) {
+    const JointSpec* below = nullptr;
+    for (const auto& j : s.joints)
+      if (j.child == v.body) below = &j;
+    ASSERT_TRUE(below) << v.body;
+    EXPECT_EQ((v.point_ref - below->anchor_ref).norm(), 0.0) << v.body;
+  }
+  EXPECT_NO_THROW(Model::compile(s));
+  // Scaling the ligament group leaves the follower alone.
+  ModelSpec t = s;
+  scale_group(t, "ligament", 3.0);
+  EXPECT_EQ(t.muscles[0].preload, 100.0);
+  EXPECT_EQ(t.muscles[0].gain, 0.5);
+}
+
+TEST(PhysiologyEffects, NeutralIsTheBaseBitForBit) {
+  REQUIRE_ODE();
+  const auto pts = synth("", {});
+  const auto y0 = predict(base(), pts, quick());
+  for (const char* name :
+       {"follower_preload", "co_contraction", "head_support", "halter_pretension", "occiput_position",
+        "ligament_slack", "hip_range", "ap_cor_shift", "rotational_scale"}) {
+    const EffectPtr e = effect_registry().get(name);
+    ModelSpec s = base();
+    apply_effect(s, *e, neutral_values(*e));
+    const auto y = predict(s, pts, quick());
+    ASSERT_EQ(y.size(), y0.size());
+    for (std::size_t i = 0; i < y.size(); ++i) ASSERT_EQ(y[i], y0[i]) << name;
+  }
+}
+
+class HiddenPhysiology : public ::testing::TestWithParam<Hidden> {};
+
+TEST_P(HiddenPhysiology, IsNamedAndRecovered) {
+  REQUIRE_ODE();
+  const Hidden h = GetParam();
+  const auto pts = synth(h.effect, h.values);
+  DiscoveryOptions o;
+  o.predict = quick();
+  o.noise_mm = 0.01;
+  o.bootstrap = 50;
+  o.max_effects = 1;
+  o.cache = shared_cache();
+  o.effects = h.rivals;
+  o.effects.push_back(h.effect);
+  const DiscoveryResult r = discover(base(), pts, o);
+  ASSERT_FALSE(r.named.empty()) << h.effect << ": " << r.stop_reason
+                                << (r.ambiguous.empty() ? "" : " ambiguous with " + r.ambiguous.back());
+  EXPECT_EQ(r.named[0].effect, h.effect);
+  EXPECT_NEAR(r.named[0].values[0], h.values[0], h.tolerance);
+  EXPECT_LT(r.rmse_after.overall, 0.5 * r.rmse_before.overall);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    EveryPhysiologyEffect, HiddenPhysiology,
+    ::testing::Values(
+        Hidden{"follower_preload", {120.0}, 25.0, {"co_contraction", "compression_stiffness"}},
+        Hidden{"co_contraction", {0.6}, 0.1, {"follower_preload", "disc_stiffness_scale"}},
+        Hidden{"head_support", {1.0}, 0.3, {"halter_pretension", "rotational_scale"}},
+        Hidden{"halter_pretension", {20.0}, 5.0, {"head_support", "follower_preload"}},
+        Hidden{"occiput_position", {10.0, 0.0}, 4.0, {"halter_split", "ap_cor_shift"}},
+        Hidden{"ligament_slack", {1.0}, 0.3, {"posterior_ligaments", "rotational_scale"}},
+        Hidden{"hip_range", {0.4}, 0.1, {"hip_stiffness", "halter_split"}},
+        Hidden{"ap_cor_shift", {3.0}, 1.0, {"cor_shift", "halter_split"}},
+        Hidden{"rotational_scale", {1.6}, 0.25, {"disc_stiffness_scale", "compression_stiffness"}}),
+    [](const auto& info) { return std::string(info.param.effect); });
