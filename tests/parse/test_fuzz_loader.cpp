@@ -70,7 +70,7 @@ TEST_P(FuzzLoader, DamagedCopiesGiveErrorsNotCrashes) {
     for (int k = 0; k < flips; ++k) {
       const std::size_t at = pos(rng);
       s[at] = static_cast<char>(byte(rng));
-      what += " " + std::to_string(at);
+      what.append(" ").append(std::to_string(at));
     }
     load_variant(p, s, what);
   }
@@ -92,8 +92,8 @@ TEST_P(FuzzLoader, DamagedCopiesGiveErrorsNotCrashes) {
 
 INSTANTIATE_TEST_SUITE_P(ShippedModels, FuzzLoader,
                          ::testing::Values("model1.urdf", "model2.urdf", "model1-modified.xml"),
-                         [](const auto& info) {
-                           std::string n = info.param;
+                         [](const auto& param_info) {
+                           std::string n = param_info.param;
                            for (char& c : n)
                              if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                            return n;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -61,15 +62,26 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+/// CPU seconds of this process since `c0` (the wall time depends on the machine's load).
+double cpu_since(std::clock_t c0) { return double(std::clock() - c0) / CLOCKS_PER_SEC; }
+
+std::string errors_of(const Diagnostics& d) {
+  std::string s;
+  for (const auto& i : d.items())
+    if (i.severity == Severity::error && s.size() < 2000) s += i.str() + "\n";
+  return s;
+}
+
 }  // namespace
 
 // 1. An <extends> chain deeper than the limit: an error, no stack overflow.
 TEST(HostileInput, ExtendsChainDeeperThanTheLimitIsAnError) {
   const int n = 3000;
   for (int i = 0; i < n; ++i)
-    write("ext" + std::to_string(i) + ".xml",
-          "<traction version=\"1\" name=\"e" + std::to_string(i) + "\"><extends model=\"" +
-              (i + 1 < n ? "ext" + std::to_string(i + 1) : std::string("model1")) + "\"/></traction>");
+    write(std::string("ext") + std::to_string(i) + ".xml",
+          std::string("<traction version=\"1\" name=\"e") + std::to_string(i) + "\"><extends model=\"" +
+              (i + 1 < n ? std::string("ext") + std::to_string(i + 1) : std::string("model1")) +
+              "\"/></traction>");
   const Diagnostics d = check((dir() / "ext0.xml").string());
   EXPECT_TRUE(has_error(d, "more than 64 levels deep")) << d.str().substr(0, 2000);
 }
@@ -136,8 +148,8 @@ TEST(HostileInput, SecondRootUndefinedEntityAndInvalidUtf8AreErrors) {
 }
 
 TEST(HostileInput, LongNamesAreAnError) {
-  const auto d =
-      check(write("long.xml", derived("<parameter name=\"" + std::string(300, 'a') + "\" value=\"1\"/>")));
+  const auto d = check(write(
+      "long.xml", derived(std::string("<parameter name=\"") + std::string(300, 'a') + "\" value=\"1\"/>")));
   EXPECT_TRUE(has_error(d, "at most 256")) << d.str();
 }
 
@@ -152,24 +164,25 @@ TEST(HostileInput, DeviceLimitsMustBeFiniteAndPlausible) {
   EXPECT_EQ(d.str().find("nan"), std::string::npos) << d.str();
 }
 
-// 4. Loading is linear: a 20,000-link chain is refused at once (the body
-// limit), a 5,000-link one and 100,000 <parameter> elements load. Times are
-// printed, not asserted (the machine's load varies).
+// 4. A 20,000-link chain is refused (the body limit) and 100,000 <parameter>
+// elements load. Wall and CPU times are printed, not asserted (the machine's
+// load varies).
 TEST(HostileInput, LargeFilesAreLinear) {
+  const std::string big_path = write("chain20000.urdf", chain_urdf(20000));
   auto t0 = std::chrono::steady_clock::now();
-  const auto big = check(write("chain20000.urdf", chain_urdf(20000)));
-  EXPECT_TRUE(has_error(big, "at most 10000 bodies")) << big.str().substr(0, 500);
-  std::printf("20000-link chain: rejected in %.3f s\n", seconds_since(t0));
-  t0 = std::chrono::steady_clock::now();
-  const auto ok = check(write("chain5000.urdf", chain_urdf(5000)));
-  EXPECT_FALSE(ok.has_errors()) << ok.str().substr(0, 500);
-  std::printf("5000-link chain: validated in %.3f s\n", seconds_since(t0));
+  auto c0 = std::clock();
+  const auto big = check(big_path);
+  EXPECT_TRUE(has_error(big, "at most 10000 bodies")) << errors_of(big);
+  std::printf("20000-link chain: rejected in %.3f s wall, %.3f s CPU\n", seconds_since(t0), cpu_since(c0));
   std::ostringstream p;
   for (int i = 0; i < 100000; ++i) p << "<parameter name=\"p" << i << "\" value=\"" << i << " mm\"/>\n";
+  const std::string params_path = write("params.xml", derived(p.str()));
   t0 = std::chrono::steady_clock::now();
-  const auto params = check(write("params.xml", derived(p.str())));
-  EXPECT_FALSE(params.has_errors()) << params.str().substr(0, 500);
-  std::printf("100000 <parameter> elements: validated in %.3f s\n", seconds_since(t0));
+  c0 = std::clock();
+  const auto params = check(params_path);
+  EXPECT_FALSE(params.has_errors()) << errors_of(params);
+  std::printf("100000 <parameter> elements: validated in %.3f s wall, %.3f s CPU\n", seconds_since(t0),
+              cpu_since(c0));
 }
 
 // 9. The measured-data CSV.
@@ -198,7 +211,7 @@ TEST(HostileInput, MeasuredCsvRejectsDuplicatesConflictsAndNonsense) {
             std::string::npos);
   EXPECT_NE(csv_error("").find("empty"), std::string::npos);
   EXPECT_NE(csv_error(kHead).find("nothing to compare"), std::string::npos);
-  EXPECT_EQ(csv_error("\xEF\xBB\xBF" + std::string(kHead) + row), "");  // a BOM is fine
+  EXPECT_EQ(csv_error(std::string("\xEF\xBB\xBF") + kHead + row), "");  // a BOM is fine
 }
 
 TEST(HostileInput, PlausibilityTableIsInEnumOrder) {

@@ -72,7 +72,7 @@ TEST(SweepDirectory, TornTimingLineAndStaleResultsCsv) {
   g.engines = {available_backends().front()};
   const auto trials = expand_grid(g);
   const fs::path dir =
-      fs::temp_directory_path() / ("traction_test_sweep_input_" + std::to_string(::getpid()));
+      fs::temp_directory_path() / (std::string("traction_test_sweep_input_") + std::to_string(::getpid()));
   fs::remove_all(dir);
   SweepOptions o;
   o.out_dir = dir.string();
