@@ -1,73 +1,108 @@
 // traction discover: find, name and add what a base model is missing (docs/discovery.md).
+#include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <stdexcept>
 
+#include "cli/discovery_options.hpp"
 #include "cli/model_options.hpp"
 #include "cli/registry.hpp"
+#include "report/atomic_file.hpp"
+#include "report/discovery_model.hpp"
 #include "report/discovery_report.hpp"
 #include "traction/analysis/discrepancy.hpp"
+#include "traction/parse/model_io.hpp"
+#include "traction/parse/model_writer.hpp"
 
 namespace traction::cli {
 namespace {
 
-struct DiscoverCli {
-  std::string base = "model1-ch5", data = "segment_changes.csv", out, engine = "ode", protocol = "ch45";
-  double noise = 0.3;
+struct DiscoverCli : DiscoveryCli {
+  std::string out;
   std::uint64_t seed = 1;
-  std::vector<std::string> effects, free;
-  std::vector<double> angles;
-  int jobs = 2, max_effects = 3, bootstrap = 200, refine = 4;
-  bool json = false;
+  std::vector<std::string> effects;
+  int max_effects = 3, bootstrap = 200, refine = 4;
+  bool json = false, no_holdout_rule = false;
+  std::string write_model, model_name;
 };
+
+/// What <extends model="..."/> names: the base's name when it resolves by name
+/// from the written file's folder or the search path, else its absolute path.
+std::string extends_name(const std::string& base, const std::string& file) {
+  namespace fs = std::filesystem;
+  const std::string resolved = resolve_model_path(base);
+  if (base.find('/') == std::string::npos && base.find('.') == std::string::npos) return base;
+  const fs::path here = fs::absolute(fs::path(file)).parent_path();
+  const fs::path r = fs::absolute(resolved);
+  if (r.parent_path() == here) return r.stem().string();
+  return r.string();
+}
+
+/// Writes the named model, reads it back and simulates it on the data grid:
+/// the file must reproduce the fit (RMSE to 1e-6 mm). Returns the RMSE, m.
+double write_model(const DiscoveryResult& r, const ModelSpec& base, const DiscoverCli& o,
+                   const DiscoveryOptions& d, const std::string& data_path, const std::string& cmdline) {
+  report::DiscoveryModelInfo mi;
+  mi.name = o.model_name.empty() ? std::filesystem::path(o.write_model).stem().string() : o.model_name;
+  mi.extends = extends_name(o.base, o.write_model);
+  mi.data = data_path;
+  mi.engine = o.engine;
+  mi.protocol = o.protocol;
+  mi.command_line = cmdline;
+  report::write_file_atomic(o.write_model, report::discovery_model_xml(r, base, mi));
+  const ModelSpec back = load_model_spec(o.write_model);
+  const auto diffs = model_differences(r.final_spec, back);
+  const std::vector<double> y = predict(back, r.points, d.predict);
+  const double e = rmse(r.points, y).overall;
+  if (!diffs.empty() || std::abs(e - r.rmse_after.overall) > 1e-9) {
+    std::string m = "the written model " + o.write_model + " does not reproduce the fit: RMSE " +
+                    std::to_string(e * 1e3) + " mm against " + std::to_string(r.rmse_after.overall * 1e3) +
+                    " mm";
+    for (const auto& x : diffs) m += "; differs in " + x;
+    throw std::runtime_error(m);
+  }
+  return e;
+}
 
 void add_discover_command(CLI::App& app, const CommandContext& ctx) {
   auto o = std::make_shared<DiscoverCli>();
   CLI::App* c = app.add_subcommand(
       "discover", "find which candidate effect the base model is missing against measured data");
-  c->add_option("--base", o->base, "base model")->required();
-  c->add_option("--data", o->data, "measured data CSV (experiment layout)")->required();
-  auto* noise =
-      c->add_option("--noise-mm", o->noise, "noise SD per segment value, mm")->capture_default_str();
-  c->add_option("--engine", o->engine, "physics engine")->capture_default_str();
+  o->add_to(*c);
   c->add_option("--seed", o->seed, "random seed (bootstrap)")->capture_default_str();
   c->add_option("--out", o->out, "report directory")->required();
   c->add_flag("--json", o->json, "print the summary JSON");
-  c->add_option("--protocol", o->protocol, "ch45, ch3 or quick (reduced, for tests)")->capture_default_str();
   c->add_option("--effects", o->effects, "candidate effects (default: all registered)");
-  c->add_option("--free", o->free,
-                "base parameters to recalibrate first (calibration names, e.g. rotational_scale)");
-  c->add_option("--angles", o->angles, "use only these traction angles of the data, deg");
-  c->add_option("--jobs", o->jobs, "worker threads (results do not depend on it)")->capture_default_str();
+  c->add_flag("--no-holdout-rule", o->no_holdout_rule,
+              "with --holdout: report the held-out checks but do not use them to reject a name");
   c->add_option("--max-effects", o->max_effects, "stop after naming this many")->capture_default_str();
   c->add_option("--bootstrap", o->bootstrap, "parametric bootstrap resamples")->capture_default_str();
   c->add_option("--refine", o->refine, "candidates fitted with real simulations per round")
       ->capture_default_str();
+  c->add_option("--write-model", o->write_model,
+                "write the base with the named effects applied as a model file (extends the base)");
+  c->add_option("--name", o->model_name, "name of the written model (default: the file's stem)");
   int* rc = ctx.rc;
   std::string cmdline = ctx.command_line;
-  c->callback([o, rc, noise, cmdline] {
+  c->callback([o, rc, cmdline] {
     const ModelSpec base = load_model_spec(o->base);
-    const std::string path = resolve_data_path(o->data);
-    auto pts = fit_points(read_measured_csv(path));
-    if (!o->angles.empty())
-      std::erase_if(pts, [&](const FitPoint& p) {
-        return std::none_of(o->angles.begin(), o->angles.end(),
-                            [&](double a) { return std::abs(a - p.angle_deg) < 1e-9; });
-      });
+    const std::string path = o->data_path();
     DiscoveryOptions d;
+    const auto pts = o->points(d);
     d.effects = o->effects;
-    d.free = o->free;
-    d.noise_mm = o->noise;
     d.seed = o->seed;
     d.max_effects = o->max_effects;
     d.bootstrap = o->bootstrap;
     d.refine_top = o->refine;
-    d.predict.engine = o->engine;
-    d.predict.protocol = discovery_protocol(o->protocol);
-    d.predict.jobs = o->jobs;
+    d.holdout_rule = !o->no_holdout_rule;
     if (!o->json) d.log = [](const std::string& s) { std::fprintf(stderr, "%s\n", s.c_str()); };
     const DiscoveryResult r = discover(base, pts, d);
-    report::DiscoveryReportInfo info{o->base, path, o->engine, o->protocol, cmdline, noise->count() > 0};
+    report::DiscoveryReportInfo info{o->base,     path,    o->engine,
+                                     o->protocol, cmdline, o->noise_option->count() > 0};
     const std::string rep = report::write_discovery_report(r, info, o->out);
+    double written_rmse = -1;
+    if (!o->write_model.empty()) written_rmse = write_model(r, base, *o, d, path, cmdline);
     if (o->json)
       std::cout << report::discovery_json(r, info).dump(2) << "\n";
     else {
@@ -80,6 +115,9 @@ void add_discover_command(CLI::App& app, const CommandContext& ctx) {
       }
       std::printf("\nRMSE %.3f -> %.3f mm\nwrote %s\n", r.rmse_before.overall * 1e3,
                   r.rmse_after.overall * 1e3, rep.c_str());
+      if (written_rmse >= 0)
+        std::printf("wrote %s (read back and simulated: RMSE %.3f mm, the fit's)\n", o->write_model.c_str(),
+                    written_rmse * 1e3);
     }
     *rc = 0;
   });

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "report/atomic_file.hpp"
+#include "report/discovery_sections.hpp"
 #include "report/report_format.hpp"
 #include "report/svg_plot.hpp"
 
@@ -71,8 +72,10 @@ nlohmann::ordered_json discovery_json(const DiscoveryResult& r, const DiscoveryR
     x["interval_touches_bound"] = std::any_of(e.intervals.begin(), e.intervals.end(), [](const Interval& i) {
       return i.touches_lower || i.touches_upper;
     });
+    x["on_bound"] = e.on_bound;
     x["bootstrap_frequency"] = e.bootstrap_frequency;
     x["round"] = e.round;
+    if (!e.holdout_note.empty()) x["holdout"] = e.holdout_note;
     named.push_back(x);
   }
   j["named"] = named;
@@ -137,6 +140,7 @@ nlohmann::ordered_json discovery_json(const DiscoveryResult& r, const DiscoveryR
     rounds.push_back(x);
   }
   j["rounds"] = rounds;
+  add_sections_json(j, r);
   j["evaluations"] = r.evaluations;
   j["wall_time_s"] = r.wall_time_s;
   return j;
@@ -223,11 +227,12 @@ std::string write_discovery_report(const DiscoveryResult& r, const DiscoveryRepo
   md << "# Discrepancy discovery: what is `" << info.base << "` missing?\n\n"
      << "Base model `" << info.base << "`, data `" << info.data << "` (" << r.n
      << " per-segment values; C2–C7 totals "
-     << "not used, they are sums), engine `" << info.engine << "`, protocol `" << info.protocol << "`. Noise "
-     << f(r.noise_mm, 2) << " mm per value"
-     << (info.noise_given ? " (given)"
-                          : " (default: the seed's Tables 6/14 spread suggests 0.2–1.0 mm per C2–C7 "
-                            "value, less per segment)")
+     << "not used, they are sums), engine `" << info.engine << "`, protocol `" << info.protocol << "`. "
+     << (!r.sigma_rule.empty() ? "Noise: " + r.sigma_rule
+                               : "Noise " + f(r.noise_mm, 2) + " mm per value" +
+                                     (info.noise_given ? " (given)"
+                                                       : " (default: the seed's Tables 6/14 spread suggests "
+                                                         "0.2–1.0 mm per C2–C7 value, less per segment)"))
      << ". Random seed " << r.seed << ". " << r.evaluations << " simulations of the data grid, "
      << f(r.wall_time_s, 0) << " s.\n\n";
   if (!info.command_line.empty()) md << "Command: `" << info.command_line << "`\n\n";
@@ -242,7 +247,8 @@ std::string write_discovery_report(const DiscoveryResult& r, const DiscoveryRepo
       md << " [" << f(iv.lower, 4) << ", " << f(iv.upper, 4) << "]"
          << (iv.touches_lower || iv.touches_upper ? " (touches a bound)" : "");
     md << "; chosen in " << f(100 * e.bootstrap_frequency, 0) << "% of bootstrap resamples"
-       << (e.bootstrap_frequency < 0.6 ? " (below 60%: tentative)" : "") << ".\n";
+       << (e.bootstrap_frequency < 0.6 ? " (below 60%: tentative)" : "")
+       << (e.holdout_note.empty() ? "" : "; held out: " + e.holdout_note) << ".\n";
   }
   for (const auto& e : r.named)
     if (e.dropped)
@@ -264,6 +270,7 @@ std::string write_discovery_report(const DiscoveryResult& r, const DiscoveryRepo
       md << " " << r.recalibrated[i] << " = " << f(r.recalibrated_values[i], 4);
     md << ".\n\n";
   }
+  bounds_section(md, r);
   md << "## Where the model disagrees (before)\n\n";
   for (const auto& w : r.disagreement_words) md << "- " << w << "\n";
   md << "\n| device | side | mean data − model (mm) | model slope (mm/deg) | data slope (mm/deg) | worst | "
@@ -289,6 +296,10 @@ std::string write_discovery_report(const DiscoveryResult& r, const DiscoveryRepo
        << f(r.rmse_after.by_group.count(k) ? r.rmse_after.by_group.at(k) * kMm : NAN) << " |\n";
   for (const auto& [a, v] : r.rmse_angle_before)
     md << "| " << f(a, 0) << "° | " << f(v * kMm) << " | " << f(r.rmse_angle_after.at(a) * kMm) << " |\n";
+  md << "\n";
+  noise_section(md, r);
+  holdout_section(md, r);
+  gap_section(md, r);
   for (const auto& rd : r.rounds) {
     md << "\n## Round " << rd.index << "\n\nModel under test: base";
     for (const auto& e : rd.included) md << " + " << e;

@@ -110,7 +110,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Hidden{"disc_stiffness_scale", 1.5, 0.15}, Hidden{"hip_stiffness", 0.4, 0.1, 1e-5},
                       Hidden{"rom_scale", 1.5, 0.2}, Hidden{"halter_split", 0.2, 0.05},
                       Hidden{"cor_shift", -10.0, 1.5, 1e-3}),
-    [](const auto& info) { return std::string(info.param.effect); });
+    [](const auto& p) { return std::string(p.param.effect); });
 
 TEST(Discovery, NoHiddenEffectNamesNothing) {
   REQUIRE_ODE();

@@ -25,6 +25,7 @@
 
 #include "traction/analysis/calibration.hpp"
 #include "traction/analysis/effects.hpp"
+#include "traction/analysis/holdout.hpp"
 
 namespace traction {
 
@@ -58,9 +59,13 @@ struct DiscoveryOptions {
   std::vector<std::string> effects;  ///< candidate names (empty: every registered effect)
   std::vector<std::string> free;  ///< base parameters to recalibrate (calibration's free_parameter() names)
   double noise_mm = 0.3;          ///< noise SD per segment value
-  double alpha = 0.05;            ///< family-wise level of the naming test
-  double min_delta_aicc = 2.0;    ///< lead over the runner-up needed to name
-  double cosine_flag = 0.95;      ///< signature cosines above this: indistinguishable
+  /// Each point keeps its own sigma (FitPoint::sigma, e.g. set by
+  /// apply_spread_sigmas(), noise.hpp); noise_mm is then not used.
+  bool point_sigmas = false;
+  std::string sigma_rule;       ///< how the points' sigmas were set, in words (for the report)
+  double alpha = 0.05;          ///< family-wise level of the naming test
+  double min_delta_aicc = 2.0;  ///< lead over the runner-up needed to name
+  double cosine_flag = 0.95;    ///< signature cosines above this: indistinguishable
   int max_effects = 3;
   int refine_top = 4;           ///< candidates refined with real evaluations per round
   int fit_evaluations = 5;      ///< real evaluations per refined fit
@@ -74,7 +79,13 @@ struct DiscoveryOptions {
   int bootstrap = 200;  ///< parametric (linearised) bootstrap resamples
   double bootstrap_min = 0.6;
   std::uint64_t seed = 1;
-  PredictOptions predict;  ///< engine, protocol, jobs (<= 2 on shared machines)
+  /// Held-out schemes ("angle", "device"; holdout.hpp): reported for the base and
+  /// every model tested; with holdout_rule, a named effect is kept only if it
+  /// also lowers the pooled held-out χ² (the held-out rule).
+  std::vector<std::string> holdout;
+  bool holdout_rule = true;
+  int holdout_evaluations = 6;  ///< real evaluations per fold's refit
+  PredictOptions predict;       ///< engine, protocol, jobs (<= 2 on shared machines)
   /// Replaces traction::predict (tests use fakes; other engines/caches can plug in).
   std::function<std::vector<double>(const ModelSpec&, const std::vector<FitPoint>&)> predictor;
   std::function<void(const std::string&)> log;  ///< progress lines
@@ -109,6 +120,11 @@ struct NamedEffect {
   double bootstrap_frequency = 0.0;
   int round = 0;
   bool dropped = false;  ///< removed by a later backward check
+  /// Per parameter: the value sits on a bound (within 1e-3 of the range), and
+  /// which (-1 lower, +1 upper, 0 none).
+  std::vector<bool> on_bound;
+  std::vector<int> bound_side;
+  std::string holdout_note;  ///< the held-out check's verdict in words (empty: not run)
 };
 
 struct DisagreementRow {
@@ -136,12 +152,15 @@ struct Round {
   std::vector<std::string> ambiguous;
   std::vector<std::string> dropped;  ///< by the backward check
   std::string decision;              ///< in words
+  std::string holdout;               ///< the held-out rule's verdict in words (empty: not run)
+  std::string heldout_rejected;      ///< named by the in-sample rule, rejected by the held-out rule
 };
 
 struct DiscoveryResult {
   std::string base;
   std::vector<FitPoint> points;
   double noise_mm = 0.0;
+  std::string sigma_rule;  ///< how the per-value sigmas were set, in words (empty: noise_mm for all)
   std::uint64_t seed = 0;
   std::vector<std::string> recalibrated;  ///< base free parameters
   std::vector<double> recalibrated_values;
@@ -157,6 +176,10 @@ struct DiscoveryResult {
   std::vector<NamedEffect> named;      ///< final (not dropped) ones first
   std::vector<std::string> ambiguous;  ///< the last round's ambiguity set
   std::string stop_reason;
+  int parameters_after = 0;  ///< fitted parameters of the final model (for χ²/dof)
+  /// Held-out checks (options.holdout): the base first, then every model the
+  /// held-out rule tested, the final model last.
+  std::vector<HoldoutSummary> holdout;
   int evaluations = 0;  ///< simulations of the grid
   double wall_time_s = 0.0;
   ModelSpec final_spec;
@@ -165,6 +188,12 @@ struct DiscoveryResult {
 /// Runs the workflow on `base` (its name is used for the report) against `points`.
 DiscoveryResult discover(const ModelSpec& base, const std::vector<FitPoint>& points,
                          const DiscoveryOptions& opt);
+
+/// The held-out checks (options.holdout, or "angle" and "device" when empty)
+/// of `base` with the free parameters options.free fitted (none: the base as
+/// it is) on the workflow's sigmas; each fold refits them from the all-data fit.
+HoldoutSummary validate_holdout(const ModelSpec& base, const std::vector<FitPoint>& points,
+                                const DiscoveryOptions& options);
 
 /// Step 2 alone: the disagreement table of a prediction and sentences saying it.
 std::vector<DisagreementRow> locate_disagreement(const std::vector<FitPoint>& points,

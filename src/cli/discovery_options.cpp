@@ -1,0 +1,59 @@
+#include "cli/discovery_options.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+#include "traction/analysis/noise.hpp"
+
+namespace traction::cli {
+
+void DiscoveryCli::add_to(CLI::App& c, const std::string& model_flag) {
+  c.add_option(model_flag, base, "base model (name or file)")->required();
+  c.add_option("--data", data, "measured data CSV (experiment layout)")->required();
+  noise_option = c.add_option("--noise-mm", noise, "noise SD per segment value, mm")->capture_default_str();
+  c.add_flag("--noise-from-data", noise_from_data,
+             "per-value sigmas from the subjects' spread (Tables 6, 14 and 5 next to the data file)");
+  c.add_option("--noise-floor-mm", noise_floor, "floor of the per-value sigmas, mm (with --noise-from-data)")
+      ->capture_default_str();
+  c.add_option("--engine", engine, "physics engine")->capture_default_str();
+  c.add_option("--protocol", protocol, "ch45, ch3 or quick (reduced, for tests)")->capture_default_str();
+  c.add_option("--free", free, "base parameters to fit (calibration names, e.g. rotational_scale)")
+      ->delimiter(',');
+  c.add_option("--angles", angles, "use only these traction angles of the data, deg");
+  c.add_option("--jobs", jobs, "worker threads (results do not depend on it)")->capture_default_str();
+  c.add_option("--holdout", holdout, "held-out checks: angle (leave one angle out), device (cross-device)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"angle", "device"}));
+}
+
+std::string DiscoveryCli::data_path() const { return resolve_data_path(data); }
+
+std::vector<FitPoint> DiscoveryCli::points(DiscoveryOptions& d) const {
+  const std::string path = data_path();
+  auto pts = fit_points(read_measured_csv(path));
+  if (!angles.empty())
+    std::erase_if(pts, [&](const FitPoint& p) {
+      return std::none_of(angles.begin(), angles.end(),
+                          [&](double a) { return std::abs(a - p.angle_deg) < 1e-9; });
+    });
+  d.free = free;
+  d.noise_mm = noise;
+  d.holdout = holdout;
+  d.predict.engine = engine;
+  d.predict.protocol = discovery_protocol(protocol);
+  d.predict.jobs = jobs;
+  if (noise_from_data) {
+    if (noise_option && noise_option->count() > 0)
+      throw std::invalid_argument("give either --noise-mm or --noise-from-data, not both");
+    NoiseRule rule;
+    rule.floor_mm = noise_floor;
+    const auto dir = std::filesystem::path(path).parent_path().string();
+    d.sigma_rule = apply_spread_sigmas(pts, read_spread(dir.empty() ? "." : dir), rule);
+    d.point_sigmas = true;
+  }
+  return pts;
+}
+
+}  // namespace traction::cli

@@ -1,0 +1,31 @@
+// Options shared by `traction discover` and `traction validate-fit`: the base,
+// the data and its noise, the engine and protocol, free parameters and the
+// held-out schemes (docs/discovery.md).
+#pragma once
+#include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
+
+#include "traction/analysis/discrepancy.hpp"
+
+namespace traction::cli {
+
+struct DiscoveryCli {
+  std::string base = "model1-ch5", data = "segment_changes.csv", engine = "ode", protocol = "ch45";
+  double noise = 0.3, noise_floor = 0.05;
+  bool noise_from_data = false;
+  std::vector<std::string> free, holdout;
+  std::vector<double> angles;
+  int jobs = 2;
+  CLI::Option* noise_option = nullptr;
+  /// Adds --base (or `model_flag`), --data, --noise-mm, --noise-from-data,
+  /// --noise-floor-mm, --engine, --protocol, --free, --angles, --jobs, --holdout.
+  void add_to(CLI::App& c, const std::string& model_flag = "--base");
+  /// The data file's path (resolved on the search path).
+  std::string data_path() const;
+  /// The data points (--angles applied) with their sigmas, and the options
+  /// that go with them; throws std::invalid_argument for a contradiction.
+  std::vector<FitPoint> points(DiscoveryOptions& d) const;
+};
+
+}  // namespace traction::cli
