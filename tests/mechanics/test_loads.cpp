@@ -175,7 +175,9 @@ TEST_F(Loads, ToneIsAPureCoupleMinusKTimesTheRelativeAngle) {
   s.bodies[head].omega = 0.5;
   s.bodies[a].omega = 0.1;
   LoadSet ls = f.evaluate(s);
-  ASSERT_EQ(ls.points.size(), 4u);
+  ASSERT_EQ(ls.points.size(), 4u);  // the tone's two couples only (no contact, no pull)
+  ls.dofs.clear();                  // the joints' and the ligament's loads are not the tone's
+  ls.lines.clear();
   const auto w = ls.wrenches(*mm, s);
   const double tau = -k * 0.07 - c * (0.5 - 0.1);
   EXPECT_NEAR(w[head].torque, tau, 1e-12);
