@@ -1,5 +1,5 @@
 // The hidden-effect benchmark of the discrepancy workflow (not run by ctest;
-// shared/spec/discrepancy-workflow.md, "Tests on hidden effects"): effects x
+// docs/discovery.md, "Tests on hidden effects"): effects x
 // noncentrality lambda x noise resamples, plus as many null runs; writes the
 // confusion matrix, the rates, the effect sizes and the cosines between the
 // effects' changes at those sizes.

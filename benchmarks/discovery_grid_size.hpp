@@ -1,4 +1,4 @@
-// Effect sizes of the hidden-effect benchmark (shared/spec/discrepancy-workflow.md,
+// Effect sizes of the hidden-effect benchmark (docs/discovery.md,
 // "Tests on hidden effects"): the effect value whose simulated change of the data
 // grid has noncentrality lambda = |(I - H) dy(v)|^2 / sigma^2 (H: the hat matrix
 // of the base's free parameters; the benchmark frees none, so H = 0), found by a

@@ -52,7 +52,7 @@ echo "running benchmarks (filter $filter) ..." >&2
 "$build/benchmarks/traction_bench" --benchmark_filter="$filter" --benchmark_out="$tmp/bench.json" \
   --benchmark_out_format=json > "$tmp/bench.txt" 2>&1 || { cat "$tmp/bench.txt" >&2; exit 1; }
 
-# discover (issue 6): timed through the command, if this build has it; the
+# discover: timed through the command, if this build has it; the
 # showcase run (Model 1 against the seed's Tables 7/8) unless DISCOVER_ARGS says otherwise.
 discover="not built (no 'traction discover' command)"
 if "$build/traction" discover --help > /dev/null 2>&1; then

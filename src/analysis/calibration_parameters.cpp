@@ -133,7 +133,7 @@ FreeParameter free_parameter(const ModelSpec& base, const std::string& name) {
     if (name == "halter.chin_fraction") {
       p.lower = 0.0;
       p.upper = 1.0;
-    } else if (name == "halter.pretension") {  // issue 13 bounds (docs/chosen-values.md)
+    } else if (name == "halter.pretension") {  // bounds: docs/chosen-values.md
       p.lower = 0.0;
       p.upper = 40.0;
     } else if (name.rfind("halter.", 0) == 0) {  // a strap point: +-25 mm

@@ -1,5 +1,6 @@
 // The candidate-effect library: registry and the built-in effects.
 #include "traction/analysis/effects.hpp"
+#include "traction/model/units.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -87,8 +88,7 @@ EffectRegistry& effect_registry() {
 
 namespace {
 
-constexpr double kMm = 1e-3;
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kDeg = deg2rad(1.0);
 
 /// The intervertebral joints: spine joints named like a sensor segment (C23 ...).
 std::vector<JointSpec*> disc_joints(ModelSpec& s) {
@@ -126,7 +126,7 @@ class SimpleEffect : public Effect {
   bool smooth_;
 };
 
-// Spinous-process tip offsets (y from the vertebral body centre, m) [spec §3]
+// Spinous-process tip offsets (y from the vertebral body centre, m) [docs/model-spec.md §3]
 // and the combined posterior-ligament stiffness per segment [seed T12].
 const std::map<std::string, double>& tip_offset() {
   static const std::map<std::string, double> t = {{"C2", -0.046}, {"C3", -0.054}, {"C4", -0.054},
@@ -138,14 +138,15 @@ double t12_stiffness(const std::string& seg) { return (seg == "C56" || seg == "C
 class PosteriorLigaments final : public SimpleEffect {
  public:
   PosteriorLigaments()
-      : SimpleEffect(
-            "posterior_ligaments",
-            "adds (or strengthens) a tension-only posterior ligament line per segment between the "
-            "spinous-process tips (spec §3), stiffness = strength x the combined total of seed T12",
-            "seed §5.2.1, T12 (91.74 / 84.86 N/mm combined), in-vivo scale 0.75 (§5.2.3); tips: spec §3 "
-            "(cspinemodel / Panjabi 1991)",
-            {{"strength", "", "added ligament stiffness as a fraction of the T12 combined total", 0.0, 1.5,
-              0.0, 0.1}}) {}
+      : SimpleEffect("posterior_ligaments",
+                     "adds (or strengthens) a tension-only posterior ligament line per segment between the "
+                     "spinous-process tips (docs/model-spec.md §3), stiffness = strength x the combined "
+                     "total of seed T12",
+                     "seed §5.2.1, T12 (91.74 / 84.86 N/mm combined), in-vivo scale 0.75 (§5.2.3); tips: "
+                     "docs/model-spec.md §3 "
+                     "(cspinemodel / Panjabi 1991)",
+                     {{"strength", "", "added ligament stiffness as a fraction of the T12 combined total",
+                       0.0, 1.5, 0.0, 0.1}}) {}
   std::string applicable(const ModelSpec& s) const override {
     for (const auto& sen : s.sensors) {
       bool has = false;
@@ -187,22 +188,23 @@ class PosteriorLigaments final : public SimpleEffect {
 class ShearFreedom final : public SimpleEffect {
  public:
   ShearFreedom()
-      : SimpleEffect("shear_freedom",
-                     "unlocks intervertebral shear (anterior-posterior translation) as a linear spring of "
-                     "compliance c (stiffness 1/c), ROM +-1.5 mm; on a model with shear springs it adds c in "
-                     "series (softens shear)",
-                     "seed §5.2, T11 (shear 62 / 50 N/mm = 0.016-0.020 mm/N); ROM spec §4 [chosen]",
-                     {{"compliance", "mm/N", "shear compliance added per segment (0 = locked / unchanged)",
-                       0.0, 0.05, 0.0, 0.005}}) {}
+      : SimpleEffect(
+            "shear_freedom",
+            "unlocks intervertebral shear (anterior-posterior translation) as a linear spring of "
+            "compliance c (stiffness 1/c), ROM +-1.5 mm; on a model with shear springs it adds c in "
+            "series (softens shear)",
+            "seed §5.2, T11 (shear 62 / 50 N/mm = 0.016-0.020 mm/N); ROM docs/model-spec.md §4 [chosen]",
+            {{"compliance", "mm/N", "shear compliance added per segment (0 = locked / unchanged)", 0.0, 0.05,
+              0.0, 0.005}}) {}
   void apply(ModelSpec& s, const std::vector<double>& v) const override {
-    const double cm = v[0] * kMm;  // m/N
+    const double cm = v[0] / kMmPerM;  // m/N
     for (JointSpec* j : disc_joints(s)) {
       DofSpec& d = j->dof(Dof::shear);
       if (d.mode == DofMode::locked || d.mode == DofMode::free || !d.law) {
         const double k = 1.0 / cm;
         d.mode = DofMode::spring;
         d.law = std::make_shared<LinearLaw>(k, 1000.0);
-        d.rom = RangeLimit(-1.5 * kMm, 1.5 * kMm, 100 * k, 100 * k, 1000.0, 1000.0);
+        d.rom = RangeLimit(-1.5 / kMmPerM, 1.5 / kMmPerM, 100 * k, 100 * k, 1000.0, 1000.0);
         continue;
       }
       auto series = [&](double k) { return k > 0 ? 1.0 / (1.0 / k + cm) : 0.0; };
@@ -231,9 +233,11 @@ class NonlinearRotation final : public SimpleEffect {
       : SimpleEffect(
             "nonlinear_rotation",
             "blends each linear intervertebral theta spring toward the exponential stiffening curve of "
-            "spec §4 (beta = 2, over the level's ROM), normalised so the curve's secant stiffness at the "
+            "docs/model-spec.md §4 (beta = 2, over the level's ROM), normalised so the curve's secant "
+            "stiffness at the "
             "mean ROM equals the linear k: softer near neutral, as stiff at the range",
-            "spec §4 nonlinear moment curves (Voo et al. 1998; stands in for de Jager 1996, seed §5.2.3, "
+            "docs/model-spec.md §4 nonlinear moment curves (Voo et al. 1998; stands in for de Jager 1996, "
+            "seed §5.2.3, "
             "Fig. 58/59)",
             {{"blend", "", "0 = the linear law, 0.95 = nearly all curve (the linear part keeps k > 0)", 0.0,
               0.95, 0.0, 0.2}}) {}
@@ -261,7 +265,7 @@ class NonlinearRotation final : public SimpleEffect {
       }
       const double fl = d.rom ? std::max(-d.rom->q_min, 1 * kDeg) : 10 * kDeg;
       const double ex = d.rom ? std::max(d.rom->q_max, 1 * kDeg) : 10 * kDeg;
-      const double beta = 2.0, mr = 6.0;  // M_R = 6 Nm [spec §4]
+      const double beta = 2.0, mr = 6.0;  // M_R = 6 Nm [docs/model-spec.md §4]
       auto m_of = [&](double q) {
         const double r = q < 0 ? fl : ex;
         const double m = mr * (std::exp(beta * std::abs(q) / r) - 1.0) / (std::exp(beta) - 1.0);
@@ -336,8 +340,9 @@ class HalterSplit final : public SimpleEffect {
             "moves share of the pull between chin and occiput in the split halter (+ = more at the chin) "
             "over its whole range: chin fraction = clamp(base + shift, 0, 1); - = occiput-dominant, the "
             "resultant behind the spine line, a flexing couple",
-            "seed §3.2.2 (split halter, 50/50 default [chosen]); spec §6; the chin share is a fraction: "
-            "[0, 1] by definition (issue 13; was +-0.3)",
+            "seed §3.2.2 (split halter, 50/50 default [chosen]); docs/model-spec.md §6; the chin share is a "
+            "fraction: "
+            "[0, 1] by definition (was +-0.3)",
             {{"chin_shift", "", "added to the chin fraction of the pull (clamped to [0, 1])", -1.0, 1.0, 0.0,
               0.05}}) {}
   std::string applicable(const ModelSpec& s) const override {
@@ -357,14 +362,14 @@ class CorShift final : public SimpleEffect {
             "moves every intervertebral centre of rotation along the column (- = down, toward the disc "
             "centre / the lower vertebra)",
             "seed §3.2.4 (Model 1: COR at the upper vertebra's centre of mass) vs §5.2.3 (Model 2: disc "
-            "centre, 9-10 mm lower); spec §3",
+            "centre, 9-10 mm lower); docs/model-spec.md §3",
             {{"shift", "mm", "vertical shift of the COR", -12.0, 6.0, 0.0, -2.0}}) {}
   void apply(ModelSpec& s, const std::vector<double>& v) const override {
-    for (JointSpec* j : disc_joints(s)) j->anchor_ref[1] += v[0] * kMm;
+    for (JointSpec* j : disc_joints(s)) j->anchor_ref[1] += v[0] / kMmPerM;
   }
 };
 
-// ---- physiology (issue 13) -----------------------------------------------------
+// ---- physiology -----------------------------------------------------
 
 /// The spine chain from the halter's body down: each body with the anchor
 /// (centre of rotation) of the joint below it, ending with the first body
@@ -491,11 +496,11 @@ class OcciputPosition final : public SimpleEffect {
                      "moves the halter's occiput strap point (anterior y, up z): where the occipital pad "
                      "bears on the skull",
                      "bound [chosen]: +-25 mm, about the half-width of the occipital pad / the spread of the "
-                     "inion-to-opisthion region; spec §6 point (-0.220, 1.280) m",
+                     "inion-to-opisthion region; docs/model-spec.md §6 point (-0.220, 1.280) m",
                      {{"dy", "mm", "anterior shift of the occiput point", -25.0, 25.0, 0.0, 5.0},
                       {"dz", "mm", "upward shift of the occiput point", -25.0, 25.0, 0.0, 5.0}}) {}
   void apply(ModelSpec& s, const std::vector<double>& v) const override {
-    s.halter.occiput_ref += Vec2(v[0] * kMm, v[1] * kMm);
+    s.halter.occiput_ref += Vec2(v[0] / kMmPerM, v[1] / kMmPerM);
   }
 };
 
@@ -515,7 +520,7 @@ class LigamentSlack final : public SimpleEffect {
   void apply(ModelSpec& s, const std::vector<double>& v) const override {
     for (auto& l : s.ligaments) {
       const double L0 = l.slack_length ? *l.slack_length : (l.point_b_ref - l.point_a_ref).norm();
-      l.slack_length = L0 + v[0] * kMm;
+      l.slack_length = L0 + v[0] / kMmPerM;
     }
   }
 };
@@ -549,7 +554,7 @@ class ApCorShift final : public SimpleEffect {
                      "the cervical segments scatter a few mm about the mean); bound [chosen] +-5 mm",
                      {{"shift", "mm", "anterior shift of the COR", -5.0, 5.0, 0.0, 1.0}}) {}
   void apply(ModelSpec& s, const std::vector<double>& v) const override {
-    for (JointSpec* j : disc_joints(s)) j->anchor_ref[0] += v[0] * kMm;
+    for (JointSpec* j : disc_joints(s)) j->anchor_ref[0] += v[0] / kMmPerM;
   }
 };
 }  // namespace

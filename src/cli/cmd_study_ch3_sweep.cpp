@@ -1,5 +1,5 @@
 // traction study ch3-sweep: Model 1 over traction angle × force in both
-// devices with the Chapter 3 protocol (seed §3.3.3, Figs. 27/28; spec §9 check 1).
+// devices with the Chapter 3 protocol (seed §3.3.3, Figs. 27/28; docs/model-spec.md §9 check 1).
 #include <cstdio>
 #include <memory>
 

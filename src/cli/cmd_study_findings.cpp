@@ -1,4 +1,4 @@
-// traction study findings: every check of model-spec §9 with pass/fail and its
+// traction study findings: every check of docs/model-spec.md §9 with pass/fail and its
 // numbers; exit status 1 if any fails.
 #include <cstdio>
 #include <memory>
@@ -16,8 +16,8 @@ void add_findings_study(CLI::App& study, const CommandContext& ctx) {
   auto o = std::make_shared<report::FindingsOptions>();
   auto json = std::make_shared<bool>(false);
   o->command_line = ctx.command_line;
-  CLI::App* c = study.add_subcommand("findings",
-                                     "run every check of model-spec §9 and print pass/fail with the numbers");
+  CLI::App* c = study.add_subcommand(
+      "findings", "run every check of docs/model-spec.md §9 and print pass/fail with the numbers");
   c->add_option("--model1", o->model1, "Model 1 for check 1 (Chapter 3)")->capture_default_str();
   c->add_option("--model1-ch45", o->model1_ch45, "Model 1 for checks 2 and 6")->capture_default_str();
   c->add_option("--model2", o->model2, "Model 2")->capture_default_str();

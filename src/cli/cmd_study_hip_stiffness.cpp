@@ -1,5 +1,5 @@
 // traction study hip-stiffness: Model 2 with the hip stiffness at 30/50/100%
-// in both devices, 10–40° at 148 N (seed §5.4.1, Figs. 70/71; spec §9 check 7).
+// in both devices, 10–40° at 148 N (seed §5.4.1, Figs. 70/71; docs/model-spec.md §9 check 7).
 #include <cstdio>
 #include <memory>
 

@@ -1,5 +1,5 @@
 // traction study stiffness-sensitivity: Model 2 with one disc stiffness group
-// at ±30%, both devices, 148 N (seed §5.4.2, Tables 16/17; spec §9 check 8).
+// at ±30%, both devices, 148 N (seed §5.4.2, Tables 16/17; docs/model-spec.md §9 check 8).
 #include <cstdio>
 #include <memory>
 

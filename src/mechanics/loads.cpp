@@ -182,7 +182,7 @@ void ForceModel::commit(const SimState& s, double /*h*/) {
   anchor_.swap(next_anchor_);
 }
 
-// Contact of a body point with a chair plane (spec §6):
+// Contact of a body point with a chair plane (docs/model-spec.md §6):
 //   penetration d = -n·(p - x0); normal force N = max(0, k d - c v_n) while d > 0.
 // Friction is an elastic-plastic "anchor" spring along the tangent t (one
 // state per contact, the anchor's tangent coordinate a):
@@ -235,7 +235,7 @@ void ForceModel::contact_loads(const SimState& s, LoadSet& out, std::vector<doub
 namespace {
 
 /// Sling halter: the apex is where the rope pulls it furthest along `d` within
-/// both strap lengths (spec §6). Returns the strap tensions (chin, occiput).
+/// both strap lengths (docs/model-spec.md §6). Returns the strap tensions (chin, occiput).
 std::pair<double, double> sling_tensions(const Vec2& chin, const Vec2& occ, double L1, double L2,
                                          const Vec2& d, double F, Vec2& apex) {
   // Only the chin strap taut: apex = chin + L1 d, if within the occiput strap.

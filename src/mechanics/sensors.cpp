@@ -1,4 +1,4 @@
-// Disc heights from sensor points (spec §3) and the summary measures (§7).
+// Disc heights from sensor points (docs/model-spec.md §3) and the summary measures (§7).
 #include "traction/mechanics/sensors.hpp"
 
 namespace traction {

@@ -1,4 +1,4 @@
-// Placing a model in a traction device (spec §6).
+// Placing a model in a traction device (docs/model-spec.md §6).
 #include "traction/model/device.hpp"
 
 namespace traction {

@@ -34,8 +34,8 @@ void write_file_durable(const std::string& path, const std::string& content) {
   // never share a temporary file.
   char host[256] = "";
   if (::gethostname(host, sizeof host - 1) != 0) host[0] = 0;
-  const std::string tmp = path + ".tmp." + host + "." + std::to_string(::getpid()) + "." +
-                          std::to_string(counter++);
+  const std::string tmp =
+      path + ".tmp." + host + "." + std::to_string(::getpid()) + "." + std::to_string(counter++);
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) fail("cannot write", tmp, errno);
   for (std::size_t done = 0; done < content.size();) {

@@ -1,4 +1,4 @@
-// The spine's force laws (spec §4). Formulas, energies and sources are in
+// The spine's force laws (docs/model-spec.md §4). Formulas, energies and sources are in
 // include/traction/force_laws.hpp and docs/theory.md.
 #include "traction/model/force_laws.hpp"
 

@@ -301,7 +301,7 @@ void check_joints(const ModelSpec& s, Diagnostics& out) {
       out.warning(j.loc, "joint " + q(j.name),
                   "group " + q(j.group) +
                       " is not one of spine, hip, shoulder, elbow, fixed; parameter "
-                      "groups (--scale) will not include it");
+                      "groups (scale_group) will not include it");
     if (!finite(j.anchor_ref))
       out.error(j.loc, "joint " + q(j.name), "anchor (centre of rotation) must be finite");
     check_position(j.anchor_ref, j.loc, "joint " + q(j.name), "anchor (the joint origin)", out);

@@ -3,6 +3,7 @@
 // (or a numerically meaningful run of it); a warning means it is unusual for
 // one. They are [chosen] values, documented in docs/model-file-reference.md.
 #include "traction/model/plausibility.hpp"
+#include "traction/model/units.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -12,7 +13,7 @@ namespace traction {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-constexpr double kMm = 1e-3;
+constexpr double kMmPerM = 1e-3;
 using D = Dimension;
 using Q = Quantity;
 
@@ -20,15 +21,15 @@ using Q = Quantity;
 const std::vector<PlausibleRange> kTable{
   {Q::position, "position", D::length, true, 0, 10.0, 0, 3.0,
    "a point, centre of mass, anchor or joint origin: the chair and the subject fit in a 2 m box"},
-  {Q::anchor_shift, "anchor shift", D::length, true, 0, 100 * kMm, 0, 30 * kMm,
+  {Q::anchor_shift, "anchor shift", D::length, true, 0, 100 * kMmPerM, 0, 30 * kMmPerM,
    "a centre of rotation moved out of its vertebra (a body is ~15 mm deep)"},
   {Q::body_mass, "body mass", D::mass, false, 1e-3, 500.0, 0.01, 200.0,
    "a vertebra weighs ~0.2 kg, a trunk ~30 kg; engines refuse masses near 0"},
   {Q::body_inertia, "moment of inertia", D::inertia, false, 1e-10, 100.0, 1e-8, 20.0,
    "a vertebra ~1e-4 kg.m2, a trunk ~1 kg.m2"},
-  {Q::segment_size, "sensor depth or endplate height", D::length, false, 0.1 * kMm, 100 * kMm, 1 * kMm,
-   50 * kMm, "cervical vertebral bodies are ~15 mm deep and ~14 mm high"},
-  {Q::ligament_length, "ligament slack length", D::length, false, 0.1 * kMm, 0.5, 1 * kMm, 0.2,
+  {Q::segment_size, "sensor depth or endplate height", D::length, false, 0.1 * kMmPerM, 100 * kMmPerM, 1 * kMmPerM,
+   50 * kMmPerM, "cervical vertebral bodies are ~15 mm deep and ~14 mm high"},
+  {Q::ligament_length, "ligament slack length", D::length, false, 0.1 * kMmPerM, 0.5, 1 * kMmPerM, 0.2,
    "neck ligaments are millimetres to centimetres long"},
   {Q::lin_stiffness, "linear stiffness", D::lin_stiffness, false, 0, 1e10, 0, 1e9,
    "discs ~50-1000 N/mm; range-of-motion limits default to 100 x that"},
@@ -36,8 +37,8 @@ const std::vector<PlausibleRange> kTable{
    "discs ~1-15 Nm/deg; range-of-motion limits default to 100 x that"},
   {Q::lin_damping, "linear damping", D::lin_damping, false, 0, 1e7, 0, 1e6, "discs ~1 N.s/mm"},
   {Q::rot_damping, "rotational damping", D::rot_damping, false, 0, 1e5, 0, 1e4, "discs ~0.03 Nm.s/deg"},
-  {Q::lin_offset, "axial/shear rest position or range-of-motion bound", D::length, true, 0, 50 * kMm, 0,
-   20 * kMm, "a disc moves a few millimetres"},
+  {Q::lin_offset, "axial/shear rest position or range-of-motion bound", D::length, true, 0, 50 * kMmPerM, 0,
+   20 * kMmPerM, "a disc moves a few millimetres"},
   {Q::rot_offset, "angular rest position or range-of-motion bound", D::angle, true, 0, 180 * kDeg, 0,
    90 * kDeg, "a segment rotates a few tens of degrees"},
   {Q::curve_moment, "curve moment", D::moment, true, 0, 1e4, 0, 500.0,

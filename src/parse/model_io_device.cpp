@@ -1,4 +1,4 @@
-// Device files (spec §6): one <device> element with the chair placement, the
+// Device files (docs/model-spec.md §6): one <device> element with the chair placement, the
 // pull, the allowed ranges and the contact planes.
 #include <cmath>
 #include <unordered_map>

@@ -1,5 +1,5 @@
 // <joint> and <dof> elements of the <traction> part: per-DOF mode, force law
-// and range-of-motion limit (spec §4). Values are checked here, before the law
+// and range-of-motion limit (docs/model-spec.md §4). Values are checked here, before the law
 // objects are built (their constructors throw on bad values), so that each
 // problem is reported with its element and line.
 #include <cmath>
@@ -115,7 +115,7 @@ ForceLawPtr curve_law(Attrs& a, Dof d, const ReadState& st) {
   return std::make_shared<CurveLaw>(it->second.q, it->second.m, *c, scale.value_or(1.0));
 }
 
-/// 100 x the law's stiffness just outside the bound (spec §4 [chosen]).
+/// 100 x the law's stiffness just outside the bound (docs/model-spec.md §4 [chosen]).
 double default_rom_k(const ForceLaw& law, double bound, double outward) {
   const double q = bound + outward * 1e-9 * std::max(1.0, std::abs(bound));
   return 100.0 * law.evaluate(q, 0.0).stiffness;

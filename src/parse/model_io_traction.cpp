@@ -152,7 +152,7 @@ void read_sensor(const XmlContext& ctx, const tinyxml2::XMLElement* e, ModelSpec
   plausible &= check_plausible(Quantity::segment_size, *hl, a.loc(), a.label(), "attribute 'lower_height'",
                                *ctx.diags);
   if (!plausible) return;
-  // Endplate corners (spec §3): (±D/2, -h_upper/2) on the upper vertebra,
+  // Endplate corners (docs/model-spec.md §3): (±D/2, -h_upper/2) on the upper vertebra,
   // (±D/2, +h_lower/2) on the lower one, from each body's centre.
   const BodySpec* u = spec.find_body(s.upper);
   const BodySpec* l = spec.find_body(s.lower);

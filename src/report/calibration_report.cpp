@@ -20,7 +20,7 @@ std::string num(double v, int prec = 4) {
   return b;
 }
 
-std::string mm(double v_m, int prec = 3) { return fixed(v_m * kMm, prec); }
+std::string mm(double v_m, int prec = 3) { return fixed(v_m * kMmPerM, prec); }
 
 /// "rotational_scale" -> group "rotational"; "scale:hip" -> "hip"; else "".
 std::string group_of(const std::string& name) {
@@ -32,8 +32,8 @@ std::string group_of(const std::string& name) {
 
 nlohmann::ordered_json rmse_json(const RmseTable& t) {
   nlohmann::ordered_json j;
-  j["overall_mm"] = t.overall * kMm;
-  for (const auto& [g, v] : t.by_group) j[g + "_mm"] = v * kMm;
+  j["overall_mm"] = t.overall * kMmPerM;
+  for (const auto& [g, v] : t.by_group) j[g + "_mm"] = v * kMmPerM;
   return j;
 }
 
@@ -116,8 +116,8 @@ std::string write_calibration_report(const std::string& dir, const CalibrationPr
   csv << "device,side,segment,angle_deg,measured_mm,before_mm,after_mm\n";
   for (std::size_t i = 0; i < pb.points.size(); ++i) {
     const auto& p = pb.points[i];
-    csv << p.device << "," << p.side << "," << p.segment << "," << p.angle_deg << "," << p.measured * kMm
-        << "," << r.predicted_before[i] * kMm << "," << r.predicted_after[i] * kMm << "\n";
+    csv << p.device << "," << p.side << "," << p.segment << "," << p.angle_deg << "," << p.measured * kMmPerM
+        << "," << r.predicted_before[i] * kMmPerM << "," << r.predicted_after[i] * kMmPerM << "\n";
   }
   write_file_atomic(dir + "/fit.csv", csv.str());
 
@@ -140,10 +140,10 @@ std::string write_calibration_report(const std::string& dir, const CalibrationPr
         }
       BarSeries before{"before", {}, palette(7), {}}, after{"after", {}, palette(0), {}};
       for (auto i : idx) {
-        before.values.push_back(r.predicted_before[i] * kMm);
-        after.values.push_back(r.predicted_after[i] * kMm);
-        before.reference.push_back(pb.points[i].measured * kMm);
-        after.reference.push_back(pb.points[i].measured * kMm);
+        before.values.push_back(r.predicted_before[i] * kMmPerM);
+        after.values.push_back(r.predicted_after[i] * kMmPerM);
+        before.reference.push_back(pb.points[i].measured * kMmPerM);
+        after.reference.push_back(pb.points[i].measured * kMmPerM);
       }
       b.series = {before, after};
       b.width = 900;

@@ -83,16 +83,16 @@ nlohmann::ordered_json discovery_json(const DiscoveryResult& r, const DiscoveryR
   for (const auto& e : r.named)
     if (e.dropped) j["dropped"].push_back(e.effect);
   j["ambiguous"] = r.ambiguous;
-  j["rmse_before_mm"] = r.rmse_before.overall * kMm;
-  j["rmse_after_mm"] = r.rmse_after.overall * kMm;
+  j["rmse_before_mm"] = r.rmse_before.overall * kMmPerM;
+  j["rmse_after_mm"] = r.rmse_after.overall * kMmPerM;
   nlohmann::ordered_json g;
   for (const auto& [k, v] : r.rmse_before.by_group)
-    g[k] = {{"before_mm", v * kMm},
-            {"after_mm", r.rmse_after.by_group.count(k) ? r.rmse_after.by_group.at(k) * kMm : NAN}};
+    g[k] = {{"before_mm", v * kMmPerM},
+            {"after_mm", r.rmse_after.by_group.count(k) ? r.rmse_after.by_group.at(k) * kMmPerM : NAN}};
   j["rmse_by_group"] = g;
   nlohmann::ordered_json ga;
   for (const auto& [a, v] : r.rmse_angle_before)
-    ga[f(a, 0)] = {{"before_mm", v * kMm}, {"after_mm", r.rmse_angle_after.at(a) * kMm}};
+    ga[f(a, 0)] = {{"before_mm", v * kMmPerM}, {"after_mm", r.rmse_angle_after.at(a) * kMmPerM}};
   j["rmse_by_angle"] = ga;
   j["chi2_before"] = r.chi2_before;
   j["chi2_after"] = r.chi2_after;
@@ -156,8 +156,8 @@ std::string write_discovery_report(const DiscoveryResult& r, const DiscoveryRepo
     c << "device,side,segment,angle_deg,measured_mm,before_mm,recalibrated_mm,after_mm,z_before,z_after\n";
     for (std::size_t i = 0; i < pts.size(); ++i)
       c << pts[i].device << "," << pts[i].side << "," << pts[i].segment << "," << pts[i].angle_deg << ","
-        << pts[i].measured * kMm << "," << r.predicted_before[i] * kMm << ","
-        << r.predicted_recalibrated[i] * kMm << "," << r.predicted_after[i] * kMm << ","
+        << pts[i].measured * kMmPerM << "," << r.predicted_before[i] * kMmPerM << ","
+        << r.predicted_recalibrated[i] * kMmPerM << "," << r.predicted_after[i] * kMmPerM << ","
         << (pts[i].measured - r.predicted_before[i]) / pts[i].sigma << ","
         << (pts[i].measured - r.predicted_after[i]) / pts[i].sigma << "\n";
     write_file_atomic(out + "/residuals.csv", c.str());
@@ -186,9 +186,9 @@ std::string write_discovery_report(const DiscoveryResult& r, const DiscoveryRepo
     std::map<double, double> m, b, a;
     for (std::size_t i = 0; i < pts.size(); ++i)
       if (pts[i].device == dev && pts[i].side == side) {
-        m[pts[i].angle_deg] += pts[i].measured * kMm;
-        b[pts[i].angle_deg] += r.predicted_before[i] * kMm;
-        a[pts[i].angle_deg] += r.predicted_after[i] * kMm;
+        m[pts[i].angle_deg] += pts[i].measured * kMmPerM;
+        b[pts[i].angle_deg] += r.predicted_before[i] * kMmPerM;
+        a[pts[i].angle_deg] += r.predicted_after[i] * kMmPerM;
       }
     auto series = [](const std::string& l, const std::map<double, double>& v, const std::string& col,
                      bool dash) {
@@ -210,10 +210,10 @@ std::string write_discovery_report(const DiscoveryResult& r, const DiscoveryRepo
     for (std::size_t i = 0; i < pts.size(); ++i)
       if (pts[i].device == dev && pts[i].side == side) {
         bc.categories.push_back(pts[i].segment + "@" + f(pts[i].angle_deg, 0));
-        sb.values.push_back(r.predicted_before[i] * kMm);
-        sa.values.push_back(r.predicted_after[i] * kMm);
-        sb.reference.push_back(pts[i].measured * kMm);
-        sa.reference.push_back(pts[i].measured * kMm);
+        sb.values.push_back(r.predicted_before[i] * kMmPerM);
+        sa.values.push_back(r.predicted_after[i] * kMmPerM);
+        sb.reference.push_back(pts[i].measured * kMmPerM);
+        sa.reference.push_back(pts[i].measured * kMmPerM);
       }
     bc.series = {sb, sa};
     bc.width = 900;
@@ -261,8 +261,8 @@ std::string write_discovery_report(const DiscoveryResult& r, const DiscoveryRepo
     md << ".\n";
   }
   md << "- Stopped: " << r.stop_reason << ".\n"
-     << "- RMSE per segment value: **" << f(r.rmse_before.overall * kMm) << " mm before, "
-     << f(r.rmse_after.overall * kMm) << " mm after**; χ² " << f(r.chi2_before, 1) << " → "
+     << "- RMSE per segment value: **" << f(r.rmse_before.overall * kMmPerM) << " mm before, "
+     << f(r.rmse_after.overall * kMmPerM) << " mm after**; χ² " << f(r.chi2_before, 1) << " → "
      << f(r.chi2_after, 1) << ".\n\n";
   if (!r.recalibrated.empty()) {
     md << "Step 1 recalibrated the base's free parameters:";
@@ -290,12 +290,13 @@ std::string write_discovery_report(const DiscoveryResult& r, const DiscoveryRepo
         "|---|---|---|---|---|---|---|---|\n";
   rows(r.disagreement_after);
   md << "\n## RMSE before / after (mm)\n\n| group | before | after |\n|---|---|---|\n| all | "
-     << f(r.rmse_before.overall * kMm) << " | " << f(r.rmse_after.overall * kMm) << " |\n";
+     << f(r.rmse_before.overall * kMmPerM) << " | " << f(r.rmse_after.overall * kMmPerM) << " |\n";
   for (const auto& [k, v] : r.rmse_before.by_group)
-    md << "| " << k << " | " << f(v * kMm) << " | "
-       << f(r.rmse_after.by_group.count(k) ? r.rmse_after.by_group.at(k) * kMm : NAN) << " |\n";
+    md << "| " << k << " | " << f(v * kMmPerM) << " | "
+       << f(r.rmse_after.by_group.count(k) ? r.rmse_after.by_group.at(k) * kMmPerM : NAN) << " |\n";
   for (const auto& [a, v] : r.rmse_angle_before)
-    md << "| " << f(a, 0) << "° | " << f(v * kMm) << " | " << f(r.rmse_angle_after.at(a) * kMm) << " |\n";
+    md << "| " << f(a, 0) << "° | " << f(v * kMmPerM) << " | " << f(r.rmse_angle_after.at(a) * kMmPerM)
+       << " |\n";
   md << "\n";
   noise_section(md, r);
   holdout_section(md, r);

@@ -45,14 +45,14 @@ void noise_section(std::ostream& md, const DiscoveryResult& r) {
   md << "## Against the noise\n\n"
      << (r.sigma_rule.empty() ? "One noise level for every value: " + f(r.noise_mm, 2) + " mm."
                               : "Sigmas: " + r.sigma_rule + ".")
-     << " Sigma per value " << f(lo * kMm) << "–" << f(hi * kMm) << " mm (RMS "
-     << f(std::sqrt(s2 / std::max(1, r.n)) * kMm) << " mm).\n\n"
+     << " Sigma per value " << f(lo * kMmPerM) << "–" << f(hi * kMmPerM) << " mm (RMS "
+     << f(std::sqrt(s2 / std::max(1, r.n)) * kMmPerM) << " mm).\n\n"
      << "| | χ² | dof | χ²/dof | RMSE (mm) | values within 1σ | within 2σ |\n|---|---|---|---|---|---|---|\n"
      << "| before | " << f(b.chi2, 1) << " | " << dof(r, 0) << " | " << f(b.chi2 / dof(r, 0), 2) << " | "
-     << f(r.rmse_before.overall * kMm) << " | " << f(100 * b.within1, 0) << "% | " << f(100 * b.within2, 0)
-     << "% |\n"
+     << f(r.rmse_before.overall * kMmPerM) << " | " << f(100 * b.within1, 0) << "% | "
+     << f(100 * b.within2, 0) << "% |\n"
      << "| after | " << f(a.chi2, 1) << " | " << dof(r, r.parameters_after) << " | "
-     << f(a.chi2 / dof(r, r.parameters_after), 2) << " | " << f(r.rmse_after.overall * kMm) << " | "
+     << f(a.chi2 / dof(r, r.parameters_after), 2) << " | " << f(r.rmse_after.overall * kMmPerM) << " | "
      << f(100 * a.within1, 0) << "% | " << f(100 * a.within2, 0) << "% |\n\n"
      << "A model consistent with the noise has χ²/dof ≈ 1 and about 68% / 95% of the values within 1σ / 2σ"
      << (q0 ? " (dof before: the base's free parameters not counted)" : "") << ".\n\n";
@@ -69,14 +69,16 @@ void holdout_section(std::ostream& md, const DiscoveryResult& r) {
         "| model | in-sample | leave-one-angle-out (in-sample on the same) | cross-device (in-sample) | "
         "held-out χ² (angle / device) | folds: held-out RMSE |\n|---|---|---|---|---|---|\n";
   for (const auto& h : r.holdout) {
-    md << "| " << h.model << " | " << f(h.rmse_in_sample * kMm) << " | "
-       << (h.rmse_angle >= 0 ? f(h.rmse_angle * kMm) + " (" + f(h.rmse_angle_in_sample * kMm) + ")" : "–")
+    md << "| " << h.model << " | " << f(h.rmse_in_sample * kMmPerM) << " | "
+       << (h.rmse_angle >= 0 ? f(h.rmse_angle * kMmPerM) + " (" + f(h.rmse_angle_in_sample * kMmPerM) + ")"
+                             : "–")
        << " | "
-       << (h.rmse_device >= 0 ? f(h.rmse_device * kMm) + " (" + f(h.rmse_device_in_sample * kMm) + ")" : "–")
+       << (h.rmse_device >= 0 ? f(h.rmse_device * kMmPerM) + " (" + f(h.rmse_device_in_sample * kMmPerM) + ")"
+                              : "–")
        << " | " << (h.chi2_angle >= 0 ? f(h.chi2_angle, 1) : "–") << " / "
        << (h.chi2_device >= 0 ? f(h.chi2_device, 1) : "–") << " | ";
     for (std::size_t i = 0; i < h.folds.size(); ++i)
-      md << (i ? "; " : "") << h.folds[i].name << " " << f(h.folds[i].rmse_test * kMm);
+      md << (i ? "; " : "") << h.folds[i].name << " " << f(h.folds[i].rmse_test * kMmPerM);
     md << " |\n";
   }
   md << "\n";
@@ -114,8 +116,8 @@ void gap_section(std::ostream& md, const DiscoveryResult& r) {
     const auto& p = r.points[i];
     const std::string k = p.device + " | " + p.side + " | " + p.segment;
     if (!rows.count(k)) order.push_back(k);
-    rows[k][p.angle_deg] = {(p.measured - r.predicted_before[i]) * kMm,
-                            (p.measured - r.predicted_after[i]) * kMm};
+    rows[k][p.angle_deg] = {(p.measured - r.predicted_before[i]) * kMmPerM,
+                            (p.measured - r.predicted_after[i]) * kMmPerM};
     angles.insert(p.angle_deg);
   }
   md << "## The gap per device, side, segment and angle\n\nData − model (mm), before → after.\n\n"
@@ -155,19 +157,20 @@ void add_sections_json(nlohmann::ordered_json& j, const DiscoveryResult& r) {
   for (const auto& h : r.holdout) {
     nlohmann::ordered_json x;
     x["model"] = h.model;
-    x["rmse_in_sample_mm"] = h.rmse_in_sample * kMm;
+    x["rmse_in_sample_mm"] = h.rmse_in_sample * kMmPerM;
     x["rmse_leave_one_angle_out_mm"] =
-        h.rmse_angle >= 0 ? nlohmann::ordered_json(h.rmse_angle * kMm) : nullptr;
-    x["rmse_cross_device_mm"] = h.rmse_device >= 0 ? nlohmann::ordered_json(h.rmse_device * kMm) : nullptr;
+        h.rmse_angle >= 0 ? nlohmann::ordered_json(h.rmse_angle * kMmPerM) : nullptr;
+    x["rmse_cross_device_mm"] =
+        h.rmse_device >= 0 ? nlohmann::ordered_json(h.rmse_device * kMmPerM) : nullptr;
     x["chi2_leave_one_angle_out"] = h.chi2_angle >= 0 ? nlohmann::ordered_json(h.chi2_angle) : nullptr;
     x["chi2_cross_device"] = h.chi2_device >= 0 ? nlohmann::ordered_json(h.chi2_device) : nullptr;
     auto fs = nlohmann::ordered_json::array();
     for (const auto& fr : h.folds)
       fs.push_back({{"scheme", fr.scheme},
                     {"held_out", fr.name},
-                    {"rmse_test_mm", fr.rmse_test * kMm},
-                    {"rmse_test_in_sample_mm", fr.rmse_test_in_sample * kMm},
-                    {"rmse_train_mm", fr.rmse_train * kMm},
+                    {"rmse_test_mm", fr.rmse_test * kMmPerM},
+                    {"rmse_test_in_sample_mm", fr.rmse_test_in_sample * kMmPerM},
+                    {"rmse_train_mm", fr.rmse_train * kMmPerM},
                     {"values", fr.values}});
     x["folds"] = fs;
     hs.push_back(x);
@@ -184,9 +187,9 @@ void add_sections_json(nlohmann::ordered_json& j, const DiscoveryResult& r) {
                    {"side", p.side},
                    {"segment", p.segment},
                    {"angle_deg", p.angle_deg},
-                   {"sigma_mm", p.sigma * kMm},
-                   {"gap_before_mm", (p.measured - r.predicted_before[i]) * kMm},
-                   {"gap_after_mm", (p.measured - r.predicted_after[i]) * kMm}});
+                   {"sigma_mm", p.sigma * kMmPerM},
+                   {"gap_before_mm", (p.measured - r.predicted_before[i]) * kMmPerM},
+                   {"gap_after_mm", (p.measured - r.predicted_after[i]) * kMmPerM}});
   }
   j["gap"] = gap;
 }

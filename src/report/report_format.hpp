@@ -3,12 +3,12 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include "traction/model/units.hpp"
 
 #include "traction/mechanics/sensors.hpp"
 
 namespace traction::report {
 
-constexpr double kMm = 1000.0;
 inline const char* const kDevices[] = {"inclined", "sitting"};
 inline const char* const kSides[] = {"anterior", "posterior"};
 

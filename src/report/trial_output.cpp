@@ -14,7 +14,7 @@
 namespace traction::report {
 
 nlohmann::ordered_json sides_json(const SidePair& p) {
-  return {{"anterior_mm", p.anterior * kMm}, {"posterior_mm", p.posterior * kMm}};
+  return {{"anterior_mm", p.anterior * kMmPerM}, {"posterior_mm", p.posterior * kMmPerM}};
 }
 
 void add_sums_json(nlohmann::ordered_json& j, const SeparationSummary& changes) {
@@ -87,15 +87,15 @@ nlohmann::ordered_json summary_json(const TrialResult& r, const Model* m) {
     seg[r.changes.names[i]] = sides_json(r.changes.segments[i]);
   j["segments"] = seg;
   add_sums_json(j, r.changes);
-  j["movement"] = {{"head_displacement_mm", r.movement.head_displacement * kMm},
-                   {"c2_displacement_mm", r.movement.c2_displacement * kMm},
+  j["movement"] = {{"head_displacement_mm", r.movement.head_displacement * kMmPerM},
+                   {"c2_displacement_mm", r.movement.c2_displacement * kMmPerM},
                    {"c2_rotation_deg", rad2deg(r.movement.c2_rotation)},
                    {"trunk_lean_deg", rad2deg(r.movement.trunk_lean)},
                    {"left_backrest", r.movement.left_backrest}};
-  j["end_state"] = {{"max_body_speed_mm_s", r.max_body_speed_end * kMm},
+  j["end_state"] = {{"max_body_speed_mm_s", r.max_body_speed_end * kMmPerM},
                     {"fastest_body", r.fastest_body_end}};
   j["settle"] = {{"time_s", r.settle_time_s},
-                 {"max_body_speed_mm_s", r.max_body_speed_settle * kMm},
+                 {"max_body_speed_mm_s", r.max_body_speed_settle * kMmPerM},
                  {"fastest_body", r.fastest_body_settle},
                  {"at_rest", r.settled}};
   if (r.protocol == "intermittent") {
@@ -125,11 +125,11 @@ std::string series_csv(const TrialResult& r) {
     o << b;
     SidePair tot;
     for (const auto& c : row.change) {
-      std::snprintf(b, sizeof b, ",%.9g,%.9g", c.anterior * kMm, c.posterior * kMm);
+      std::snprintf(b, sizeof b, ",%.9g,%.9g", c.anterior * kMmPerM, c.posterior * kMmPerM);
       o << b;
       tot += c;
     }
-    std::snprintf(b, sizeof b, ",%.9g,%.9g\n", tot.anterior * kMm, tot.posterior * kMm);
+    std::snprintf(b, sizeof b, ",%.9g,%.9g\n", tot.anterior * kMmPerM, tot.posterior * kMmPerM);
     o << b;
   }
   return o.str();
@@ -152,9 +152,9 @@ void write_trial_outputs(const std::string& dir, const Model& m, const TrialResu
     SidePair tot;
     for (const auto& c : row.change) tot += c;
     ant.x.push_back(row.t);
-    ant.y.push_back(tot.anterior * kMm);
+    ant.y.push_back(tot.anterior * kMmPerM);
     post.x.push_back(row.t);
-    post.y.push_back(tot.posterior * kMm);
+    post.y.push_back(tot.posterior * kMmPerM);
   }
   p.series = {ant, post};
   write_file_atomic(dir + "/time_response.svg", p.svg());

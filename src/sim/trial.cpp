@@ -1,4 +1,4 @@
-// The trial runner (spec §6–§7).
+// The trial runner (docs/model-spec.md §6–§7).
 #include "traction/sim/trial.hpp"
 
 #include "traction/model/plausibility.hpp"
@@ -74,7 +74,8 @@ void check_ranges(const TrialSpec& t, std::vector<std::string>& warnings) {
         << "' range [" << d.force_min << ", " << d.force_max << "] N";
   if (msg.tellp() == 0) return;
   if (!t.allow_out_of_range)
-    throw std::invalid_argument(msg.str() + " (use allow_out_of_range / --allow-out-of-range)");
+    throw std::invalid_argument(msg.str() +
+                                " (a trial with allow_out_of_range set runs anyway, with a warning)");
   warnings.push_back(msg.str());
 }
 
@@ -287,7 +288,7 @@ TrialResult run_trial(const TrialSpec& spec, const ProgressFn& progress) {
   r.poses_traction = poses_of(s_end);
   r.changes = summarize(m, difference(during.mean(), r.baseline));
 
-  // Spine movement relative to the chair (spec §7).
+  // Spine movement relative to the chair (docs/model-spec.md §7).
   auto chair_pos = [&](const SimState& s, int b) { return r.scene.world_to_chair(s.bodies[b].pose.p); };
   const int head = m.halter_body(), c2 = m.body_index("C2"), c7 = m.body_index("C7");
   if (head >= 0) r.movement.head_displacement = (chair_pos(s_end, head) - chair_pos(s_base, head)).norm();

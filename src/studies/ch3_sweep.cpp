@@ -96,7 +96,7 @@ Ch3SweepResult compute_ch3_sweep(const Ch3SweepOptions& o, const StudyProgress& 
 std::string write_ch3_sweep_report(const Ch3SweepOptions& o, const Ch3SweepResult& r) {
   auto value = [&](const std::string& dev, int side, double a, double f) {
     const auto* c = r.find(dev, a, f);
-    return c ? side_of(c->changes.c2c7, side) * kMm : NAN;
+    return c ? side_of(c->changes.c2c7, side) * kMmPerM : NAN;
   };
   auto diff = [&](int side, double a, double f) {
     return value("inclined", side, a, f) - value("sitting", side, a, f);
@@ -109,16 +109,17 @@ std::string write_ch3_sweep_report(const Ch3SweepOptions& o, const Ch3SweepResul
     for (int side = 0; side < 2; ++side) {
       for (std::size_t i = 0; i < c.changes.names.size(); ++i)
         csv << c.device << "," << c.angle_deg << "," << c.force << "," << kSides[side] << ","
-            << c.changes.names[i] << "," << side_of(c.changes.segments[i], side) * kMm << "\n";
+            << c.changes.names[i] << "," << side_of(c.changes.segments[i], side) * kMmPerM << "\n";
       csv << c.device << "," << c.angle_deg << "," << c.force << "," << kSides[side] << ",C27,"
-          << side_of(c.changes.c2c7, side) * kMm << "\n";
+          << side_of(c.changes.c2c7, side) * kMmPerM << "\n";
     }
   write_file_atomic(o.out + "/results.csv", csv.str());
   std::ostringstream ccsv;
   ccsv << "angle_deg,force_N,inclined_posterior_mm,sitting_posterior_mm,difference_mm,pass\n";
   for (const auto& k : r.check1)
-    ccsv << k.angle_deg << "," << k.force << "," << k.inclined_posterior * kMm << ","
-         << k.sitting_posterior * kMm << "," << k.difference() * kMm << "," << (k.pass() ? 1 : 0) << "\n";
+    ccsv << k.angle_deg << "," << k.force << "," << k.inclined_posterior * kMmPerM << ","
+         << k.sitting_posterior * kMmPerM << "," << k.difference() * kMmPerM << "," << (k.pass() ? 1 : 0)
+         << "\n";
   write_file_atomic(o.out + "/check1.csv", ccsv.str());
   nlohmann::ordered_json js = study_json("ch3-sweep", r.model, r.engine, r.protocol, r.ramp_s, r.hold_s);
   js["angles_deg"] = r.angles_deg;
@@ -140,12 +141,13 @@ std::string write_ch3_sweep_report(const Ch3SweepOptions& o, const Ch3SweepResul
   for (const auto& k : r.check1)
     chk.push_back({{"angle_deg", k.angle_deg},
                    {"force_N", k.force},
-                   {"inclined_posterior_mm", k.inclined_posterior * kMm},
-                   {"sitting_posterior_mm", k.sitting_posterior * kMm},
-                   {"difference_mm", k.difference() * kMm},
+                   {"inclined_posterior_mm", k.inclined_posterior * kMmPerM},
+                   {"sitting_posterior_mm", k.sitting_posterior * kMmPerM},
+                   {"difference_mm", k.difference() * kMmPerM},
                    {"pass", k.pass()}});
   js["check1"] = {
-      {"statement", "inclined posterior C2-C7 > sitting at every angle and force (spec §9 check 1)"},
+      {"statement",
+       "inclined posterior C2-C7 > sitting at every angle and force (docs/model-spec.md §9 check 1)"},
       {"passed_cells", r.check1_passed},
       {"cells", static_cast<int>(r.check1.size())},
       {"pass", r.check1_pass()},
@@ -269,7 +271,7 @@ std::string write_ch3_sweep_report(const Ch3SweepOptions& o, const Ch3SweepResul
     const Ch3CheckCell* worst = &r.check1.front();
     for (const auto& k : r.check1)
       if (k.difference() < worst->difference()) worst = &k;
-    md << " Smallest margin " << fmt(worst->difference() * kMm, 3) << " mm at "
+    md << " Smallest margin " << fmt(worst->difference() * kMmPerM, 3) << " mm at "
        << angle_label(worst->angle_deg) << ", " << force_label(worst->force) << ".";
     if (!r.check1_pass()) {
       md << " Failing cells:";

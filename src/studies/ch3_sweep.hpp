@@ -1,8 +1,8 @@
-// The `ch3-sweep` study (issue 5, item 1; seed Chapter 3 §3.3.3, Figs. 27/28):
+// The `ch3-sweep` study (seed Chapter 3 §3.3.3, Figs. 27/28):
 // Model 1 in the inclined and the sitting device over traction angle × force
 // (10/20/30/40° × 60–200 N in 20 N steps, 64 trials) with the Chapter 3
 // protocol (60 s ramp, 5 s hold). Maps of the anterior and posterior C2–C7
-// change, the inclined − sitting difference, and spec §9 check 1: inclined
+// change, the inclined − sitting difference, and docs/model-spec.md §9 check 1: inclined
 // gives the larger posterior C2–C7 separation at every angle and force.
 //
 // Split in two so other studies can use the numbers: compute_ch3_sweep runs

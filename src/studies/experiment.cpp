@@ -83,7 +83,7 @@ std::string write_experiment_report(const ExperimentStudyOptions& o, const Exper
   const MeasuredData data = read_measured_csv(resolve_data_path(o.data));
   auto measured = [&](const std::string& dev, int side, const std::string& seg, double a) {
     const auto v = data.find(dev, kSides[side], seg, a);
-    return v ? *v * kMm : NAN;
+    return v ? *v * kMmPerM : NAN;
   };
   const auto& names = res.cells.front().r.changes.names;
 
@@ -98,10 +98,10 @@ std::string write_experiment_report(const ExperimentStudyOptions& o, const Exper
     for (int side = 0; side < 2; ++side) {
       for (std::size_t i = 0; i < names.size(); ++i)
         csv << c.model << "," << c.device << "," << c.angle_deg << "," << kSides[side] << "," << names[i]
-            << "," << side_of(c.r.changes.segments[i], side) * kMm << ","
+            << "," << side_of(c.r.changes.segments[i], side) * kMmPerM << ","
             << measured(c.device, side, names[i], c.angle_deg) << "\n";
       csv << c.model << "," << c.device << "," << c.angle_deg << "," << kSides[side] << ",C27,"
-          << side_of(c.r.changes.c2c7, side) * kMm << "," << measured(c.device, side, "C27", c.angle_deg)
+          << side_of(c.r.changes.c2c7, side) * kMmPerM << "," << measured(c.device, side, "C27", c.angle_deg)
           << "\n";
     }
     jt.push_back(summary_json(c.r));
@@ -111,13 +111,13 @@ std::string write_experiment_report(const ExperimentStudyOptions& o, const Exper
   auto& jr = js["rmse_mm"];
   for (const auto& m : o.models) {
     const RmseTable& t = res.rmse.at(m);
-    rcsv << m << ",all," << t.overall * kMm << "," << res.points.size() << "\n";
-    jr[m]["all"] = t.overall * kMm;
+    rcsv << m << ",all," << t.overall * kMmPerM << "," << res.points.size() << "\n";
+    jr[m]["all"] = t.overall * kMmPerM;
     for (const auto& [g, v] : t.by_group) {
       int n = 0;
       for (const auto& p : res.points) n += p.device == g || p.side == g || p.device + "/" + p.side == g;
-      rcsv << m << "," << g << "," << v * kMm << "," << n << "\n";
-      jr[m][g] = v * kMm;
+      rcsv << m << "," << g << "," << v * kMmPerM << "," << n << "\n";
+      jr[m][g] = v * kMmPerM;
     }
   }
   write_file_atomic(o.out + "/results.csv", csv.str());
@@ -153,7 +153,7 @@ std::string write_experiment_report(const ExperimentStudyOptions& o, const Exper
           for (double a : o.angles_deg) {
             const GridCell* c = res.find(m, dev, a);
             s.x.push_back(a);
-            s.y.push_back(side_of(c->r.changes.*ms.field, side) * kMm);
+            s.y.push_back(side_of(c->r.changes.*ms.field, side) * kMmPerM);
           }
           p.series.push_back(s);
         }
@@ -182,7 +182,7 @@ std::string write_experiment_report(const ExperimentStudyOptions& o, const Exper
         for (const char* side : kSides) {
           const auto& g = res.rmse.at(m).by_group;
           const auto it = g.find(dev + "/" + side);
-          s.values.push_back(it == g.end() ? NAN : it->second * kMm);
+          s.values.push_back(it == g.end() ? NAN : it->second * kMmPerM);
         }
       b.series.push_back(s);
     }
@@ -211,9 +211,9 @@ std::string write_experiment_report(const ExperimentStudyOptions& o, const Exper
   md << "\n";
   for (const auto& m : o.models) {
     const RmseTable& t = res.rmse.at(m);
-    md << "| `" << m << "` | " << fmt_u(t.overall * kMm) << " |";
+    md << "| `" << m << "` | " << fmt_u(t.overall * kMmPerM) << " |";
     for (const auto& g : groups)
-      md << " " << (t.by_group.count(g) ? fmt_u(t.by_group.at(g) * kMm) : "–") << " |";
+      md << " " << (t.by_group.count(g) ? fmt_u(t.by_group.at(g) * kMmPerM) : "–") << " |";
     md << "\n";
   }
   md << "\n## C2–C7 and upper/lower spine (simulated; measured in the last rows)\n\n";
@@ -224,12 +224,13 @@ std::string write_experiment_report(const ExperimentStudyOptions& o, const Exper
     for (const auto& m : o.models)
       for (double a : o.angles_deg) {
         const auto& r = res.find(m, dev, a)->r;
-        md << "| `" << m << "` | " << angle_label(a) << " | " << fmt(r.changes.c2c7.anterior * kMm) << " | "
-           << fmt(r.changes.c2c7.posterior * kMm) << " | " << fmt(r.changes.upper.posterior * kMm) << " | "
-           << fmt(r.changes.lower.posterior * kMm) << " | " << fmt(rad2deg(r.movement.trunk_lean), 1) << " | "
+        md << "| `" << m << "` | " << angle_label(a) << " | " << fmt(r.changes.c2c7.anterior * kMmPerM)
+           << " | " << fmt(r.changes.c2c7.posterior * kMmPerM) << " | "
+           << fmt(r.changes.upper.posterior * kMmPerM) << " | " << fmt(r.changes.lower.posterior * kMmPerM)
+           << " | " << fmt(rad2deg(r.movement.trunk_lean), 1) << " | "
            << (r.movement.left_backrest ? "yes" : "no") << " | "
-           << fmt_u(r.movement.head_displacement * kMm, 1) << " | " << fmt(rad2deg(r.movement.c2_rotation), 1)
-           << " |\n";
+           << fmt_u(r.movement.head_displacement * kMmPerM, 1) << " | "
+           << fmt(rad2deg(r.movement.c2_rotation), 1) << " |\n";
       }
     for (double a : o.angles_deg)
       md << "| measured | " << angle_label(a) << " | " << fmt(measured(dev, 0, "C27", a)) << " | "
@@ -252,7 +253,7 @@ std::string write_experiment_report(const ExperimentStudyOptions& o, const Exper
           const auto& r = res.find(m, dev, a)->r;
           md << "| " << angle_label(a) << " |";
           for (std::size_t i = 0; i < names.size(); ++i)
-            md << " " << fmt(side_of(r.changes.segments[i], side) * kMm) << " / "
+            md << " " << fmt(side_of(r.changes.segments[i], side) * kMmPerM) << " / "
                << fmt(measured(dev, side, names[i], a)) << " |";
           md << "\n";
         }

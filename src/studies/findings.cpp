@@ -92,7 +92,8 @@ struct CheckContext {
   /// Posterior C2-C7 change (mm) of `model` in `device` at every angle.
   std::vector<double> posterior(const std::string& model, const std::string& device) const {
     std::vector<double> v;
-    for (double a : o.angles_deg) v.push_back(grid.find(model, device, a)->r.changes.c2c7.posterior * kMm);
+    for (double a : o.angles_deg)
+      v.push_back(grid.find(model, device, a)->r.changes.c2c7.posterior * kMmPerM);
     return v;
   }
   /// A sub-study's progress callback reporting as the stage `what`.
@@ -123,11 +124,11 @@ Finding check_ch3_inclined_above_sitting(const CheckContext& c) {
   double worst = 1e9;
   auto& det = f.detail["cells"] = nlohmann::ordered_json::array();
   for (const auto& cell : r.check1) {
-    worst = std::min(worst, cell.difference() * kMm);
+    worst = std::min(worst, cell.difference() * kMmPerM);
     det.push_back({{"force_N", cell.force},
                    {"angle_deg", cell.angle_deg},
-                   {"inclined_mm", cell.inclined_posterior * kMm},
-                   {"sitting_mm", cell.sitting_posterior * kMm}});
+                   {"inclined_mm", cell.inclined_posterior * kMmPerM},
+                   {"sitting_mm", cell.sitting_posterior * kMmPerM}});
   }
   f.pass = r.check1_pass();
   std::ostringstream s;
@@ -202,8 +203,8 @@ Finding check_model2_lower_rises_upper_flat(const CheckContext& c) {
   std::vector<double> lo, up;
   for (double a : A) {
     const auto& r = c.grid.find(c.o.model2, "inclined", a)->r;
-    lo.push_back(r.changes.lower.posterior * kMm);
-    up.push_back(r.changes.upper.posterior * kMm);
+    lo.push_back(r.changes.lower.posterior * kMmPerM);
+    up.push_back(r.changes.upper.posterior * kMmPerM);
   }
   bool rising = true;
   double prev = NAN;
@@ -236,8 +237,8 @@ Finding check_movement_smaller_inclined(const CheckContext& c) {
     std::vector<double> hi, hs;
     int ok = 0;
     for (double a : A) {
-      hi.push_back(c.grid.find(m, "inclined", a)->r.movement.head_displacement * kMm);
-      hs.push_back(c.grid.find(m, "sitting", a)->r.movement.head_displacement * kMm);
+      hi.push_back(c.grid.find(m, "inclined", a)->r.movement.head_displacement * kMmPerM);
+      hs.push_back(c.grid.find(m, "sitting", a)->r.movement.head_displacement * kMmPerM);
       ok += hi.back() < hs.back();
     }
     f.pass = f.pass && ok == int(A.size());
@@ -264,11 +265,11 @@ Finding check_sitting_more_hip_sensitive(const CheckContext& c) {
   const HipStiffnessResult r = compute_hip_stiffness(ho, c.sub_progress("hip stiffness", total));
   std::ostringstream s;
   for (const auto& hs : r.sensitivity) {
-    s << hs.device << ": max |post C2-C7(30%) - (100%)| " << f2(hs.sensitivity * kMm, 3) << " mm at "
-      << int(hs.at_angle_deg) << " deg (mean over angles " << f2(hs.mean_abs_change * kMm, 3)
+    s << hs.device << ": max |post C2-C7(30%) - (100%)| " << f2(hs.sensitivity * kMmPerM, 3) << " mm at "
+      << int(hs.at_angle_deg) << " deg (mean over angles " << f2(hs.mean_abs_change * kMmPerM, 3)
       << " mm, trunk lean change up to " << f2(rad2deg(hs.max_trunk_lean_change), 1) << " deg); ";
-    f.detail[hs.device] = {{"sensitivity_mm", hs.sensitivity * kMm},
-                           {"mean_abs_change_mm", hs.mean_abs_change * kMm},
+    f.detail[hs.device] = {{"sensitivity_mm", hs.sensitivity * kMmPerM},
+                           {"mean_abs_change_mm", hs.mean_abs_change * kMmPerM},
                            {"at_angle_deg", hs.at_angle_deg}};
   }
   f.pass = r.check7_pass;
@@ -295,8 +296,8 @@ Finding check_axial_group_most_influential(const CheckContext& c) {
     s << d << ": largest |change| of posterior C2-C7";
     for (const auto& e : r.effects)
       if (e.device == d) {
-        s << " " << e.group << " " << f2(e.effect * kMm, 3);
-        f.detail[d][e.group] = e.effect * kMm;
+        s << " " << e.group << " " << f2(e.effect * kMmPerM, 3);
+        f.detail[d][e.group] = e.effect * kMmPerM;
       }
     s << " mm; ";
   }
@@ -318,15 +319,16 @@ Finding check_model2_rmse(const CheckContext& c) {
       "",
       {}};
   const RmseTable& t = c.grid.rmse.at(o.model2);
-  const double inc = t.by_group.count("inclined") ? t.by_group.at("inclined") * kMm : NAN;
-  const double sit = t.by_group.count("sitting") ? t.by_group.at("sitting") * kMm : NAN;
+  const double inc = t.by_group.count("inclined") ? t.by_group.at("inclined") * kMmPerM : NAN;
+  const double sit = t.by_group.count("sitting") ? t.by_group.at("sitting") * kMmPerM : NAN;
   int n_inc = 0;
   for (const auto& p : c.grid.points) n_inc += p.device == "inclined";
   f.pass = inc < 0.3;
   f.numbers = "inclined RMSE " + f2(inc, 3).substr(1) + " mm (" + std::to_string(n_inc) +
               " values), sitting " + f2(sit, 3).substr(1) + " mm; " + o.model1_ch45 + ": inclined " +
-              f2(c.grid.rmse.at(o.model1_ch45).by_group.at("inclined") * kMm, 3).substr(1) + ", sitting " +
-              f2(c.grid.rmse.at(o.model1_ch45).by_group.at("sitting") * kMm, 3).substr(1) + " mm";
+              f2(c.grid.rmse.at(o.model1_ch45).by_group.at("inclined") * kMmPerM, 3).substr(1) +
+              ", sitting " + f2(c.grid.rmse.at(o.model1_ch45).by_group.at("sitting") * kMmPerM, 3).substr(1) +
+              " mm";
   f.detail = {{"inclined_mm", inc}, {"sitting_mm", sit}};
   return f;
 }

@@ -1,4 +1,4 @@
-// The `findings` study: every check of model-spec §9 ("what the models must
+// The `findings` study: every check of docs/model-spec.md §9 ("what the models must
 // show"), each with pass/fail and its numbers.
 #pragma once
 #include <functional>
@@ -34,7 +34,7 @@ struct FindingsOptions {
 
 struct Finding {
   int number = 0;
-  std::string title;  ///< what the check asks (spec §9)
+  std::string title;  ///< what the check asks (docs/model-spec.md §9)
   bool pass = false;
   std::string numbers;  ///< the measured numbers, in words
   nlohmann::ordered_json detail;

@@ -146,7 +146,7 @@ std::string write_hip_stiffness_report(const HipStiffnessOptions& o, const HipSt
     for (int side = 0; side < 2; ++side) {
       auto row = [&](const std::string& seg, double v) {
         csv << c.device << "," << c.hip_percent << "," << r.hip_k_base * c.hip_percent / 100 << ","
-            << c.angle_deg << "," << kSides[side] << "," << seg << "," << v * kMm << "\n";
+            << c.angle_deg << "," << kSides[side] << "," << seg << "," << v * kMmPerM << "\n";
       };
       for (std::size_t i = 0; i < c.changes.names.size(); ++i)
         row(c.changes.names[i], side_of(c.changes.segments[i], side));
@@ -169,25 +169,26 @@ std::string write_hip_stiffness_report(const HipStiffnessOptions& o, const HipSt
     add_sums_json(j, c.changes);
     j["trunk_lean_deg"] = rad2deg(c.movement.trunk_lean);
     j["left_backrest"] = c.movement.left_backrest;
-    j["max_body_speed_end_mm_s"] = c.max_body_speed_end * kMm;
+    j["max_body_speed_end_mm_s"] = c.max_body_speed_end * kMmPerM;
     cells.push_back(j);
   }
   js["cells"] = cells;
   nlohmann::ordered_json sens = nlohmann::ordered_json::array();
   for (const auto& s : r.sensitivity)
     sens.push_back({{"device", s.device},
-                    {"sensitivity_posterior_c2c7_mm", s.sensitivity * kMm},
+                    {"sensitivity_posterior_c2c7_mm", s.sensitivity * kMmPerM},
                     {"at_angle_deg", s.at_angle_deg},
-                    {"mean_abs_change_posterior_c2c7_mm", s.mean_abs_change * kMm},
-                    {"max_range_posterior_c2c7_mm", s.max_range * kMm},
-                    {"sensitivity_posterior_c2c4_mm", s.upper_sensitivity * kMm},
-                    {"sensitivity_posterior_c4c7_mm", s.lower_sensitivity * kMm},
+                    {"mean_abs_change_posterior_c2c7_mm", s.mean_abs_change * kMmPerM},
+                    {"max_range_posterior_c2c7_mm", s.max_range * kMmPerM},
+                    {"sensitivity_posterior_c2c4_mm", s.upper_sensitivity * kMmPerM},
+                    {"sensitivity_posterior_c4c7_mm", s.lower_sensitivity * kMmPerM},
                     {"max_trunk_lean_change_deg", rad2deg(s.max_trunk_lean_change)}});
   js["sensitivity"] = {{"definition", "max over angles of |posterior C2-C7 change at " + pct_label(lo) +
                                           " - at " + pct_label(hi) + " hip stiffness|, mm"},
                        {"per_device", sens}};
-  js["check7"] = {{"statement", "sitting more sensitive to hip stiffness than inclined (spec §9 check 7)"},
-                  {"pass", r.check7_pass}};
+  js["check7"] = {
+      {"statement", "sitting more sensitive to hip stiffness than inclined (docs/model-spec.md §9 check 7)"},
+      {"pass", r.check7_pass}};
   js["total_wall_time_s"] = r.total_wall_time_s;
   write_file_atomic(o.out + "/results.json", js.dump(2) + "\n");
 
@@ -208,7 +209,7 @@ std::string write_hip_stiffness_report(const HipStiffnessOptions& o, const HipSt
         Series s{"hip " + pct_label(pct), {}, {}, palette(k++), false, true};
         for (double a : r.angles_deg) {
           s.x.push_back(a);
-          s.y.push_back(side_of(r.find(dev, pct, a)->changes.c2c7, side) * kMm);
+          s.y.push_back(side_of(r.find(dev, pct, a)->changes.c2c7, side) * kMmPerM);
         }
         p.series.push_back(s);
       }
@@ -228,9 +229,9 @@ std::string write_hip_stiffness_report(const HipStiffnessOptions& o, const HipSt
       for (double a : r.angles_deg) {
         const auto* c = r.find(dev, pct, a);
         up.x.push_back(a);
-        up.y.push_back(c->changes.upper.posterior * kMm);
+        up.y.push_back(c->changes.upper.posterior * kMmPerM);
         low.x.push_back(a);
-        low.y.push_back(c->changes.lower.posterior * kMm);
+        low.y.push_back(c->changes.lower.posterior * kMmPerM);
       }
       p.series.push_back(up);
       p.series.push_back(low);
@@ -270,10 +271,11 @@ std::string write_hip_stiffness_report(const HipStiffnessOptions& o, const HipSt
     b.categories = {"post C2-C7", "post C2-C4", "post C4-C7"};
     int k = 0;
     for (const auto& s : r.sensitivity)
-      b.series.push_back({s.device,
-                          {s.sensitivity * kMm, s.upper_sensitivity * kMm, s.lower_sensitivity * kMm},
-                          palette(k++),
-                          {}});
+      b.series.push_back(
+          {s.device,
+           {s.sensitivity * kMmPerM, s.upper_sensitivity * kMmPerM, s.lower_sensitivity * kMmPerM},
+           palette(k++),
+           {}});
     fig("sensitivity.svg", b.svg(),
         "Spec §9 check 7: the sitting bars should be taller than the inclined ones (C2–C7).");
   }
@@ -302,8 +304,8 @@ std::string write_hip_stiffness_report(const HipStiffnessOptions& o, const HipSt
   const auto* si = r.sensitivity_of("inclined");
   const auto* ss = r.sensitivity_of("sitting");
   md << "- **Spec §9 check 7** (sitting more sensitive to hip stiffness than inclined): **"
-     << (r.check7_pass ? "PASS" : "FAIL") << "**: sitting " << fmt(ss->sensitivity * kMm, 3) << " mm (at "
-     << angle_label(ss->at_angle_deg) << ") vs inclined " << fmt(si->sensitivity * kMm, 3) << " mm (at "
+     << (r.check7_pass ? "PASS" : "FAIL") << "**: sitting " << fmt(ss->sensitivity * kMmPerM, 3) << " mm (at "
+     << angle_label(ss->at_angle_deg) << ") vs inclined " << fmt(si->sensitivity * kMmPerM, 3) << " mm (at "
      << angle_label(si->at_angle_deg) << ")";
   if (si->sensitivity >= 1e-6)  // 0.001 mm
     md << ", ratio " << plain(std::round(ss->sensitivity / si->sensitivity * 100) / 100);
@@ -315,11 +317,12 @@ std::string write_hip_stiffness_report(const HipStiffnessOptions& o, const HipSt
     const auto* c_lo = r.find(dev, lo, r.sensitivity_of(dev)->at_angle_deg);
     const auto* c_hi = r.find(dev, hi, r.sensitivity_of(dev)->at_angle_deg);
     md << "- " << dev << " at " << angle_label(c_lo->angle_deg) << ": posterior C2–C7 "
-       << fmt(c_hi->changes.c2c7.posterior * kMm) << " mm at " << pct_label(hi) << " → "
-       << fmt(c_lo->changes.c2c7.posterior * kMm) << " mm at " << pct_label(lo) << "; upper C2–C4 "
-       << fmt(c_hi->changes.upper.posterior * kMm) << " → " << fmt(c_lo->changes.upper.posterior * kMm)
-       << ", lower C4–C7 " << fmt(c_hi->changes.lower.posterior * kMm) << " → "
-       << fmt(c_lo->changes.lower.posterior * kMm) << " mm; trunk lean "
+       << fmt(c_hi->changes.c2c7.posterior * kMmPerM) << " mm at " << pct_label(hi) << " → "
+       << fmt(c_lo->changes.c2c7.posterior * kMmPerM) << " mm at " << pct_label(lo) << "; upper C2–C4 "
+       << fmt(c_hi->changes.upper.posterior * kMmPerM) << " → "
+       << fmt(c_lo->changes.upper.posterior * kMmPerM) << ", lower C4–C7 "
+       << fmt(c_hi->changes.lower.posterior * kMmPerM) << " → "
+       << fmt(c_lo->changes.lower.posterior * kMmPerM) << " mm; trunk lean "
        << fmt(rad2deg(c_hi->movement.trunk_lean), 1) << "° → " << fmt(rad2deg(c_lo->movement.trunk_lean), 1)
        << "°.\n";
   }
@@ -343,9 +346,9 @@ std::string write_hip_stiffness_report(const HipStiffnessOptions& o, const HipSt
         "max range post C2–C7 | max abs Δ post C2–C4 | max abs Δ post C4–C7 | max abs Δ trunk lean ° "
         "|\n|---|---|---|---|---|---|---|---|\n";
   for (const auto& s : r.sensitivity)
-    md << "| " << s.device << " | " << fmt(s.sensitivity * kMm, 3) << " | " << angle_label(s.at_angle_deg)
-       << " | " << fmt(s.mean_abs_change * kMm, 3) << " | " << fmt(s.max_range * kMm, 3) << " | "
-       << fmt(s.upper_sensitivity * kMm, 3) << " | " << fmt(s.lower_sensitivity * kMm, 3) << " | "
+    md << "| " << s.device << " | " << fmt(s.sensitivity * kMmPerM, 3) << " | " << angle_label(s.at_angle_deg)
+       << " | " << fmt(s.mean_abs_change * kMmPerM, 3) << " | " << fmt(s.max_range * kMmPerM, 3) << " | "
+       << fmt(s.upper_sensitivity * kMmPerM, 3) << " | " << fmt(s.lower_sensitivity * kMmPerM, 3) << " | "
        << fmt(rad2deg(s.max_trunk_lean_change), 2) << " |\n";
   for (const char* dev : kDevices) {
     md << "\n## " << dev
@@ -354,11 +357,12 @@ std::string write_hip_stiffness_report(const HipStiffnessOptions& o, const HipSt
     for (double p : r.hip_percent)
       for (double a : r.angles_deg) {
         const auto* c = r.find(dev, p, a);
-        md << "| " << pct_label(p) << " | " << angle_label(a) << " | " << fmt(c->changes.c2c7.anterior * kMm)
-           << " | " << fmt(c->changes.c2c7.posterior * kMm) << " | " << fmt(c->changes.upper.posterior * kMm)
-           << " | " << fmt(c->changes.lower.posterior * kMm) << " | "
-           << fmt(rad2deg(c->movement.trunk_lean), 1) << " | " << (c->movement.left_backrest ? "yes" : "no")
-           << " | " << fmt(c->max_body_speed_end * kMm, 3) << " |\n";
+        md << "| " << pct_label(p) << " | " << angle_label(a) << " | "
+           << fmt(c->changes.c2c7.anterior * kMmPerM) << " | " << fmt(c->changes.c2c7.posterior * kMmPerM)
+           << " | " << fmt(c->changes.upper.posterior * kMmPerM) << " | "
+           << fmt(c->changes.lower.posterior * kMmPerM) << " | " << fmt(rad2deg(c->movement.trunk_lean), 1)
+           << " | " << (c->movement.left_backrest ? "yes" : "no") << " | "
+           << fmt(c->max_body_speed_end * kMmPerM, 3) << " |\n";
       }
   }
   md << "\n## Figures\n\nEach line plot has one line per hip stiffness against the traction angle; the "

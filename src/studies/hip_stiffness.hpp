@@ -1,4 +1,4 @@
-// The `hip-stiffness` study (issue 5, item 1; seed §5.4.1, Figs. 70/71):
+// The `hip-stiffness` study (seed §5.4.1, Figs. 70/71):
 // Model 2 with the hip's rotational stiffness at 30/50/100% of the model's
 // value (10 Nm/rad; scale_group "hip"), both devices, 10–40° at 148 N, the
 // Chapter 4–5 protocol. Spec §9 check 7: sitting is more sensitive to hip

@@ -83,7 +83,7 @@ struct Study {
 
   double measured(const std::string& dev, int side, const std::string& seg, double a) const {
     const auto v = data.find(dev, kSides[side], seg, a);
-    return v ? *v * kMm : NAN;
+    return v ? *v * kMmPerM : NAN;
   }
   void fig(const std::string& file, const std::string& svg, const std::string& caption) {
     write_file_atomic(o.out + "/" + file, svg);
@@ -151,10 +151,10 @@ void write_numbers(const Study& st) {
     for (int side = 0; side < 2; ++side) {
       for (std::size_t i = 0; i < st.names.size(); ++i)
         csv << c.device << "," << c.angle << "," << kSides[side] << "," << st.names[i] << ","
-            << side_of(c.r.changes.segments[i], side) * kMm << ","
+            << side_of(c.r.changes.segments[i], side) * kMmPerM << ","
             << st.measured(c.device, side, st.names[i], c.angle) << "\n";
       csv << c.device << "," << c.angle << "," << kSides[side] << ",C27,"
-          << side_of(c.r.changes.c2c7, side) * kMm << "," << st.measured(c.device, side, "C27", c.angle)
+          << side_of(c.r.changes.c2c7, side) * kMmPerM << "," << st.measured(c.device, side, "C27", c.angle)
           << "\n";
     }
     js.push_back(summary_json(c.r, st.model.get()));
@@ -191,7 +191,7 @@ std::string vs_angle_svg(const Study& st, const Measure& ms, int side) {
     for (const auto& c : st.cells) {
       if (c.device != dev) continue;
       sim.x.push_back(c.angle);
-      sim.y.push_back(side_of(c.r.changes.*ms.field, side) * kMm);
+      sim.y.push_back(side_of(c.r.changes.*ms.field, side) * kMmPerM);
       double m = 0;
       for (const auto& seg : ms.segs) m += st.measured(dev, side, seg, c.angle);
       if (std::isfinite(m)) {
@@ -247,7 +247,7 @@ void write_figures(Study& st) {
           SidePair tot;
           for (const auto& x : row.change) tot += x;
           s.x.push_back(row.t);
-          s.y.push_back(side_of(tot, side) * kMm);
+          s.y.push_back(side_of(tot, side) * kMmPerM);
         }
         p.series.push_back(s);
       }
@@ -270,7 +270,7 @@ void write_figures(Study& st) {
         if (c.device != dev) continue;
         BarSeries s{angle_label(c.angle), {}, palette(k++), {}};
         for (std::size_t i = 0; i < st.names.size(); ++i) {
-          s.values.push_back(side_of(c.r.changes.segments[i], side) * kMm);
+          s.values.push_back(side_of(c.r.changes.segments[i], side) * kMmPerM);
           s.reference.push_back(st.measured(dev, side, st.names[i], c.angle));
         }
         b.series.push_back(s);
@@ -340,11 +340,11 @@ void write_summary(std::ostringstream& md, const Study& st) {
     for (std::size_t i = 1; i < names.size(); ++i)
       if (best->r.changes.segments[i].posterior > best->r.changes.segments[top].posterior) top = i;
     md << "- " << dev << ": the posterior C2–C7 opening is largest at " << angle_label(best->angle) << " ("
-       << fmt(best->r.changes.c2c7.posterior * kMm) << " mm), most of it at " << segment_label(names[top])
-       << " (" << fmt(best->r.changes.segments[top].posterior * kMm) << " mm); the lower spine C4–C7 opens "
-       << fmt(best->r.changes.lower.posterior * kMm) << " mm and the upper C2–C4 "
-       << fmt(best->r.changes.upper.posterior * kMm) << " mm posteriorly. Trunk lean "
-       << fmt(rad2deg(best->r.movement.trunk_lean), 1) << "°, back "
+       << fmt(best->r.changes.c2c7.posterior * kMmPerM) << " mm), most of it at " << segment_label(names[top])
+       << " (" << fmt(best->r.changes.segments[top].posterior * kMmPerM)
+       << " mm); the lower spine C4–C7 opens " << fmt(best->r.changes.lower.posterior * kMmPerM)
+       << " mm and the upper C2–C4 " << fmt(best->r.changes.upper.posterior * kMmPerM)
+       << " mm posteriorly. Trunk lean " << fmt(rad2deg(best->r.movement.trunk_lean), 1) << "°, back "
        << (best->r.movement.left_backrest ? "left" : "stayed on") << " the backrest.\n";
   }
   md << "\n## Against the measured data\n\nRMSE: the root mean square of simulated − measured over every "
@@ -359,7 +359,7 @@ void write_summary(std::ostringstream& md, const Study& st) {
           for (std::size_t i = 0; i < names.size(); ++i) {
             const double m = st.measured(dev, side, names[i], c.angle);
             if (!std::isfinite(m)) continue;
-            ss += std::pow(side_of(c.r.changes.segments[i], side) * kMm - m, 2);
+            ss += std::pow(side_of(c.r.changes.segments[i], side) * kMmPerM - m, 2);
             ++n;
           }
       md << "| " << dev << " | " << kSides[side] << " | " << (n ? fixed(std::sqrt(ss / n), 3) : "–") << " | "
@@ -381,14 +381,15 @@ void write_tables(std::ostringstream& md, const Study& st) {
     return std::isfinite(v.mean) ? fixed(v.mean, 2) + " ± " + fixed(v.sd, 2) : std::string("–");
   };
   for (const auto& c : st.cells) {
-    const double sa = c.r.changes.c2c7.anterior * kMm, sp = c.r.changes.c2c7.posterior * kMm;
+    const double sa = c.r.changes.c2c7.anterior * kMmPerM, sp = c.r.changes.c2c7.posterior * kMmPerM;
     const double ma = st.measured(c.device, 0, "C27", c.angle), mp = st.measured(c.device, 1, "C27", c.angle);
     md << "| " << c.device << " | " << angle_label(c.angle) << " | " << fmt(sa) << sign_flag(sa, ma) << " | "
        << fmt(ma) << " | " << spread(c.device, 0, c.angle) << " | " << fmt(sp) << sign_flag(sp, mp) << " | "
-       << fmt(mp) << " | " << spread(c.device, 1, c.angle) << " | " << fmt(c.r.changes.upper.posterior * kMm)
-       << " | " << fmt(c.r.changes.lower.posterior * kMm) << " | " << fmt(rad2deg(c.r.movement.trunk_lean), 1)
-       << " | " << (c.r.movement.left_backrest ? "yes" : "no") << " | "
-       << fixed(c.r.max_body_speed_end * kMm, 3) << " | [view](" << c.dir << "/view.html) |\n";
+       << fmt(mp) << " | " << spread(c.device, 1, c.angle) << " | "
+       << fmt(c.r.changes.upper.posterior * kMmPerM) << " | " << fmt(c.r.changes.lower.posterior * kMmPerM)
+       << " | " << fmt(rad2deg(c.r.movement.trunk_lean), 1) << " | "
+       << (c.r.movement.left_backrest ? "yes" : "no") << " | " << fixed(c.r.max_body_speed_end * kMmPerM, 3)
+       << " | [view](" << c.dir << "/view.html) |\n";
   }
   md << "\n## Per segment (simulated / measured, mm)\n\n⚠: opposite signs.\n\n";
   for (const auto& dev : st.o.devices)
@@ -402,7 +403,7 @@ void write_tables(std::ostringstream& md, const Study& st) {
         if (c.device != dev) continue;
         md << "| " << angle_label(c.angle) << " |";
         for (std::size_t i = 0; i < names.size(); ++i) {
-          const double s = side_of(c.r.changes.segments[i], side) * kMm,
+          const double s = side_of(c.r.changes.segments[i], side) * kMmPerM,
                        m = st.measured(dev, side, names[i], c.angle);
           md << " " << fmt(s) << " / " << fmt(m) << sign_flag(s, m) << " |";
         }

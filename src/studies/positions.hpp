@@ -1,4 +1,4 @@
-// The `positions` study (issue 5, the main job): a model in the inclined and
+// The `positions` study (the main job): a model in the inclined and
 // the sitting device at 10/20/30/40° and 148 N, against the radiographs.
 #pragma once
 #include <functional>

@@ -182,8 +182,8 @@ std::string write_stiffness_sensitivity_report(const StiffnessSensitivityOptions
   for (const auto& row : r.rows)
     for (int i = 0; i < SensitivityMeasures::size; ++i)
       csv << row.device << "," << row.angle_deg << "," << (row.group.empty() ? "unscaled" : row.group) << ","
-          << row.factor << "," << SensitivityMeasures::key(i) << "," << row.value[i] * kMm << ","
-          << row.change[i] * kMm << "," << row.percent[i] << "\n";
+          << row.factor << "," << SensitivityMeasures::key(i) << "," << row.value[i] * kMmPerM << ","
+          << row.change[i] * kMmPerM << "," << row.percent[i] << "\n";
   write_file_atomic(o.out + "/results.csv", csv.str());
   nlohmann::ordered_json js =
       study_json("stiffness-sensitivity", r.model, r.engine, r.protocol, r.ramp_s, r.hold_s);
@@ -199,22 +199,23 @@ std::string write_stiffness_sensitivity_report(const StiffnessSensitivityOptions
     j["group"] = row.group.empty() ? "unscaled" : row.group;
     j["factor"] = row.factor;
     for (int i = 0; i < SensitivityMeasures::size; ++i) {
-      v[std::string(SensitivityMeasures::key(i)) + "_mm"] = row.value[i] * kMm;
-      c[std::string(SensitivityMeasures::key(i)) + "_mm"] = row.change[i] * kMm;
+      v[std::string(SensitivityMeasures::key(i)) + "_mm"] = row.value[i] * kMmPerM;
+      c[std::string(SensitivityMeasures::key(i)) + "_mm"] = row.change[i] * kMmPerM;
       p[SensitivityMeasures::key(i)] =
           std::isfinite(row.percent[i]) ? nlohmann::ordered_json(row.percent[i]) : nullptr;
     }
     j["value"] = v;
     j["change"] = c;
     j["percent_change"] = p;
-    j["axial_mean_c2c7_mm"] = row.axial_mean_c2c7 * kMm;
+    j["axial_mean_c2c7_mm"] = row.axial_mean_c2c7 * kMmPerM;
     j["trunk_lean_deg"] = rad2deg(row.movement.trunk_lean);
     rows.push_back(j);
   }
   js["rows"] = rows;
   nlohmann::ordered_json eff = nlohmann::ordered_json::array();
   for (const auto& e : r.effects)
-    eff.push_back({{"device", e.device}, {"group", e.group}, {"effect_posterior_c2c7_mm", e.effect * kMm}});
+    eff.push_back(
+        {{"device", e.device}, {"group", e.group}, {"effect_posterior_c2c7_mm", e.effect * kMmPerM}});
   js["effects"] = {{"definition", "max over factors and angles of |posterior C2-C7 change - unscaled|, mm"},
                    {"per_group", eff}};
   nlohmann::ordered_json top = nlohmann::ordered_json::object(), tops = nlohmann::ordered_json::object();
@@ -222,7 +223,7 @@ std::string write_stiffness_sensitivity_report(const StiffnessSensitivityOptions
   for (const auto& [dev, g] : r.top_single_group) tops[dev] = g;
   js["check8"] = {{"statement",
                    "tension/compression (axial) changes posterior C2-C7 the most, both devices "
-                   "(spec §9 check 8)"},
+                   "(docs/model-spec.md §9 check 8)"},
                   {"top_group", top},
                   {"pass", r.check8_pass},
                   {"top_single_direction_group", tops},
@@ -246,7 +247,8 @@ std::string write_stiffness_sensitivity_report(const StiffnessSensitivityOptions
       int k = 0;
       for (double f : r.factors) {
         BarSeries s{factor_label(f), {}, palette(k++), {}};
-        for (const auto& g : r.groups) s.values.push_back(r.find(dev, a, g, f)->change.posterior_c2c7 * kMm);
+        for (const auto& g : r.groups)
+          s.values.push_back(r.find(dev, a, g, f)->change.posterior_c2c7 * kMmPerM);
         b.series.push_back(s);
       }
       fig("posterior_c2c7_change_" + suffix + ".svg", b.svg(),
@@ -306,7 +308,7 @@ std::string write_stiffness_sensitivity_report(const StiffnessSensitivityOptions
   for (const char* dev : kDevices) {
     md << "- " << dev << ", effect on posterior C2–C7 (mm):";
     for (const auto& e : r.effects)
-      if (e.device == dev) md << " `" << e.group << "` " << fmt(e.effect * kMm, 3) << ";";
+      if (e.device == dev) md << " `" << e.group << "` " << fmt(e.effect * kMmPerM, 3) << ";";
     md << "\n";
   }
   int table = 16;
@@ -317,7 +319,7 @@ std::string write_stiffness_sensitivity_report(const StiffnessSensitivityOptions
          << " — % change relative to the unscaled "
          << "model\n\nUnscaled model:";
       for (int i = 0; i < SensitivityMeasures::size; ++i)
-        md << " " << SensitivityMeasures::name(i) << " " << fmt(b->value[i] * kMm, 3) << " mm"
+        md << " " << SensitivityMeasures::name(i) << " " << fmt(b->value[i] * kMmPerM, 3) << " mm"
            << (i < 3 ? ";" : ".");
       md << "\n\n| group | scale |";
       for (int i = 0; i < SensitivityMeasures::size; ++i) md << " " << SensitivityMeasures::name(i) << " |";
@@ -327,7 +329,7 @@ std::string write_stiffness_sensitivity_report(const StiffnessSensitivityOptions
           const auto* row = r.find(dev, a, g, f);
           md << "| " << group_label(g) << " | " << factor_label(f) << " |";
           for (int i = 0; i < SensitivityMeasures::size; ++i)
-            md << " " << fmt(row->percent[i], 1) << "% (" << fmt(row->change[i] * kMm, 3) << " mm) |";
+            md << " " << fmt(row->percent[i], 1) << "% (" << fmt(row->change[i] * kMmPerM, 3) << " mm) |";
           md << "\n";
         }
     }

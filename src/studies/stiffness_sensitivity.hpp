@@ -1,4 +1,4 @@
-// The `stiffness-sensitivity` study (issue 5, item 1; seed §5.4.2, Tables
+// The `stiffness-sensitivity` study (seed §5.4.2, Tables
 // 16/17, Fig. 72): Model 2 with one stiffness group of the cervical discs
 // scaled by 0.7 or 1.3 (scale_group: "rotational", "axial" = tension and
 // compression, "shear", "all_disc"), both devices, 148 N, the Chapter 4–5

@@ -12,8 +12,8 @@
 #include <cstring>
 #include <exception>
 #include <filesystem>
-#include <functional>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <map>
 #include <mutex>

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "sweep_internal.hpp"
+#include "traction/model/units.hpp"
 #include "traction/sweep/sweep.hpp"
 
 namespace traction {
@@ -20,7 +21,6 @@ using sweep_detail::json_quote;
 namespace {
 
 constexpr const char* kFormat = "traction-sweep-result/1";
-constexpr double kMm = 1000.0;
 
 struct Writer {
   std::string s = "{\n";
@@ -165,8 +165,8 @@ std::string format_sweep_record(const SweepRecord& rec) {
     w.num("substeps", r.substeps);
     w.strings("segments", c.names);
     auto side = [&](const std::string& p, const SidePair& x) {
-      w.num(p + ".anterior_mm", x.anterior * kMm);
-      w.num(p + ".posterior_mm", x.posterior * kMm);
+      w.num(p + ".anterior_mm", x.anterior * kMmPerM);
+      w.num(p + ".posterior_mm", x.posterior * kMmPerM);
     };
     for (std::size_t i = 0; i < c.names.size(); ++i) side("change." + c.names[i], c.segments[i]);
     side("change.c2c7", c.c2c7);
@@ -174,15 +174,15 @@ std::string format_sweep_record(const SweepRecord& rec) {
     side("change.lower_c4c7", c.lower);
     for (std::size_t i = 0; i < r.baseline.size() && i < c.names.size(); ++i)
       side("baseline." + c.names[i], r.baseline[i]);
-    w.num("movement.head_displacement_mm", r.movement.head_displacement * kMm);
-    w.num("movement.c2_displacement_mm", r.movement.c2_displacement * kMm);
+    w.num("movement.head_displacement_mm", r.movement.head_displacement * kMmPerM);
+    w.num("movement.c2_displacement_mm", r.movement.c2_displacement * kMmPerM);
     w.num("movement.c2_rotation_deg", rad2deg(r.movement.c2_rotation));
     w.num("movement.trunk_lean_deg", rad2deg(r.movement.trunk_lean));
     w.boolean("movement.left_backrest", r.movement.left_backrest);
-    w.num("end_state.max_body_speed_mm_s", r.max_body_speed_end * kMm);
+    w.num("end_state.max_body_speed_mm_s", r.max_body_speed_end * kMmPerM);
     w.str("end_state.fastest_body", r.fastest_body_end);
     w.num("settle.time_s", r.settle_time_s);
-    w.num("settle.max_body_speed_mm_s", r.max_body_speed_settle * kMm);
+    w.num("settle.max_body_speed_mm_s", r.max_body_speed_settle * kMmPerM);
     w.str("settle.fastest_body", r.fastest_body_settle);
     w.boolean("settle.at_rest", r.settled);
     w.strings("warnings", r.warnings);
@@ -257,7 +257,7 @@ bool parse_sweep_record(const std::string& content, SweepRecord& out, std::strin
       return fail(why, "missing result fields");
     c.names = seg->second.list;
     auto side = [&](const std::string& p, SidePair& s) {
-      return num(p + ".anterior_mm", s.anterior, kMm) && num(p + ".posterior_mm", s.posterior, kMm);
+      return num(p + ".anterior_mm", s.anterior, kMmPerM) && num(p + ".posterior_mm", s.posterior, kMmPerM);
     };
     c.segments.resize(c.names.size());
     x.baseline.resize(c.names.size());
@@ -266,13 +266,13 @@ bool parse_sweep_record(const std::string& content, SweepRecord& out, std::strin
              side("baseline." + c.names[i], x.baseline[i]);
     good = good && side("change.c2c7", c.c2c7) && side("change.upper_c2c4", c.upper) &&
            side("change.lower_c4c7", c.lower);
-    good = good && num("movement.head_displacement_mm", x.movement.head_displacement, kMm) &&
-           num("movement.c2_displacement_mm", x.movement.c2_displacement, kMm) &&
+    good = good && num("movement.head_displacement_mm", x.movement.head_displacement, kMmPerM) &&
+           num("movement.c2_displacement_mm", x.movement.c2_displacement, kMmPerM) &&
            num("movement.c2_rotation_deg", x.movement.c2_rotation) &&
            num("movement.trunk_lean_deg", x.movement.trunk_lean) &&
-           num("end_state.max_body_speed_mm_s", x.max_body_speed_end, kMm) &&
+           num("end_state.max_body_speed_mm_s", x.max_body_speed_end, kMmPerM) &&
            str("end_state.fastest_body", x.fastest_body_end) && num("settle.time_s", x.settle_time_s) &&
-           num("settle.max_body_speed_mm_s", x.max_body_speed_settle, kMm) &&
+           num("settle.max_body_speed_mm_s", x.max_body_speed_settle, kMmPerM) &&
            str("settle.fastest_body", x.fastest_body_settle);
     x.movement.c2_rotation = deg2rad(x.movement.c2_rotation);
     x.movement.trunk_lean = deg2rad(x.movement.trunk_lean);
@@ -361,16 +361,16 @@ std::string sweep_results_csv(const std::vector<SweepRecord>& records) {
     }
     o << ',' << x.substeps;
     for (const SidePair* p : {&c.c2c7, &c.upper, &c.lower})
-      o << ',' << fmt(p->anterior * kMm) << ',' << fmt(p->posterior * kMm);
-    o << ',' << fmt(x.movement.head_displacement * kMm) << ',' << fmt(x.movement.c2_displacement * kMm) << ','
-      << fmt(rad2deg(x.movement.c2_rotation)) << ',' << fmt(rad2deg(x.movement.trunk_lean)) << ','
-      << (x.movement.left_backrest ? "yes" : "no") << ',' << fmt(x.max_body_speed_end * kMm) << ','
-      << csv_field(x.fastest_body_end);
+      o << ',' << fmt(p->anterior * kMmPerM) << ',' << fmt(p->posterior * kMmPerM);
+    o << ',' << fmt(x.movement.head_displacement * kMmPerM) << ','
+      << fmt(x.movement.c2_displacement * kMmPerM) << ',' << fmt(rad2deg(x.movement.c2_rotation)) << ','
+      << fmt(rad2deg(x.movement.trunk_lean)) << ',' << (x.movement.left_backrest ? "yes" : "no") << ','
+      << fmt(x.max_body_speed_end * kMmPerM) << ',' << csv_field(x.fastest_body_end);
     for (const auto& s : segments) {
       std::size_t i = 0;
       while (i < c.names.size() && c.names[i] != s) ++i;
       if (i < c.names.size())
-        o << ',' << fmt(c.segments[i].anterior * kMm) << ',' << fmt(c.segments[i].posterior * kMm);
+        o << ',' << fmt(c.segments[i].anterior * kMmPerM) << ',' << fmt(c.segments[i].posterior * kMmPerM);
       else
         o << ",,";
     }

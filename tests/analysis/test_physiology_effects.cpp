@@ -1,4 +1,4 @@
-// Hidden-effect tests of the physiology candidates of issue 13 (follower
+// Hidden-effect tests of the physiology candidates (follower
 // preload, co-contraction, head support, halter pre-tension, occiput position,
 // ligament slack, hip range, anterior-posterior COR shift, rotational scale)
 // on the ODE engine: zero-noise synthetic data from `model2-calibrated` with one

@@ -66,7 +66,7 @@ ModelPtr finish(ModelSpec s, const std::string& halter_body) {
   return Model::compile(std::move(s));
 }
 
-/// The spec's exponential moment curve (spec §4), tabulated every 0.5 deg
+/// The spec's exponential moment curve (docs/model-spec.md §4), tabulated every 0.5 deg
 /// from 0 out to the flexion and extension ranges (and at the ranges).
 std::shared_ptr<CurveLaw> moment_curve(double flex_deg, double ext_deg, double M_R, double c, double scale) {
   std::vector<double> deg{0.0};

@@ -1,4 +1,4 @@
-// Cross-engine consistency (issue 4): Model 1 and Model 2, both devices,
+// Cross-engine consistency: Model 1 and Model 2, both devices,
 // 10/20/30/40° at 148 N, on every built engine. Every segment and side must
 // agree within 5 µm or 1% of its magnitude, whichever is larger, and every
 // trial must have settled at rest before traction (no body faster than

@@ -1,4 +1,4 @@
-// The fixed-step engines against an error-controlled reference (issue 19):
+// The fixed-step engines against an error-controlled reference:
 // Simbody (Runge-Kutta-Merson at accuracy kRefAccuracy) as the reference,
 // Bullet and ODE at dt = 1/360 (the seed's), 1/720 and 1/1440 s. For each
 // configuration it prints each engine's largest end-of-trial difference from

@@ -121,7 +121,7 @@ TEST_F(Loads, InternalLoadsBalance) {
   EXPECT_NEAR(M, 0.0, 1e-9);
 }
 
-// ---- issue 13: muscle / follower line, postural tone, halter pre-tension ------
+// ---- muscle / follower line, postural tone, halter pre-tension ------
 
 namespace {
 ModelPtr chain_with_physiology(double preload, double gain, double tone_k, double tone_c, double pretension) {

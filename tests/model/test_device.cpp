@@ -1,4 +1,4 @@
-// Device placement (spec §6): the inclined device rotates the reference
+// Device placement (docs/model-spec.md §6): the inclined device rotates the reference
 // geometry by the angle about the vertex; the pull is at the angle to the body.
 #include <gtest/gtest.h>
 

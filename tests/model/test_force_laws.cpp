@@ -12,12 +12,13 @@
 #include <vector>
 
 #include "traction/model/force_laws.hpp"
+#include "traction/model/units.hpp"
 
 namespace traction {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-constexpr double kMm = 1e-3;
+constexpr double kMmPerM = 1e-3;
 
 // ---- finite-difference checks shared by every law ----
 
@@ -76,9 +77,9 @@ TEST(LinearLaw, SeedDiscValuesBothSides) {
   const LinearLaw law(63.5e3, 1.0e3, 0.0);
   for (double q_mm : {-0.7, -0.2, 0.3, 1.1}) {
     for (double qd : {-0.01, 0.0, 0.02}) {
-      const LawEval e = law.evaluate(q_mm * kMm, qd);
+      const LawEval e = law.evaluate(q_mm * kMmPerM, qd);
       EXPECT_NEAR(e.force, -63.5 * q_mm - 1.0e3 * qd, 1e-12);
-      expect_consistent(law, q_mm * kMm, qd, 1e-6 * kMm);
+      expect_consistent(law, q_mm * kMmPerM, qd, 1e-6 * kMmPerM);
     }
   }
 }
@@ -110,17 +111,17 @@ TEST(LinearLaw, InvalidArgumentsThrow) {
 TEST(BilinearLaw, ClosedFormBothSides) {
   // Seed T11 C23 axial: tension 63.5 N/mm, compression 637.5 N/mm.
   const BilinearLaw law(63.5e3, 637.5e3, 1.0e3, 0.0);
-  LawEval e = law.evaluate(0.5 * kMm, 0.0);
+  LawEval e = law.evaluate(0.5 * kMmPerM, 0.0);
   EXPECT_NEAR(e.force, -31.75, 1e-12);
   EXPECT_DOUBLE_EQ(e.stiffness, 63.5e3);
-  e = law.evaluate(-0.5 * kMm, 0.0);
+  e = law.evaluate(-0.5 * kMmPerM, 0.0);
   EXPECT_NEAR(e.force, 318.75, 1e-12);
   EXPECT_DOUBLE_EQ(e.stiffness, 637.5e3);
-  e = law.evaluate(-0.5 * kMm, 0.01);
+  e = law.evaluate(-0.5 * kMmPerM, 0.01);
   EXPECT_NEAR(e.force, 318.75 - 10.0, 1e-12);
   EXPECT_DOUBLE_EQ(e.damping, 1.0e3);
-  EXPECT_NEAR(law.energy(0.5 * kMm), 0.5 * 63.5e3 * 0.25e-6, 1e-15);
-  EXPECT_NEAR(law.energy(-0.5 * kMm), 0.5 * 637.5e3 * 0.25e-6, 1e-15);
+  EXPECT_NEAR(law.energy(0.5 * kMmPerM), 0.5 * 63.5e3 * 0.25e-6, 1e-15);
+  EXPECT_NEAR(law.energy(-0.5 * kMmPerM), 0.5 * 637.5e3 * 0.25e-6, 1e-15);
 }
 
 TEST(BilinearLaw, RestPointConventionAndOffset) {
@@ -139,7 +140,7 @@ TEST(BilinearLaw, RestPointConventionAndOffset) {
 TEST(BilinearLaw, FiniteDifferencesBothSides) {
   const BilinearLaw shear(62e3, 50e3, 1.0e3, 0.0);
   for (double q_mm : {-1.4, -0.3, -0.01, 0.01, 0.4, 1.5})
-    for (double qd : {-0.003, 0.004}) expect_consistent(shear, q_mm * kMm, qd, 1e-6 * kMm);
+    for (double qd : {-0.003, 0.004}) expect_consistent(shear, q_mm * kMmPerM, qd, 1e-6 * kMmPerM);
 }
 
 TEST(BilinearLaw, InvalidArgumentsThrow) {
@@ -353,23 +354,23 @@ TEST(RangeLimit, InvalidArgumentsThrow) {
 
 TEST(SumLaw, AddsPartsAndScales) {
   auto lin = std::make_shared<LinearLaw>(68e3, 1e3, 0.0);
-  auto rom = std::make_shared<RangeLimit>(-0.7 * kMm, 1.1 * kMm, 100 * 68e3, 100 * 68e3, 1e3, 1e3);
+  auto rom = std::make_shared<RangeLimit>(-0.7 * kMmPerM, 1.1 * kMmPerM, 100 * 68e3, 100 * 68e3, 1e3, 1e3);
   const SumLaw sum({lin, rom});
   // Inside the range: the linear law alone.
-  LawEval e = sum.evaluate(0.5 * kMm, 0.01);
+  LawEval e = sum.evaluate(0.5 * kMmPerM, 0.01);
   EXPECT_NEAR(e.force, -68e3 * 0.5e-3 - 10.0, 1e-10);
   // Beyond: both, 68 N/mm * 1.3 mm + 6800 N/mm * 0.2 mm + 2 * 1 N.s/mm * 10 mm/s.
-  e = sum.evaluate(1.3 * kMm, 0.01);
+  e = sum.evaluate(1.3 * kMmPerM, 0.01);
   EXPECT_NEAR(e.force, -(68.0 * 1.3 + 6800.0 * 0.2 + 20.0), 1e-9);
   EXPECT_NEAR(e.stiffness, 101 * 68e3, 1e-6);
   EXPECT_NEAR(e.damping, 2e3, 1e-9);
-  EXPECT_NEAR(sum.energy(1.3 * kMm), lin->energy(1.3 * kMm) + rom->energy(1.3 * kMm), 1e-15);
-  EXPECT_GT(rom->energy(1.3 * kMm), 0.0);
-  for (double q_mm : {-1.0, -0.3, 0.6, 1.5}) expect_consistent(sum, q_mm * kMm, -0.002, 1e-6 * kMm);
+  EXPECT_NEAR(sum.energy(1.3 * kMmPerM), lin->energy(1.3 * kMmPerM) + rom->energy(1.3 * kMmPerM), 1e-15);
+  EXPECT_GT(rom->energy(1.3 * kMmPerM), 0.0);
+  for (double q_mm : {-1.0, -0.3, 0.6, 1.5}) expect_consistent(sum, q_mm * kMmPerM, -0.002, 1e-6 * kMmPerM);
   EXPECT_EQ(sum.energy(0.0), 0.0);
 
   const ForceLawPtr s2 = sum.scaled(2.0, 3.0);
-  const LawEval e2 = s2->evaluate(1.3 * kMm, 0.01);
+  const LawEval e2 = s2->evaluate(1.3 * kMmPerM, 0.01);
   EXPECT_NEAR(e2.stiffness, 2.0 * 101 * 68e3, 1e-6);
   EXPECT_NEAR(e2.damping, 3.0 * 2e3, 1e-9);
   EXPECT_EQ(s2->kind(), "sum");
@@ -412,7 +413,7 @@ TEST(TensionOnlyLaw, ClosedFormWhileTaut) {
   EXPECT_NEAR(e.force, -30.0, 1e-10);
   EXPECT_NEAR(lig.energy(0.0105), 0.5 * 80e3 * 0.25e-6, 1e-15);
   for (double L_mm : {10.2, 10.9, 12.0})
-    for (double Ld : {-0.001, 0.0, 0.003}) expect_consistent(lig, L_mm * kMm, Ld, 1e-6 * kMm);
+    for (double Ld : {-0.001, 0.0, 0.003}) expect_consistent(lig, L_mm * kMmPerM, Ld, 1e-6 * kMmPerM);
 }
 
 TEST(TensionOnlyLaw, NeverPushesEvenWhenShorteningFast) {
@@ -426,7 +427,7 @@ TEST(TensionOnlyLaw, NeverPushesEvenWhenShorteningFast) {
   // Sweep: the force on L is never positive.
   for (double L_mm = 8.0; L_mm <= 12.0; L_mm += 0.05)
     for (double Ld = -0.5; Ld <= 0.5; Ld += 0.01)
-      ASSERT_LE(lig.evaluate(L_mm * kMm, Ld).force, 0.0) << "L " << L_mm << " mm, Ld " << Ld;
+      ASSERT_LE(lig.evaluate(L_mm * kMmPerM, Ld).force, 0.0) << "L " << L_mm << " mm, Ld " << Ld;
 }
 
 TEST(TensionOnlyLaw, InvalidArgumentsThrow) {
@@ -458,8 +459,8 @@ TEST(Scaled, EveryLawScalesStiffnessAndDamping) {
     EXPECT_THROW(law.scaled(1.0, -1.0), std::invalid_argument);
   };
   check(LinearLaw(1.5 / kDeg, 0.026 / kDeg, 0.0), 0.02, 0.1);
-  check(BilinearLaw(63.5e3, 637.5e3, 1e3), -0.3 * kMm, 0.01);
-  check(BilinearLaw(63.5e3, 637.5e3, 1e3), 0.3 * kMm, 0.01);
+  check(BilinearLaw(63.5e3, 637.5e3, 1e3), -0.3 * kMmPerM, 0.01);
+  check(BilinearLaw(63.5e3, 637.5e3, 1e3), 0.3 * kMmPerM, 0.01);
   check(hand_curve(), 2.0, 0.3);
   check(RangeLimit(-1.0, 1.0, 10.0, 20.0, 1.0, 2.0), 1.5, 0.3);
   check(TensionOnlyLaw(80e3, 1e3, 0.01), 0.0105, 0.001);
@@ -476,7 +477,7 @@ TEST(Scaled, EveryLawScalesStiffnessAndDamping) {
 bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
 TEST(Describe, SeedUnits) {
-  const std::string lin_t = LinearLaw(63.5e3, 1.0e3, 4.0 * kMm).describe(false);
+  const std::string lin_t = LinearLaw(63.5e3, 1.0e3, 4.0 * kMmPerM).describe(false);
   EXPECT_TRUE(contains(lin_t, "63.5 N/mm")) << lin_t;
   EXPECT_TRUE(contains(lin_t, "1 N.s/mm")) << lin_t;
   EXPECT_TRUE(contains(lin_t, "4 mm")) << lin_t;
@@ -490,7 +491,7 @@ TEST(Describe, SeedUnits) {
   const std::string rom = RangeLimit(-5.5 * kDeg, 4.5 * kDeg, 1, 1, 1, 1).describe(true);
   EXPECT_TRUE(contains(rom, "-5.5 deg")) << rom;
   EXPECT_TRUE(contains(rom, "4.5 deg")) << rom;
-  const std::string rom_t = RangeLimit(-0.7 * kMm, 1.1 * kMm, 1, 1, 1, 1).describe(false);
+  const std::string rom_t = RangeLimit(-0.7 * kMmPerM, 1.1 * kMmPerM, 1, 1, 1, 1).describe(false);
   EXPECT_TRUE(contains(rom_t, "-0.7 mm")) << rom_t;
   EXPECT_TRUE(contains(rom_t, "1.1 mm")) << rom_t;
   const std::string cur = spec_curve(5.5, 4.5, 6.0, 0.026 / kDeg, 10.0).describe(true);

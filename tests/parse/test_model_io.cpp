@@ -122,7 +122,7 @@ TEST(ModelIo, Model1WeldsC0ToC2AndHasTwoDofsPerSpineJoint) {
   const RangeLimit& rom = *joint(m, "C45").dof(Dof::theta).rom;
   EXPECT_NEAR(rom.q_min, -11.1 * kDeg, 1e-12);
   EXPECT_NEAR(rom.q_max, 8.9 * kDeg, 1e-12);
-  EXPECT_NEAR(rom.k_lo, 100 * 1.5 / kDeg, 1e-6);  // 100 x the DOF's stiffness [spec §4]
+  EXPECT_NEAR(rom.k_lo, 100 * 1.5 / kDeg, 1e-6);  // 100 x the DOF's stiffness [docs/model-spec.md §4]
   EXPECT_NEAR(joint(m, "C23").dof(Dof::axial).rom->q_min, -0.0007, 1e-15);
   EXPECT_NEAR(joint(m, "C23").dof(Dof::axial).rom->q_max, 0.0011, 1e-15);
   EXPECT_TRUE(m->spec().ligaments.empty());

@@ -1,9 +1,9 @@
-// The settle phase (spec §7: "simulated under gravity with no traction until
+// The settle phase (docs/model-spec.md §7: "simulated under gravity with no traction until
 // it is at rest"): it runs at least settle_s, goes on until no body moved
 // faster than rest_speed over the whole baseline window, and stops at
 // settle_max_s with a warning. Model 2 in the inclined chair at 40° is the
 // case that showed why: after a fixed 2 s the head still moved at 0.5 mm/s and
-// the two engines' baselines differed by 6.6 µm over C2–C7 (issue 4).
+// the two engines' baselines differed by 6.6 µm over C2–C7.
 #include <gtest/gtest.h>
 
 #include <algorithm>

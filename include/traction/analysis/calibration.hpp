@@ -1,5 +1,5 @@
 // Calibration: a bounded least-squares fit of named model parameters to
-// measured disc-space changes in the experiment CSV layout (spec §8).
+// measured disc-space changes in the experiment CSV layout (docs/model-spec.md §8).
 //
 // The pieces are separate so that other workflows (the discrepancy workflow)
 // can reuse them:

@@ -1,4 +1,4 @@
-// The discrepancy workflow (shared/spec/discrepancy-workflow.md, docs/discovery.md):
+// The discrepancy workflow (docs/discovery.md, docs/discovery.md):
 // recalibrate the base, locate the disagreement, screen the candidate effects by
 // score statistic with finite-difference signatures, fit each within its bounds,
 // name an effect only when a boundary-corrected, Holm-corrected likelihood-ratio
@@ -25,8 +25,8 @@
 
 #include "traction/analysis/calibration.hpp"
 #include "traction/analysis/effects.hpp"
-#include "traction/parse/model_io.hpp"
 #include "traction/analysis/holdout.hpp"
+#include "traction/parse/model_io.hpp"
 
 namespace traction {
 

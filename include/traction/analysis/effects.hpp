@@ -1,5 +1,5 @@
 // Candidate effects for the discrepancy workflow (docs/discovery.md,
-// shared/spec/discrepancy-workflow.md): named, documented transformations of a
+// docs/discovery.md): named, documented transformations of a
 // ModelSpec with one or a few parameters, their bounds, a literature source and
 // a neutral value that reproduces the base model exactly (nesting).
 //
@@ -92,7 +92,7 @@ struct EffectRegistrar {
 /// The built-in effects (what effect_registry() starts with):
 ///   posterior_ligaments, shear_freedom, nonlinear_rotation, compression_stiffness,
 ///   disc_stiffness_scale, hip_stiffness, rom_scale, halter_split, cor_shift,
-/// and the physiology of issue 13: rotational_scale, follower_preload,
+/// and the physiology ones: rotational_scale, follower_preload,
 ///   co_contraction, head_support, halter_pretension,
 ///   occiput_position, ligament_slack, hip_range, ap_cor_shift.
 std::vector<EffectPtr> builtin_effects();

@@ -1,5 +1,5 @@
 // Step 5 of the discrepancy workflow as a function, and the ceiling it puts on
-// recovery (shared/spec/discrepancy-workflow.md, "Name" and "Tests on hidden
+// recovery (docs/discovery.md, "Name" and "Tests on hidden
 // effects"; docs/discovery.md).
 //
 // naming_decision() is the rule discover() applies to one round's fits: an

@@ -15,7 +15,7 @@ struct SimState {
   std::vector<BodyState> bodies;
 };
 
-/// Coordinates of one joint (spec §1) and their rates.
+/// Coordinates of one joint (docs/model-spec.md §1) and their rates.
 struct JointCoords {
   std::array<double, 3> q{0, 0, 0};   ///< shear (m), axial (m), theta (rad)
   std::array<double, 3> qd{0, 0, 0};  ///< their rates

@@ -1,5 +1,5 @@
 // ForceModel: everything that pushes on the bodies, computed by the core
-// (spec §4–§6): the joints' force laws, ligaments, chair contacts with friction,
+// (docs/model-spec.md §4–§6): the joints' force laws, ligaments, chair contacts with friction,
 // and the halter's pull. Gravity is left to the engine (it is exact there).
 // One ForceModel per run: it holds the run's state that is not the bodies'
 // (friction anchors, the traction force now, the pulley).
@@ -61,7 +61,7 @@ class ForceModel {
   void set_traction_force(double f) { traction_force_ = f; }
   double traction_force() const { return traction_force_; }
   /// Fixes the pulley so that the pull line runs from the halter apex at the
-  /// current state along the scene's pull direction (spec §6), or, with a
+  /// current state along the scene's pull direction (docs/model-spec.md §6), or, with a
   /// pulley distance of 0, fixes the pull direction.
   void fix_pulley(const SimState& s);
 

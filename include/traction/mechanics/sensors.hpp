@@ -1,4 +1,4 @@
-// Disc-height sensors and separation measures (spec §3, §7).
+// Disc-height sensors and separation measures (docs/model-spec.md §3, §7).
 #pragma once
 #include <string>
 #include <vector>
@@ -23,7 +23,7 @@ struct SidePair {
 /// anterior = |AI - AS|, posterior = |PI - PS|, m.
 std::vector<SidePair> disc_heights(const Model& m, const SimState& s);
 
-/// The separation measures of spec §7 from per-segment changes, m.
+/// The separation measures of docs/model-spec.md §7 from per-segment changes, m.
 struct SeparationSummary {
   std::vector<std::string> names;  ///< "C23" ... "C67"
   std::vector<SidePair> segments;

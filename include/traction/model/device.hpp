@@ -1,4 +1,4 @@
-// Traction devices (spec §6): how the subject is placed, the chair's contact
+// Traction devices (docs/model-spec.md §6): how the subject is placed, the chair's contact
 // planes and the direction of the pull.
 #pragma once
 #include <string>

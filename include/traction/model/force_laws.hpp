@@ -66,7 +66,7 @@ using ForceLawPtr = std::shared_ptr<const ForceLaw>;
 /// Linear spring-damper.
 ///   f = -k (q - q0) - c qd,     E = 1/2 k (q - q0)^2
 /// k [N/m | N·m/rad] >= 0, c [N·s/m | N·m·s/rad] >= 0, q0 [m | rad].
-/// Source: seed T4/T13 (Model 1 discs), spec §4.
+/// Source: seed T4/T13 (Model 1 discs), docs/model-spec.md §4.
 class LinearLaw final : public ForceLaw {
  public:
   LinearLaw(double k, double c, double q0 = 0.0);
@@ -84,7 +84,7 @@ class LinearLaw final : public ForceLaw {
 ///   f = -k_neg (q - q0) - c qd   for q <= q0
 ///   E = 1/2 k_side (q - q0)^2
 /// For `axial`, k_pos is tension and k_neg compression; for `shear`, k_pos is
-/// anterior and k_neg posterior. Source: seed T11 (Model 2 discs), spec §4.
+/// anterior and k_neg posterior. Source: seed T11 (Model 2 discs), docs/model-spec.md §4.
 class BilinearLaw final : public ForceLaw {
  public:
   BilinearLaw(double k_pos, double k_neg, double c, double q0 = 0.0);
@@ -104,7 +104,7 @@ class BilinearLaw final : public ForceLaw {
 /// ends with the end segments' slopes. The table must be strictly increasing in
 /// q and M must be non-decreasing in q (a restoring law), with M(0) = 0.
 ///   E(q) = scale * integral_0^q M(s) ds  (exact for the piecewise-linear M)
-/// Source: spec §4 "Nonlinear moment curves" (exponential curves after Voo 1998,
+/// Source: docs/model-spec.md §4 "Nonlinear moment curves" (exponential curves after Voo 1998,
 /// standing in for de Jager 1996 as used by the seed §5.2.3).
 class CurveLaw final : public ForceLaw {
  public:
@@ -131,7 +131,7 @@ class CurveLaw final : public ForceLaw {
 ///   f = -k_hi (q - q_max) - c_hi qd   for q > q_max
 ///   f = 0                             inside
 ///   E = 1/2 k_side (q - bound)^2 outside, 0 inside
-/// Defaults (spec §4 [chosen]): k = 100 x the DOF's stiffness on that side,
+/// Defaults (docs/model-spec.md §4 [chosen]): k = 100 x the DOF's stiffness on that side,
 /// damping equal to the DOF's. Source: seed T3/T10 ranges.
 class RangeLimit final : public ForceLaw {
  public:
@@ -168,7 +168,7 @@ class SumLaw final : public ForceLaw {
 ///   E = 1/2 k (L - L0)^2 for L > L0, else 0
 /// `evaluate(L, Ld)` returns force = -T (the generalised force on L: it pulls
 /// the ends together), stiffness = k while taut, damping = c while taut.
-/// Source: seed §5.2.1 and T12 (posterior ligaments), spec §4.
+/// Source: seed §5.2.1 and T12 (posterior ligaments), docs/model-spec.md §4.
 class TensionOnlyLaw final : public ForceLaw {
  public:
   TensionOnlyLaw(double k, double c, double slack_length);

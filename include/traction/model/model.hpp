@@ -2,7 +2,7 @@
 // compiled into a validated, immutable Model. Everything that changes during a
 // run lives elsewhere (SimState, ForceModel, TrialResult).
 //
-// Frames (spec §1): world x lateral, y anterior, z up; planar in y-z, rotation
+// Frames (docs/model-spec.md §1): world x lateral, y anterior, z up; planar in y-z, rotation
 // about +x, extension positive. All points in a spec are given in *reference
 // world coordinates* (the unloaded subject seated upright, recline 0); a body's
 // frame has its origin at the body's centre of mass and the world's axes in the
@@ -48,7 +48,7 @@ struct DofSpec {
   SourceLoc loc;
 };
 
-/// A joint between a parent and a child body. Its coordinates (spec §1):
+/// A joint between a parent and a child body. Its coordinates (docs/model-spec.md §1):
 ///   (shear, axial) = R(theta_parent)^T (a_child_W - a_parent_W)
 ///   theta          = theta_child - theta_parent
 /// where a_child_W is the anchor (centre of rotation) fixed in the child and
@@ -79,7 +79,7 @@ struct LigamentSpec {
   SourceLoc loc;
 };
 
-/// Disc-height sensors of one segment (spec §3): endplate corners of the upper
+/// Disc-height sensors of one segment (docs/model-spec.md §3): endplate corners of the upper
 /// vertebra's inferior side and the lower vertebra's superior side.
 struct SegmentSensorSpec {
   std::string name;          ///< "C23"
@@ -100,7 +100,7 @@ struct ContactPointSpec {
 
 enum class HalterMode { split, sling };
 
-/// The halter on the head (spec §6).
+/// The halter on the head (docs/model-spec.md §6).
 struct HalterSpec {
   std::string body = "C0";
   Vec2 chin_ref{-0.050, 1.200}, occiput_ref{-0.220, 1.280}, apex_ref{-0.140, 1.550};
@@ -120,7 +120,7 @@ struct MuscleViaSpec {
   SourceLoc loc;
 };
 
-/// A muscle / follower line (issue 13): a cable through guide points on
+/// A muscle / follower line: a cable through guide points on
 /// consecutive bodies that pulls each pair of neighbouring guide points
 /// together with the same tension
 ///   T(t) = preload + gain * F_halter(t)          (N; tension >= 0 always)
@@ -135,7 +135,7 @@ struct MuscleSpec {
   SourceLoc loc;
 };
 
-/// Postural tone (issue 13): a rotational spring-damper that holds a body's
+/// Postural tone: a rotational spring-damper that holds a body's
 /// angle relative to a reference body at a rest angle,
 ///   tau = -k (theta_body - theta_ref - rest) - c (omega_body - omega_ref)
 /// applied as equal and opposite couples. docs/theory.md "Postural tone".
@@ -183,7 +183,7 @@ struct ModelSpec {
   ToneSpec* find_tone(const std::string& n);
 };
 
-/// Parameter groups for `--scale GROUP=FACTOR` (issue 3): rotational (theta
+/// Parameter groups for `--scale GROUP=FACTOR`: rotational (theta
 /// laws of the spine joints), axial (tension and compression), tension,
 /// compression, shear, ligament, hip, all_disc (= rotational + axial + shear).
 /// Stiffness and the ROM limits' stiffness scale; damping does not.

@@ -5,6 +5,9 @@
 
 namespace traction {
 
+/// Millimetres per metre: SI lengths times this are the reports' mm.
+inline constexpr double kMmPerM = 1000.0;
+
 /// The dimension a value must have.
 enum class Dimension {
   length,

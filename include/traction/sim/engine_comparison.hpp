@@ -1,5 +1,5 @@
 // Running the same trials on several engines and measuring how far apart they
-// end (issue 4). Engine-free: engines are named, not known.
+// end. Engine-free: engines are named, not known.
 #pragma once
 #include <string>
 #include <vector>

@@ -1,4 +1,4 @@
-// Fixed-step engines against an error-controlled reference (issue 19): the
+// Fixed-step engines against an error-controlled reference: the
 // same trial on the reference engine at a tight accuracy and on each
 // fixed-step engine at a sequence of trial steps, the error of each against
 // the reference and the order of convergence it shows. Engine-free: engines

@@ -1,4 +1,4 @@
-// The trial runner (spec §6–§7): place, settle, baseline, pull, hold, measure.
+// The trial runner (docs/model-spec.md §6–§7): place, settle, baseline, pull, hold, measure.
 // Engine-free: the engine comes in through a Backend chosen by name.
 #pragma once
 #include <functional>
@@ -14,7 +14,7 @@
 
 namespace traction {
 
-/// Traction force against time (spec §6), after settling (t = 0 at the start
+/// Traction force against time (docs/model-spec.md §6), after settling (t = 0 at the start
 /// of traction).
 struct LoadProfile {
   enum class Kind { ramp_hold, intermittent };
@@ -32,7 +32,7 @@ struct LoadProfile {
 struct Protocol {
   std::string name = "ch45";
   double dt = 1.0 / 360.0;  ///< s [seed §2.2.2]
-  /// Settling (spec §7: "until it is at rest"): at least settle_s, then on
+  /// Settling (docs/model-spec.md §7: "until it is at rest"): at least settle_s, then on
   /// until no body has moved faster than rest_speed over the whole baseline
   /// window, and at most settle_max_s (then the result carries a warning).
   /// settle_max_s <= settle_s gives a fixed settle of settle_s.

@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "traction/analysis/discrepancy.hpp"
+#include "traction/model/geometry.hpp"
 
 namespace traction {
 
@@ -108,7 +109,7 @@ double NormalStream::next() {
     return spare_;
   }
   const double u1 = uniform(), u2 = uniform();
-  const double r = std::sqrt(-2.0 * std::log(u1)), t = 2.0 * 3.14159265358979323846 * u2;
+  const double r = std::sqrt(-2.0 * std::log(u1)), t = 2.0 * kPi * u2;
   spare_ = r * std::sin(t);
   has_ = true;
   return r * std::cos(t);

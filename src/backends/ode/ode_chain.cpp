@@ -109,7 +109,7 @@ OdeMultibody::OdeMultibody(const Model& m, const Scene& scene) : model_(m) {
   threading_ = dThreadingAllocateSelfThreadedImplementation();
   dWorldSetStepThreadingImplementation(world_, dThreadingImplementationGetFunctions(threading_), threading_);
   dWorldSetGravity(world_, 0.0, scene.gravity_W.x(), scene.gravity_W.y());
-  // The default 1e-10 leaves a steady constraint error of a few nm (engine-notes).
+  // The default 1e-10 leaves a steady constraint error of a few nm (docs/engines.md).
   dWorldSetCFM(world_, 1e-14);
   dWorldSetAutoDisableFlag(world_, 0);
 

@@ -35,7 +35,7 @@
 
 namespace traction::ode_detail {
 
-inline constexpr double kIntermediateMass = 1e-6;      ///< kg (engine-notes: 1e-3 kg changes the dynamics)
+inline constexpr double kIntermediateMass = 1e-6;      ///< kg (docs/engines.md: 1e-3 kg changes the dynamics)
 inline constexpr double kIntermediateInertia = 1e-10;  ///< kg·m², 1e-6 kg at 1 cm
 
 /// One free DOF of a joint and the ODE joint that carries it.
@@ -92,7 +92,7 @@ class OdeMultibody {
   /// ones are held at their initial values, and every body is placed by
   /// forward kinematics from the base. Only s changes: ODE's bodies keep the
   /// small joint error its velocity-level constraints leave (O(h^2 omega^2 r)
-  /// per step, a few nm; engine-notes), because that error is what ODE's ERP
+  /// per step, a few nm; docs/engines.md), because that error is what ODE's ERP
   /// turns into the centripetal part of the constraint forces. Writing the
   /// projection back into ODE removed it: a double pendulum then left its
   /// equations of motion by 0.6 rad in 0.4 s, whatever the step
