@@ -33,6 +33,8 @@ seed() {
 }
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+# urdfdom leaks a looped URDF tree inside its own library (see .ci/lsan.supp).
+export LSAN_OPTIONS="suppressions=$PWD/.ci/lsan.supp:print_suppressions=0"
 status=0
 for t in $TARGETS; do
   seed "$t"
