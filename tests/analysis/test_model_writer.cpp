@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <string>
 
@@ -25,11 +26,12 @@ ModelSpec write_and_read(const ModelSpec& base, const ModelSpec& changed, const 
   f.comment_lines = {"a comment -- with a double dash", "second line"};
   const std::string xml = derived_model_xml(base, changed, f);
   if (text) *text = xml;
+  std::filesystem::create_directories(TRACTION_TEST_BINARY_DIR);
   const std::string path = std::string(TRACTION_TEST_BINARY_DIR) + "/written_" + tag + ".xml";
   std::ofstream(path) << xml;
   Diagnostics d;
   ModelSpec back = read_model_file(path, d);
-  EXPECT_FALSE(d.has_errors()) << tag << "\n" << xml;
+  EXPECT_FALSE(d.has_errors()) << tag << "\n" << d.str();
   std::remove(path.c_str());
   return back;
 }

@@ -32,7 +32,9 @@ TEST(NoiseFromSpread, ReadsTheSeedsTables) {
       EXPECT_NEAR(r.sd_table6, 0.97e-3, 1e-12);
       EXPECT_NEAR(r.sd_table14, 2.50 * 0.317 * 1e-3, 1e-12);  // 31.7% of 2.50 mm
     }
-    if (r.side == "anterior") EXPECT_EQ(r.sd_table14, 0.0);  // Table 14 is posterior only
+    if (r.side == "anterior") {
+      EXPECT_EQ(r.sd_table14, 0.0);  // Table 14 is posterior only
+    }
   }
 }
 
@@ -42,12 +44,15 @@ TEST(NoiseFromSpread, TheRule) {
   const std::string words = apply_spread_sigmas(pts, s);
   EXPECT_NE(words.find("sqrt(5)"), std::string::npos) << words;
   for (const auto& p : pts) {
-    if (p.device == "inclined" && p.side == "anterior" && p.angle_deg == 20)
+    if (p.device == "inclined" && p.side == "anterior" && p.angle_deg == 20) {
       EXPECT_NEAR(p.sigma, 1.40e-3 / std::sqrt(5.0) / std::sqrt(4.0), 1e-12);  // 0.313 mm
-    if (p.device == "inclined" && p.side == "posterior" && p.angle_deg == 10)
+    }
+    if (p.device == "inclined" && p.side == "posterior" && p.angle_deg == 10) {
       EXPECT_NEAR(p.sigma, 0.05e-3, 1e-15);  // 0.16 / sqrt(5) / 2 = 0.036 mm: the floor
-    if (p.device == "sitting" && p.side == "posterior" && p.angle_deg == 40)
+    }
+    if (p.device == "sitting" && p.side == "posterior" && p.angle_deg == 40) {
       EXPECT_NEAR(p.sigma, 1.77e-3 / 5.0, 1e-12);  // Table 6's 1.77 > Table 14's 1.08; n = 5
+    }
   }
   // The larger of the two tables' spreads wins; the floor is a parameter.
   SpreadRow row{"inclined", "posterior", 10, 0.1e-3, 0.9e-3, 3};
