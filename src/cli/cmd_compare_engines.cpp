@@ -212,7 +212,8 @@ void add_compare_engines_command(CLI::App& app, int& rc) {
   c->add_option("--devices", o->devices, "devices")->capture_default_str();
   c->add_option("--angles", o->angles, "traction angles, deg")->capture_default_str();
   c->add_option("--forces", o->forces, "traction forces, N")->capture_default_str();
-  c->add_option("--engines", o->engines, "engines (default: every built engine)");
+  c->add_option("--engines", o->engines, "engines, comma- or space-separated (default: every built engine)")
+      ->delimiter(',');
   c->add_option("--protocol", o->protocol, "protocol")->capture_default_str();
   c->add_option("--tol-um", o->abs_um, "absolute tolerance, um")->capture_default_str();
   c->add_option("--tol-rel", o->rel, "relative tolerance")->capture_default_str();
