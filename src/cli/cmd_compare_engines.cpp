@@ -114,7 +114,12 @@ int convergence(const CompareOptions& o, const std::vector<std::string>& all) {
 }
 
 int compare(const CompareOptions& o) {
-  const std::vector<std::string> engines = o.engines.empty() ? available_backends() : o.engines;
+  // By default the fixed-step engines: Simbody, the error-controlled reference,
+  // costs minutes per trial (docs/engines.md, "Simbody"); name it to include it.
+  std::vector<std::string> engines = o.engines;
+  if (engines.empty())
+    for (const auto& e : available_backends())
+      if (e != "simbody") engines.push_back(e);
   if (engines.size() < 2)
     throw std::runtime_error("compare-engines needs two engines; this build has " +
                              std::to_string(engines.size()));
@@ -212,7 +217,9 @@ void add_compare_engines_command(CLI::App& app, int& rc) {
   c->add_option("--devices", o->devices, "devices")->capture_default_str();
   c->add_option("--angles", o->angles, "traction angles, deg")->capture_default_str();
   c->add_option("--forces", o->forces, "traction forces, N")->capture_default_str();
-  c->add_option("--engines", o->engines, "engines, comma- or space-separated (default: every built engine)")
+  c->add_option(
+       "--engines", o->engines,
+       "engines, comma- or space-separated (default: every built fixed-step engine, i.e. not simbody)")
       ->delimiter(',');
   c->add_option("--protocol", o->protocol, "protocol")->capture_default_str();
   c->add_option("--tol-um", o->abs_um, "absolute tolerance, um")->capture_default_str();
