@@ -5,7 +5,7 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/../.."
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DTRACTION_SANITIZE=ON \
-  -DTRACTION_WITH_BULLET=ON -DTRACTION_WITH_ODE=ON \
+  -DTRACTION_WITH_BULLET=ON -DTRACTION_WITH_ODE=ON -DTRACTION_WITH_SIMBODY=OFF -DTRACTION_WITH_MPI=OFF \
   -DTRACTION_BUILD_TESTS=ON -DTRACTION_BUILD_EXAMPLES=OFF -DTRACTION_BUILD_BENCHMARKS=OFF
 cmake --build build-asan -j"${JOBS:-2}" --target traction traction_test_model traction_test_parse
 # UBSan only reports by default; make every finding fail the test.

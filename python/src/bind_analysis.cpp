@@ -29,7 +29,7 @@ py::list measured_rows(const MeasuredData& d) {
     x["side"] = v.side;
     x["segment"] = v.segment;
     x["angle_deg"] = v.angle_deg;
-    x["change_mm"] = v.change * report::kMmPerM;
+    x["change_mm"] = v.change * kMmPerM;
     rows.append(x);
   }
   return rows;

@@ -165,4 +165,4 @@ INSTANTIATE_TEST_SUITE_P(
         Hidden{"hip_range", {0.4}, 0.1, {"hip_stiffness", "halter_split"}},
         Hidden{"ap_cor_shift", {3.0}, 1.0, {"cor_shift", "halter_split"}},
         Hidden{"rotational_scale", {1.6}, 0.25, {"disc_stiffness_scale", "compression_stiffness"}}),
-    [](const auto& info) { return std::string(info.param.effect); });
+    [](const auto& test_info) { return std::string(test_info.param.effect); });
