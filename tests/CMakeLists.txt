@@ -11,6 +11,7 @@ set(_traction_test_folders
   "mechanics|traction::core"
   "parse|traction::core"
   "analysis|traction::analysis,traction::backends"
+  "physiology|traction::analysis,traction::backends"
   "sim|traction::core,traction::backends"
   "sweep|traction::sweep,traction::backends"
   "backends|traction::core,traction::backends"

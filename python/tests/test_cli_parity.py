@@ -13,8 +13,11 @@ def cli_json(cli, *args):
 
 
 def without_wall_time(d):
+    """The summary without what differs between two runs of the same trial:
+    the wall time and the provenance (date, command line)."""
     d = dict(d)
     d.pop("wall_time_s")
+    d.pop("provenance", None)
     return d
 
 

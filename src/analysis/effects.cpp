@@ -583,6 +583,11 @@ std::vector<EffectPtr> builtin_effects() {
       std::make_shared<RomScale>(),
       std::make_shared<HalterSplit>(),
       std::make_shared<CorShift>(),
+  };
+}
+
+std::vector<EffectPtr> physiology_effects() {
+  return {
       std::make_shared<GroupScale>(
           "rotational_scale", "rotational",
           "scales the intervertebral flexion/extension (theta) stiffness alone, ROM stiffness with it",

@@ -144,7 +144,21 @@ std::string contact_xml(const ContactPointSpec& c) {
 std::string halter_xml(const HalterSpec& h) {
   return "  <halter body=\"" + h.body + "\" mode=\"" + (h.mode == HalterMode::sling ? "sling" : "split") +
          "\" chin_fraction=\"" + g17(h.chin_fraction) + "\" chin=\"" + pt(h.chin_ref) + "\" occiput=\"" +
-         pt(h.occiput_ref) + "\" apex=\"" + pt(h.apex_ref) + "\"/>\n";
+         pt(h.occiput_ref) + "\" apex=\"" + pt(h.apex_ref) + "\"" +
+         (h.pretension != 0.0 ? " pretension=\"" + q(h.pretension, "N") + "\"" : "") + "/>\n";
+}
+
+std::string muscle_xml(const MuscleSpec& m) {
+  std::string x = "  <muscle name=\"" + escape(m.name) + "\" preload=\"" + q(m.preload, "N") + "\" gain=\"" +
+                  g17(m.gain) + "\">\n";
+  for (const auto& v : m.via) x += "    <via body=\"" + v.body + "\" at=\"" + pt(v.point_ref) + "\"/>\n";
+  return x + "  </muscle>\n";
+}
+
+std::string tone_xml(const ToneSpec& t) {
+  return "  <tone name=\"" + escape(t.name) + "\" body=\"" + t.body + "\" reference=\"" + t.reference +
+         "\" stiffness=\"" + q(t.stiffness, "Nm/rad") + "\" damping=\"" + q(t.damping, "Nm.s/rad") +
+         "\" rest=\"" + q(t.rest, "rad") + "\"/>\n";
 }
 
 std::string parameter_xml(const ParameterSpec& p) {
@@ -226,6 +240,8 @@ Diff diff(const ModelSpec& base, const ModelSpec& chg, const std::string& prefix
     d.body += halter_xml(chg.halter);
     d.changed.push_back("halter");
   }
+  diff_named(base.muscles, chg.muscles, "muscle", muscle_xml, d);
+  diff_named(base.tones, chg.tones, "tone", tone_xml, d);
   diff_named(base.parameters, chg.parameters, "parameter", parameter_xml, d);
   return d;
 }

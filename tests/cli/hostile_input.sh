@@ -29,7 +29,8 @@ done
 # 10. Numbers are decimal numbers, whole numbers are whole, ranges hold.
 expect 2 "'0x94' is not a decimal number" run --model model1 --force 0x94
 expect 2 "'' is not a decimal number" run --model model1 --force ""
-expect 2 "outside the accepted range [0, 1024]" sweep "$work/none.json" --jobs -1
+printf '{"models": "model1"}\n' >"$work/jobs.json"  # an existing grid: the option is what is wrong
+expect 2 "outside the accepted range [0, 1024]" sweep "$work/jobs.json" --jobs -1
 expect 2 "outside the accepted range [1e-06, 1e+06]" run --model model1 --scale axial=1e-308
 expect 2 "traction angle" run --model model1 --angle 1e9
 

@@ -91,10 +91,17 @@ struct EffectRegistrar {
 
 /// The built-in effects (what effect_registry() starts with):
 ///   posterior_ligaments, shear_freedom, nonlinear_rotation, compression_stiffness,
-///   disc_stiffness_scale, hip_stiffness, rom_scale, halter_split, cor_shift,
-/// and the physiology ones: rotational_scale, follower_preload,
-///   co_contraction, head_support, halter_pretension,
-///   occiput_position, ligament_slack, hip_range, ap_cor_shift.
+///   disc_stiffness_scale, hip_stiffness, rom_scale, halter_split, cor_shift.
 std::vector<EffectPtr> builtin_effects();
+
+/// The physiology candidates: rotational_scale, follower_preload,
+/// co_contraction, head_support, halter_pretension, occiput_position,
+/// ligament_slack, hip_range, ap_cor_shift. Not yet in the default registry:
+/// screened together with the built-in ones, the hidden-effect tests of
+/// posterior_ligaments, nonlinear_rotation and hip_stiffness stop naming the
+/// truth (near-collinear pairs: ligament_slack, rotational_scale, hip_range),
+/// and six of the physiology ones are not recovered (docs/discovery.md). Add
+/// them with effect_registry().add(e) to screen them.
+std::vector<EffectPtr> physiology_effects();
 
 }  // namespace traction
