@@ -29,6 +29,30 @@ struct CompareOptions {
 
 /// --reference: every configuration's fixed-step engines at each dt against
 /// the reference engine (engine_convergence.hpp).
+/// Every configuration of the options' grid (models x devices x angles x
+/// forces), in that order, as a trial of the options' protocol.
+template <class F>
+void for_each_configuration(const CompareOptions& o, F&& fn) {
+  for (const auto& model_name : o.models) {
+    ModelOptions mo;
+    mo.model = model_name;
+    const ModelPtr model = mo.build();
+    for (const auto& dev : o.devices) {
+      const DeviceSpec device = load_device(dev);
+      for (double a : o.angles)
+        for (double f : o.forces) {
+          TrialSpec t;
+          t.model = model;
+          t.device = device;
+          t.angle = deg2rad(a);
+          t.force = f;
+          t.protocol = protocol_by_name(o.protocol);
+          fn(t);
+        }
+    }
+  }
+}
+
 int convergence(const CompareOptions& o, const std::vector<std::string>& all) {
   std::vector<std::string> engines;
   for (const auto& e : all)
@@ -45,70 +69,54 @@ int convergence(const CompareOptions& o, const std::vector<std::string>& all) {
         "1/%d s)\n",
         "configuration", "engine", "errors at dt", o.reference.c_str(), o.ref_accuracy, o.steps_per_s[0]);
   int not_rest = 0;
-  for (const auto& model_name : o.models) {
-    ModelOptions mo;
-    mo.model = model_name;
-    const ModelPtr model = mo.build();
-    for (const auto& dev : o.devices) {
-      const DeviceSpec device = load_device(dev);
-      for (double a : o.angles)
-        for (double f : o.forces) {
-          TrialSpec t;
-          t.model = model;
-          t.device = device;
-          t.angle = deg2rad(a);
-          t.force = f;
-          t.protocol = protocol_by_name(o.protocol);
-          const ConvergenceReport r =
-              convergence_against_reference(t, engines, o.reference, o.ref_accuracy, dts, tol);
-          const bool ref_rest =
-              r.reference_result.settled && r.reference_result.max_body_speed_end <= tol.rest_speed;
-          not_rest += ref_rest ? 0 : 1;
-          nlohmann::ordered_json je = nlohmann::ordered_json::array();
-          for (const auto& e : r.engines) {
-            nlohmann::ordered_json pts = nlohmann::ordered_json::array();
-            std::string errs, ords;
-            for (const auto& p : e.points) {
-              not_rest += p.at_rest ? 0 : 1;
-              pts.push_back({{"dt", p.dt},
-                             {"max_err_um", p.max_err_m * 1e6},
-                             {"where", p.worst},
-                             {"series_rel", p.series_rel},
-                             {"at_rest", p.at_rest},
-                             {"wall_s", p.wall_s}});
-              char b[48];
-              std::snprintf(b, sizeof b, "%s%.4f%s", errs.empty() ? "" : " / ", p.max_err_m * 1e6,
-                            p.at_rest ? "" : "!");
-              errs += b;
-            }
-            for (double q : e.orders) {
-              char b[24];
-              std::snprintf(b, sizeof b, "%s%.2f", ords.empty() ? "" : " ", q);
-              ords += b;
-            }
-            je.push_back({{"engine", e.engine}, {"points", pts}, {"orders", e.orders}});
-            if (!o.json)
-              std::printf("%-34s %-8s %s  %s\n", r.label.c_str(), e.engine.c_str(), errs.c_str(),
-                          ords.c_str());
-          }
-          if (o.json) {
-            out.push_back({{"configuration", r.label},
-                           {"reference", r.reference},
-                           {"reference_accuracy", r.reference_accuracy},
-                           {"reference_at_rest", ref_rest},
-                           {"reference_wall_s", r.reference_result.wall_time_s},
-                           {"mutual_um", r.mutual_m * 1e6},
-                           {"mutual_where", r.mutual_worst},
-                           {"engines", je}});
-          } else {
-            std::printf("%-34s %-8s %.4f um at %s; %s %.1f s wall%s\n", r.label.c_str(), "mutual",
-                        r.mutual_m * 1e6, r.mutual_worst.c_str(), r.reference.c_str(),
-                        r.reference_result.wall_time_s, ref_rest ? "" : " NOT AT REST");
-            std::fflush(stdout);
-          }
-        }
+  for_each_configuration(o, [&](TrialSpec& t) {
+    const ConvergenceReport r =
+        convergence_against_reference(t, engines, o.reference, o.ref_accuracy, dts, tol);
+    const bool ref_rest =
+        r.reference_result.settled && r.reference_result.max_body_speed_end <= tol.rest_speed;
+    not_rest += ref_rest ? 0 : 1;
+    nlohmann::ordered_json je = nlohmann::ordered_json::array();
+    for (const auto& e : r.engines) {
+      nlohmann::ordered_json pts = nlohmann::ordered_json::array();
+      std::string errs, ords;
+      for (const auto& p : e.points) {
+        not_rest += p.at_rest ? 0 : 1;
+        pts.push_back({{"dt", p.dt},
+                       {"max_err_um", p.max_err_m * 1e6},
+                       {"where", p.worst},
+                       {"series_rel", p.series_rel},
+                       {"at_rest", p.at_rest},
+                       {"wall_s", p.wall_s}});
+        char b[48];
+        std::snprintf(b, sizeof b, "%s%.4f%s", errs.empty() ? "" : " / ", p.max_err_m * 1e6,
+                      p.at_rest ? "" : "!");
+        errs += b;
+      }
+      for (double q : e.orders) {
+        char b[24];
+        std::snprintf(b, sizeof b, "%s%.2f", ords.empty() ? "" : " ", q);
+        ords += b;
+      }
+      je.push_back({{"engine", e.engine}, {"points", pts}, {"orders", e.orders}});
+      if (!o.json)
+        std::printf("%-34s %-8s %s  %s\n", r.label.c_str(), e.engine.c_str(), errs.c_str(), ords.c_str());
     }
-  }
+    if (o.json) {
+      out.push_back({{"configuration", r.label},
+                     {"reference", r.reference},
+                     {"reference_accuracy", r.reference_accuracy},
+                     {"reference_at_rest", ref_rest},
+                     {"reference_wall_s", r.reference_result.wall_time_s},
+                     {"mutual_um", r.mutual_m * 1e6},
+                     {"mutual_where", r.mutual_worst},
+                     {"engines", je}});
+    } else {
+      std::printf("%-34s %-8s %.4f um at %s; %s %.1f s wall%s\n", r.label.c_str(), "mutual", r.mutual_m * 1e6,
+                  r.mutual_worst.c_str(), r.reference.c_str(), r.reference_result.wall_time_s,
+                  ref_rest ? "" : " NOT AT REST");
+      std::fflush(stdout);
+    }
+  });
   if (o.json) std::cout << out.dump(2) << "\n";
   return not_rest == 0 ? 0 : 2;
 }
@@ -134,71 +142,55 @@ int compare(const CompareOptions& o) {
   if (!o.json)
     std::printf("%-34s %10s %8s %-18s %9s  %-23s %-23s %-23s %s\n", "configuration", "max diff", "rel",
                 "where", "series", "settled s", "end speed mm/s", "wall s", "ok");
-  for (const auto& model_name : o.models) {
-    ModelOptions mo;
-    mo.model = model_name;
-    const ModelPtr model = mo.build();
-    for (const auto& dev : o.devices) {
-      const DeviceSpec device = load_device(dev);
-      for (double a : o.angles)
-        for (double f : o.forces) {
-          TrialSpec t;
-          t.model = model;
-          t.device = device;
-          t.angle = deg2rad(a);
-          t.force = f;
-          t.protocol = protocol_by_name(o.protocol);
-          t.accuracy = o.accuracy;
-          ProgressLine progress("compare-engines " + std::to_string(++n) + "/" + std::to_string(total));
-          const auto c = compare_engines(t, engines, tol, [&](double fr, double ts) { progress(fr, ts); });
-          failures += c.ok() ? 0 : 1;
-          std::string settles, speeds, walls;
-          nlohmann::ordered_json runs = nlohmann::ordered_json::array();
-          for (const auto& r : c.runs) {
-            char b[64];
-            // '!' marks a settle that reached settle_max_s without coming to rest.
-            std::snprintf(b, sizeof b, "%s%s %.2f%s", settles.empty() ? "" : ", ", r.engine.c_str(),
-                          r.result.settle_time_s, r.result.settled ? "" : "!");
-            settles += b;
-            std::snprintf(b, sizeof b, "%s%s %.3g", speeds.empty() ? "" : ", ", r.engine.c_str(),
-                          r.result.max_body_speed_end * 1e3);
-            speeds += b;
-            std::snprintf(b, sizeof b, "%s%s %.2f", walls.empty() ? "" : ", ", r.engine.c_str(),
-                          r.result.wall_time_s);
-            walls += b;
-            runs.push_back(report::summary_json(r.result));
-          }
-          nlohmann::ordered_json pairs = nlohmann::ordered_json::array();
-          std::string pair_text;
-          for (const auto& p : c.pairs) {
-            pairs.push_back(
-                {{"a", p.a}, {"b", p.b}, {"max_diff_um", p.max_diff_m * 1e6}, {"where", p.worst}});
-            char b[96];
-            std::snprintf(b, sizeof b, "%s%s-%s %.4f um", pair_text.empty() ? "" : ", ", p.a.c_str(),
-                          p.b.c_str(), p.max_diff_m * 1e6);
-            pair_text += b;
-          }
-          if (o.json) {
-            out.push_back({{"configuration", c.label},
-                           {"max_diff_um", c.max_diff_m * 1e6},
-                           {"max_rel", c.max_rel},
-                           {"where", c.worst},
-                           {"series_max_rel", c.series_max_rel},
-                           {"within_tolerance", c.within_tolerance},
-                           {"at_rest", c.at_rest},
-                           {"pairs", pairs},
-                           {"runs", runs}});
-          } else {
-            std::printf("%-34s %7.2f um %8.4f %-18s %9.4f  %-23s %-23s %-23s %s\n", c.label.c_str(),
-                        c.max_diff_m * 1e6, c.max_rel, c.worst.c_str(), c.series_max_rel, settles.c_str(),
-                        speeds.c_str(), walls.c_str(),
-                        c.ok() ? "yes" : (c.within_tolerance ? "NOT AT REST" : "NO"));
-            if (c.pairs.size() > 1) std::printf("%-34s pairs: %s\n", "", pair_text.c_str());
-            std::fflush(stdout);
-          }
-        }
+  for_each_configuration(o, [&](TrialSpec& t) {
+    t.accuracy = o.accuracy;
+    ProgressLine progress("compare-engines " + std::to_string(++n) + "/" + std::to_string(total));
+    const auto c = compare_engines(t, engines, tol, [&](double fr, double ts) { progress(fr, ts); });
+    failures += c.ok() ? 0 : 1;
+    std::string settles, speeds, walls;
+    nlohmann::ordered_json runs = nlohmann::ordered_json::array();
+    for (const auto& r : c.runs) {
+      char b[64];
+      // '!' marks a settle that reached settle_max_s without coming to rest.
+      std::snprintf(b, sizeof b, "%s%s %.2f%s", settles.empty() ? "" : ", ", r.engine.c_str(),
+                    r.result.settle_time_s, r.result.settled ? "" : "!");
+      settles += b;
+      std::snprintf(b, sizeof b, "%s%s %.3g", speeds.empty() ? "" : ", ", r.engine.c_str(),
+                    r.result.max_body_speed_end * 1e3);
+      speeds += b;
+      std::snprintf(b, sizeof b, "%s%s %.2f", walls.empty() ? "" : ", ", r.engine.c_str(),
+                    r.result.wall_time_s);
+      walls += b;
+      runs.push_back(report::summary_json(r.result));
     }
-  }
+    nlohmann::ordered_json pairs = nlohmann::ordered_json::array();
+    std::string pair_text;
+    for (const auto& p : c.pairs) {
+      pairs.push_back({{"a", p.a}, {"b", p.b}, {"max_diff_um", p.max_diff_m * 1e6}, {"where", p.worst}});
+      char b[96];
+      std::snprintf(b, sizeof b, "%s%s-%s %.4f um", pair_text.empty() ? "" : ", ", p.a.c_str(), p.b.c_str(),
+                    p.max_diff_m * 1e6);
+      pair_text += b;
+    }
+    if (o.json) {
+      out.push_back({{"configuration", c.label},
+                     {"max_diff_um", c.max_diff_m * 1e6},
+                     {"max_rel", c.max_rel},
+                     {"where", c.worst},
+                     {"series_max_rel", c.series_max_rel},
+                     {"within_tolerance", c.within_tolerance},
+                     {"at_rest", c.at_rest},
+                     {"pairs", pairs},
+                     {"runs", runs}});
+    } else {
+      std::printf("%-34s %7.2f um %8.4f %-18s %9.4f  %-23s %-23s %-23s %s\n", c.label.c_str(),
+                  c.max_diff_m * 1e6, c.max_rel, c.worst.c_str(), c.series_max_rel, settles.c_str(),
+                  speeds.c_str(), walls.c_str(),
+                  c.ok() ? "yes" : (c.within_tolerance ? "NOT AT REST" : "NO"));
+      if (c.pairs.size() > 1) std::printf("%-34s pairs: %s\n", "", pair_text.c_str());
+      std::fflush(stdout);
+    }
+  });
   if (o.json)
     std::cout << out.dump(2) << "\n";
   else
