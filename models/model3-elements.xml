@@ -11,10 +11,12 @@
        intervertebral centre of rotation (C0 at C0-C1 ... C7 at C7-T1), tension = gain x halter pull
        (Patwardhan et al. 2000, Spine 25:1548: 0-250 N follower loads on cervical specimens). The seed assumed
        relaxed muscles (seed §4.2.1, §5.2); the data's ~0 axial opening says otherwise (docs/validation.md §1).
-     - tone "head_tone": postural tone holding the head's angle to the trunk at the upright pose, so the
-       reclined head does not sag ~28 deg into extension while settling (issue 13 finding 2); damping 0.2 s x k. -->
+     - tone "head_tone": postural tone holding the head against extension beyond its upright pose relative to the
+       trunk, so the reclined head does not sag ~28 deg into extension while settling (issue 13 finding 2);
+       one-sided (resists="extension"): the neck flexors' tone or a head support holds a reclined head, and
+       neither resists the pull's flexion; damping 0.2 s x k. -->
 <traction version="1" name="model3-elements">
-  <description>Model 2 with the physiology of issue 13 (occiput-dominant halter, 5 deg hip range, co-contraction follower line, head postural tone) at start values; see models/model3.xml for the fitted values.</description>
+  <description>Model 2 with the physiology of issue 13 (occiput-dominant halter, 5 deg hip range, co-contraction follower line, one-sided head postural tone) at start values; see models/model3.xml for the fitted values.</description>
   <extends model="model2"/>
   <halter body="C0" mode="split" chin_fraction="0" chin="-0.050 1.200 m" occiput="-0.220 1.280 m" apex="-0.140 1.550 m"/>
   <muscle name="follower" preload="0 N" gain="0.5">
@@ -27,7 +29,7 @@
     <via body="C6" at="-0.185 1.1494 m"/>
     <via body="C7" at="-0.185 1.1400 m"/>
   </muscle>
-  <tone name="head_tone" body="C0" reference="trunk" stiffness="1 Nm/deg" damping="0.2 Nm.s/deg"/>
+  <tone name="head_tone" body="C0" reference="trunk" stiffness="1 Nm/deg" damping="0.2 Nm.s/deg" resists="extension"/>
   <set name="hip.theta.rom_min" value="-5 deg"/>
   <scale group="rotational" factor="0.140941"/>
 </traction>

@@ -1,21 +1,23 @@
 <?xml version="1.0"?>
-<!-- Model 3 (issue 13): Model 2 with the physiology the radiographs need, on models/model3-elements.xml.
-     NOT a fit by `traction discover` / `traction calibrate`: on the shared machine the build with the new elements
-     finished too late in this round to run either (docs/validation.md §7 says what was measured and what not).
-     The values are the issue's measured "closer look" and this round's partial refit, each named below:
-     - halter chin share 0 (occiput-dominant; issue 13 finding 1; measured on model2-calibrated, ODE: RMSE
-       inclined 0.506 -> 0.404, sitting 0.436 -> 0.326 mm with nothing else changed);
-     - hip flexion range 5 deg (finding 4; with chin 0: sitting 0.326 -> 0.281 mm, trunk lean 6-8 deg);
-     - rotational scale x 1.65 on model2-calibrated's 0.1409 (= 0.2325 x model2, theta curves x 2.3 of de Jager's):
-       a BOBYQA refit of rotational_scale and ligament_scale on chin 0 + hip 5, stopped at evaluation 16 of 25
-       (objective 5.90 mm^2 over 80 values = RMSE 0.272 mm; not converged) with ligament_scale at its lower
-       bound 0.1 of model2-calibrated = x 1 of model2 (the seed's 0.75 of T12), which model3-elements keeps;
-     - co-contraction follower line, gain 0.5 (tension = 0.5 x halter pull through every centre of rotation;
-       Patwardhan et al. 2000) [chosen in the middle of the 0-1.5 bound, not fitted];
-     - head postural tone 1 Nm/deg head-trunk, damping 0.2 Nm.s/deg [chosen, not fitted].
-     Measured results: docs/validation.md §7. -->
+<!-- Model 'model3-elements' with parameters fitted to the measured data: rotational_scale 2.441 ligament_scale 0.2218 tone.head_tone.k 140.1 muscle.follower.gain 0.4571 halter.chin_fraction 0 (relative to the base model's file).
+     Calibrated against models/data/segment_changes.csv (80 values: every device, side, segment and angle; C2-C7 totals excluded as sums) on engine 'bullet', protocol ch45, 148 N, by `traction calibrate` (NLopt bobyqa, 53 evaluations, success).
+     rotational_scale = 2.4412 +- 0.61 (standard error from the Jacobian at the optimum; start 1, bounds [0.1, 10])
+     ligament_scale = 0.22177 +- 0.093 (standard error from the Jacobian at the optimum; start 1, bounds [0.1, 10])
+     tone.head_tone.k = 140.07 +- 4.3e+03 (standard error from the Jacobian at the optimum; start 57.296, bounds [0, 286.5])
+     muscle.follower.gain = 0.45711 +- 0.097 (standard error from the Jacobian at the optimum; start 0.5, bounds [0, 1.5])
+     halter.chin_fraction = 0 +- 0.04 (standard error from the Jacobian at the optimum; start 0, bounds [0, 1], AT A BOUND)
+     Why the two flagged values are kept: the chin share's bound 0 is its definition (a share cannot be negative;
+     the fit puts the whole pull on the occiput), and the tone's k is not determined by the data (any value that
+     stops the settling sag gives the same changes; the one-sided tone does not act during the pull at 10-20 deg).
+     Results, held-out checks and the checks of docs/model-spec.md section 9: docs/validation.md section 7.
+     RMSE per value before -> after: overall 0.263 -> 0.212 mm; inclined 0.307 -> 0.250 mm; sitting 0.211 -> 0.165 mm.
+     Command: traction calibrate --model model3-elements --free rotational_scale,ligament_scale,tone.head_tone.k,muscle.follower.gain,halter.chin_fraction --engine bullet --max-evals 80 --out results/model3-calibration --write-model models/model3.xml --name model3 -->
 <traction version="1" name="model3">
-  <description>Model 3: Model 2 with an occiput-dominant halter, 5 deg hip range, a co-contraction follower line (gain 0.5) and head postural tone (1 Nm/deg); values not fitted (see the header).</description>
+  <description>Model 'model3-elements' with parameters fitted to the measured data: rotational_scale 2.441 ligament_scale 0.2218 tone.head_tone.k 140.1 muscle.follower.gain 0.4571 halter.chin_fraction 0 (relative to the base model's file).</description>
   <extends model="model3-elements"/>
-  <scale group="rotational" factor="1.65"/>
+  <scale group="rotational" factor="2.4412"/>
+  <scale group="ligament" factor="0.221769"/>
+  <set name="tone.head_tone.k" value="140.071 Nm/rad"/>
+  <set name="muscle.follower.gain" value="0.457114"/>
+  <set name="halter.chin_fraction" value="0"/>
 </traction>

@@ -13,9 +13,13 @@ OUT=${FUZZ_OUT:-$BUILD/findings}
 TARGETS=${FUZZ_TARGETS:-"fuzz_model_reader fuzz_device_reader fuzz_grid_json fuzz_measured_csv"}
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 -DTRACTION_FUZZ=ON \
-  -DTRACTION_WITH_BULLET=OFF -DTRACTION_WITH_ODE=OFF -DTRACTION_BUILD_TESTS=OFF \
-  -DTRACTION_BUILD_EXAMPLES=OFF -DTRACTION_BUILD_BENCHMARKS=OFF "${launcher[@]}" >/dev/null
+# FUZZ_CONFIGURE=0 reuses a build tree configured with -DTRACTION_FUZZ=ON
+# elsewhere (CI: the sanitizer stage's, .ci/stages/30-sanitize.sh).
+if [ "${FUZZ_CONFIGURE:-1}" != 0 ]; then
+  cmake -S . -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 -DTRACTION_FUZZ=ON \
+    -DTRACTION_WITH_BULLET=OFF -DTRACTION_WITH_ODE=OFF -DTRACTION_BUILD_TESTS=OFF \
+    -DTRACTION_BUILD_EXAMPLES=OFF -DTRACTION_BUILD_BENCHMARKS=OFF "${launcher[@]}" >/dev/null
+fi
 # shellcheck disable=SC2086
 cmake --build "$BUILD" -j"${JOBS:-2}" --target $TARGETS
 

@@ -62,7 +62,7 @@ def test_calibrate_matches_cli(cli, tmp_path, synthetic):
     got, fitted = traction.calibrate("model2", synthetic, free=["scale:hip"], protocol="ch45", max_evals=3,
                                      angles_deg=[30], devices=["inclined"], out=tmp_path / "py")
     for d in (ref, got):
-        d.pop("wall_time_s"), d.pop("command")
+        d.pop("wall_time_s"), d.pop("command"), d.pop("provenance", None)  # provenance has the date
     assert got == ref
     assert isinstance(fitted, traction.ModelSpec)
     assert (tmp_path / "py" / "calibration.json").exists()

@@ -449,9 +449,11 @@ class HeadSupport final : public SimpleEffect {
   HeadSupport()
       : SimpleEffect(
             "head_support",
-            "postural tone holding the head's angle relative to the trunk at the reference (upright) pose: "
-            "a rotational spring-damper head-trunk of stiffness k (damping 0.2 s x k), so the reclined "
-            "head does not sag into extension while settling",
+            "postural tone holding the head against extension relative to the trunk beyond the reference "
+            "(upright) pose: a one-sided rotational spring-damper head-trunk of stiffness k (damping 0.2 s "
+            "x k) that resists extension only, so the reclined head does not sag back while settling and "
+            "the pull still flexes the neck freely (the neck flexors' tone, or a head support, holds a "
+            "reclined head; neither resists a forward pull)",
             "bound [chosen]: 0-5 Nm/deg, from the head's gravity moment (4.5-5 kg at ~5 cm, 2-2.5 Nm) per "
             "degree of sag it must prevent (1-0.5 deg); neck muscles hold the head in vivo (seed §2.1.4)",
             {{"stiffness", "Nm/deg", "head-trunk postural stiffness", 0.0, 5.0, 0.0, 0.25}}) {}
@@ -473,6 +475,7 @@ class HeadSupport final : public SimpleEffect {
     t.reference = "trunk";
     t.stiffness = k;
     t.damping = 0.2 * k;
+    t.resists = ToneSide::extension;
     s.tones.push_back(t);
   }
 };

@@ -113,7 +113,10 @@ void print_attachments(std::ostream& o, const ModelSpec& s) {
       o << "  " << t.name << ": " << t.body << " to " << t.reference << ", stiffness "
         << format_quantity(t.stiffness, Dimension::rot_stiffness) << ", damping "
         << format_quantity(t.damping, Dimension::rot_damping) << ", rest "
-        << format_quantity(t.rest, Dimension::angle) << "\n";
+        << format_quantity(t.rest, Dimension::angle)
+        << (t.resists == ToneSide::both ? ""
+                                        : std::string(", resists ") + tone_side_name(t.resists) + " only")
+        << "\n";
   }
   o << "parameters (" << s.parameters.size() << "):\n";
   for (const auto& p : s.parameters)

@@ -12,6 +12,7 @@
 #include "report/discovery_model.hpp"
 #include "report/discovery_report.hpp"
 #include "traction/analysis/discrepancy.hpp"
+#include "traction/analysis/effects.hpp"
 #include "traction/parse/model_io.hpp"
 #include "traction/parse/model_writer.hpp"
 
@@ -23,9 +24,25 @@ struct DiscoverCli : DiscoveryCli {
   std::uint64_t seed = 1;
   std::vector<std::string> effects;
   int max_effects = 3, bootstrap = 200, refine = 4;
-  bool json = false, no_holdout_rule = false;
+  bool json = false, no_holdout_rule = false, known_noise = false;
   std::string write_model, model_name;
+  std::string library = "builtin";
 };
+
+/// The candidates a --library names (when --effects does not list them):
+/// "builtin" (effect_registry()'s built-in rescalings), "physiology"
+/// (physiology_effects()) or "all" (both). The physiology candidates are
+/// registered in every case, so --effects may name any of them.
+std::vector<std::string> library_effects(const std::string& library) {
+  for (const auto& e : physiology_effects())
+    if (!effect_registry().find(e->name())) effect_registry().add(e);
+  std::vector<std::string> names;
+  if (library != "physiology")
+    for (const auto& e : builtin_effects()) names.push_back(e->name());
+  if (library != "builtin")
+    for (const auto& e : physiology_effects()) names.push_back(e->name());
+  return names;
+}
 
 /// What <extends model="..."/> names: the base's name when it resolves by name
 /// from the written file's folder or the search path, else its absolute path.
@@ -73,9 +90,17 @@ void add_discover_command(CLI::App& app, const CommandContext& ctx) {
   c->add_option("--seed", o->seed, "random seed (bootstrap)")->capture_default_str();
   c->add_option("--out", o->out, "report directory")->required();
   c->add_flag("--json", o->json, "print the summary JSON");
-  c->add_option("--effects", o->effects, "candidate effects (default: all registered)");
+  c->add_option("--effects", o->effects, "candidate effects (default: those of --library)");
+  c->add_option("--library", o->library,
+                "candidate library when --effects is not given: builtin (rescalings), physiology "
+                "(docs/discovery.md \"Model 3\") or all")
+      ->check(CLI::IsMember({"builtin", "physiology", "all"}))
+      ->capture_default_str();
   c->add_flag("--no-holdout-rule", o->no_holdout_rule,
               "with --holdout: report the held-out checks but do not use them to reject a name");
+  c->add_flag("--known-noise", o->known_noise,
+              "take the sigmas as known (dispersion 1) instead of scaling by the best fit's chi2/dof; "
+              "needs --noise-from-data and --holdout (the held-out rule then guards against over-fitting)");
   c->add_option("--max-effects", o->max_effects, "stop after naming this many")->capture_default_str();
   c->add_option("--bootstrap", o->bootstrap, "parametric bootstrap resamples")->capture_default_str();
   c->add_option("--refine", o->refine, "candidates fitted with real simulations per round")
@@ -90,12 +115,17 @@ void add_discover_command(CLI::App& app, const CommandContext& ctx) {
     const std::string path = o->data_path();
     DiscoveryOptions d;
     const auto pts = o->points(d);
-    d.effects = o->effects;
+    const std::vector<std::string> library = library_effects(o->library);
+    d.effects = o->effects.empty() ? library : o->effects;
     d.seed = o->seed;
     d.max_effects = o->max_effects;
     d.bootstrap = o->bootstrap;
     d.refine_top = o->refine;
     d.holdout_rule = !o->no_holdout_rule;
+    if (o->known_noise && (!o->noise_from_data || o->holdout.empty() || o->no_holdout_rule))
+      throw CLI::ValidationError(
+          "--known-noise", "needs --noise-from-data (measured sigmas) and --holdout with the held-out rule");
+    d.estimate_dispersion = !o->known_noise;
     if (!o->json) d.log = [](const std::string& s) { std::fprintf(stderr, "%s\n", s.c_str()); };
     const DiscoveryResult r = discover(base, pts, d);
     report::DiscoveryReportInfo info{o->base,     path,    o->engine,

@@ -155,15 +155,31 @@ void ForceModel::muscle_loads(const SimState& s, LoadSet& out) const {
   }
 }
 
-// Postural tone (docs/theory.md): tau = -k (dtheta - rest) - c domega on the
-// body, -tau on the reference, each as a couple of two point forces (zero net
-// force) so that every backend applies it through the point-load path.
+// Postural tone (docs/theory.md): tau = -k d - c w on the body, -tau on the
+// reference, d = dtheta - rest, w = domega; each as a couple of two point
+// forces (zero net force) so that every backend applies it through the
+// point-load path. One-sided (resists extension: only d > 0, flexion: only
+// d < 0), it is clipped like a contact's normal force so that it never pulls
+// the body past the rest angle: tau = min(0, -k d - c w) for d > 0.
+double tone_torque(const Model::Tone& t, double d, double w) {
+  const double tau = -t.k * d - t.c * w;
+  switch (t.resists) {
+    case ToneSide::extension:
+      return d > 0 ? std::min(0.0, tau) : 0.0;
+    case ToneSide::flexion:
+      return d < 0 ? std::max(0.0, tau) : 0.0;
+    case ToneSide::both:
+      break;
+  }
+  return tau;
+}
+
 void ForceModel::tone_loads(const SimState& s, LoadSet& out) const {
   const Model& m = *model_;
   for (const auto& t : m.tones()) {
     const BodyState& B = s.bodies[t.body];
     const BodyState& R = s.bodies[t.reference];
-    const double tau = -t.k * (B.pose.theta - R.pose.theta - t.rest) - t.c * (B.omega - R.omega);
+    const double tau = tone_torque(t, B.pose.theta - R.pose.theta - t.rest, B.omega - R.omega);
     if (tau == 0.0) continue;
     constexpr double a = 0.05;  // half the couple's arm, m (any value gives the same couple)
     const Vec2 e(a, 0.0), f(0.0, tau / (2 * a));

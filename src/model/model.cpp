@@ -46,6 +46,18 @@ LigamentSpec* ModelSpec::find_ligament(const std::string& n) { return find_named
 MuscleSpec* ModelSpec::find_muscle(const std::string& n) { return find_named(muscles, n); }
 ToneSpec* ModelSpec::find_tone(const std::string& n) { return find_named(tones, n); }
 
+const char* tone_side_name(ToneSide s) {
+  switch (s) {
+    case ToneSide::extension:
+      return "extension";
+    case ToneSide::flexion:
+      return "flexion";
+    case ToneSide::both:
+      break;
+  }
+  return "both";
+}
+
 std::shared_ptr<const Model> Model::compile(ModelSpec spec, Diagnostics* warnings) {
   Diagnostics d;
   validate(spec, d);
@@ -126,7 +138,8 @@ Model::Model(ModelSpec spec) : spec_(std::move(spec)) {
     muscles_.push_back(std::move(c));
   }
   for (const auto& t : spec_.tones)
-    tones_.push_back({body_index(t.body), body_index(t.reference), t.stiffness, t.damping, t.rest});
+    tones_.push_back(
+        {body_index(t.body), body_index(t.reference), t.stiffness, t.damping, t.rest, t.resists});
 }
 
 int Model::body_index(const std::string& name) const {

@@ -225,12 +225,27 @@ void set_parameter(ModelSpec& spec, const std::string& name, double value) {
 
 std::optional<Dimension> parameter_dimension(const ModelSpec& spec, const std::string& name) {
   if (name == "halter.chin_fraction") return Dimension::dimensionless;
+  if (name == "halter.pretension") return Dimension::force;
+  if (name == "halter.occiput_y" || name == "halter.occiput_z" || name == "halter.chin_y" ||
+      name == "halter.chin_z")
+    return Dimension::length;
   const auto dot1 = name.find('.');
   if (dot1 == std::string::npos) return std::nullopt;
   const auto dot2 = name.find('.', dot1 + 1);
   if (dot2 == std::string::npos) return std::nullopt;
   const std::string head = name.substr(0, dot1), mid = name.substr(dot1 + 1, dot2 - dot1 - 1),
                     param = name.substr(dot2 + 1);
+  if (head == "muscle") {
+    if (param == "preload") return Dimension::force;
+    if (param == "gain") return Dimension::dimensionless;
+    return std::nullopt;
+  }
+  if (head == "tone") {
+    if (param == "k") return Dimension::rot_stiffness;
+    if (param == "c") return Dimension::rot_damping;
+    if (param == "rest") return Dimension::angle;
+    return std::nullopt;
+  }
   if (head == "ligament") {
     if (param == "k") return Dimension::lin_stiffness;
     if (param == "c") return Dimension::lin_damping;

@@ -247,6 +247,10 @@ void read_tone(const XmlContext& ctx, const tinyxml2::XMLElement* e, ModelSpec& 
   const auto k = a.quantity("stiffness", Dimension::rot_stiffness, true);
   const auto c = a.quantity("damping", Dimension::rot_damping, true);
   const auto rest = a.quantity("rest", Dimension::angle, false);
+  if (const auto side = a.choice("resists", {"both", "extension", "flexion"}, false))
+    t.resists = *side == "extension" ? ToneSide::extension
+                : *side == "flexion" ? ToneSide::flexion
+                                     : ToneSide::both;
   check_children(ctx, e, "tone '" + t.name + "'", {});
   if (!a.ok()) return;
   if (!(std::isfinite(*k) && *k >= 0)) {

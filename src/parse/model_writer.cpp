@@ -158,7 +158,10 @@ std::string muscle_xml(const MuscleSpec& m) {
 std::string tone_xml(const ToneSpec& t) {
   return "  <tone name=\"" + escape(t.name) + "\" body=\"" + t.body + "\" reference=\"" + t.reference +
          "\" stiffness=\"" + q(t.stiffness, "Nm/rad") + "\" damping=\"" + q(t.damping, "Nm.s/rad") +
-         "\" rest=\"" + q(t.rest, "rad") + "\"/>\n";
+         "\" rest=\"" + q(t.rest, "rad") + "\"" +
+         (t.resists == ToneSide::both ? std::string()
+                                      : " resists=\"" + std::string(tone_side_name(t.resists)) + "\"") +
+         "/>\n";
 }
 
 std::string parameter_xml(const ParameterSpec& p) {

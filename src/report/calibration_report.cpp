@@ -6,8 +6,11 @@
 #include <sstream>
 
 #include "report/atomic_file.hpp"
+#include "report/provenance.hpp"
 #include "report/report_format.hpp"
 #include "report/svg_plot.hpp"
+#include "traction/model/model.hpp"
+#include "traction/model/units.hpp"
 
 namespace traction::report {
 
@@ -102,8 +105,12 @@ std::string calibrated_model_xml(const std::string& name, const CalibrationProbl
     const std::string g = group_of(r.names[i]);
     if (!g.empty())
       body << "  <scale group=\"" << g << "\" factor=\"" << num(r.values[i], 6) << "\"/>\n";
-    else
-      body << "  <set name=\"" << r.names[i] << "\" value=\"" << num(r.values[i], 6) << "\"/>  <!-- SI -->\n";
+    else {  // in SI, with the unit the reader requires for the parameter's dimension
+      const auto dim = parameter_dimension(pb.base, r.names[i]);
+      const std::string unit = dim && *dim != Dimension::dimensionless ? si_unit(*dim) : "";
+      body << "  <set name=\"" << r.names[i] << "\" value=\"" << num(r.values[i], 6)
+           << (unit.empty() ? "" : " " + unit) << "\"/>\n";
+    }
   }
   body << "</traction>\n";
   return body.str();
@@ -111,7 +118,9 @@ std::string calibrated_model_xml(const std::string& name, const CalibrationProbl
 
 std::string write_calibration_report(const std::string& dir, const CalibrationProblem& pb,
                                      const CalibrationResult& r, const CalibrationRunInfo& info) {
-  write_file_atomic(dir + "/calibration.json", calibration_json(pb, r, info).dump(2) + "\n");
+  auto j = calibration_json(pb, r, info);
+  j["provenance"] = provenance_json(Model::compile(r.fitted).get());  // the fingerprint of the fitted model
+  write_file_atomic(dir + "/calibration.json", j.dump(2) + "\n");
   std::ostringstream csv;
   csv << "device,side,segment,angle_deg,measured_mm,before_mm,after_mm\n";
   for (std::size_t i = 0; i < pb.points.size(); ++i) {

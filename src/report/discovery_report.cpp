@@ -8,6 +8,7 @@
 
 #include "report/atomic_file.hpp"
 #include "report/discovery_sections.hpp"
+#include "report/provenance.hpp"
 #include "report/report_format.hpp"
 #include "report/svg_plot.hpp"
 
@@ -54,6 +55,7 @@ nlohmann::ordered_json discovery_json(const DiscoveryResult& r, const DiscoveryR
   j["protocol"] = info.protocol;
   j["noise_mm"] = r.noise_mm;
   j["seed"] = r.seed;
+  j["dispersion_estimated"] = r.estimated_dispersion;
   j["n"] = r.n;
   auto named = nlohmann::ordered_json::array();
   for (const auto& e : r.named) {
@@ -173,7 +175,9 @@ std::string write_discovery_report(const DiscoveryResult& r, const DiscoveryRepo
       }
     write_file_atomic(out + "/candidates.csv", k.str());
   }
-  const auto js = discovery_json(r, info);
+  auto js = discovery_json(r, info);
+  js["provenance"] =
+      provenance_json(Model::compile(r.final_spec).get());  // the fingerprint of the final model
   write_file_atomic(out + "/summary.json", js.dump(2) + "\n");
 
   // ---- figures -------------------------------------------------------------------
@@ -340,9 +344,11 @@ std::string write_discovery_report(const DiscoveryResult& r, const DiscoveryRepo
         "simulations (one parameter: a root-find of the effect's amplitude; several: Gauss–Newton with "
         "Broyden "
         "secant steps), the others linearised; naming by the boundary-corrected LRT "
-        "(½χ²₀+½χ²₁) with Holm's correction and ΔAICc ≥ 2, on a quasi-likelihood scale φ = max(1, χ²/df) of "
-        "the best "
-        "fit; linearised parametric bootstrap; profile-likelihood intervals from real simulations.\n";
+        "(½χ²₀+½χ²₁) with Holm's correction and ΔAICc ≥ 2, "
+     << (r.estimated_dispersion ? "on a quasi-likelihood scale φ = max(1, χ²/df) of the best fit"
+                                : "with the sigmas taken as known (φ = 1, `--known-noise`; the held-out rule "
+                                  "guards against over-fitting)")
+     << "; linearised parametric bootstrap; profile-likelihood intervals from real simulations.\n";
   const std::string path = out + "/report.md";
   write_file_atomic(path, md.str());
   return path;

@@ -1,6 +1,7 @@
 // Where a result came from: the tool's version and git commit, the engines'
 // versions, the build type, the date, the model's fingerprint and the command
-// line. Written into every summary.json, results.json and report
+// line. Written into every summary.json (run, discover), results.json,
+// calibration.json, findings.json and report
 // (docs/user-guide.md, "Provenance").
 #pragma once
 #include <nlohmann/json.hpp>

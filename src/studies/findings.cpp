@@ -380,7 +380,9 @@ void write_findings_report(const FindingsOptions& o, const FindingsResult& out) 
      << "## How this was made\n\n```\n"
      << (o.command_line.empty() ? "(library call)" : o.command_line) << "\n```\n\n"
      << provenance_markdown() << "\n\nAll numbers: `findings.json`.\n";
-  write_file_atomic(o.out + "/findings.json", findings_json(out).dump(2) + "\n");
+  auto j = findings_json(out);
+  j["provenance"] = provenance_json();
+  write_file_atomic(o.out + "/findings.json", j.dump(2) + "\n");
   write_file_atomic(o.out + "/report.md", md.str());
 }
 

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "traction/analysis/discrepancy.hpp"
+#include "traction/analysis/effects.hpp"
 #include "traction/parse/model_io.hpp"
 #include "traction/parse/model_writer.hpp"
 
@@ -48,10 +49,12 @@ std::vector<double> off_neutral(const Effect& e) {
 }  // namespace
 
 TEST(ModelWriter, EveryEffectRoundTripsThroughADerivedFile) {
+  std::vector<EffectPtr> effects = effect_registry().all();  // the built-in and the physiology candidates
+  for (const auto& e : physiology_effects()) effects.push_back(e);
   for (const char* model : {"model1-ch5", "model2"}) {
     const ModelSpec base = load_model_spec(model);
     int written = 0;
-    for (const auto& e : effect_registry().all()) {
+    for (const auto& e : effects) {
       if (!e->applicable(base).empty()) continue;
       ModelSpec changed = base;
       apply_effect(changed, *e, off_neutral(*e));
@@ -65,7 +68,7 @@ TEST(ModelWriter, EveryEffectRoundTripsThroughADerivedFile) {
       EXPECT_EQ(xml.find("-- with"), std::string::npos);  // no "--" inside a comment
       ++written;
     }
-    EXPECT_GE(written, 7) << model;
+    EXPECT_GE(written, 14) << model;
   }
 }
 

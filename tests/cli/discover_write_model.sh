@@ -50,4 +50,15 @@ out="$("$exe" discover --base model1-ch5 --data "$work/null.csv" --noise-mm 0.05
   --effects posterior_ligaments --bootstrap 0 --out "$work/null" --write-model "$work/null.xml" 2>/dev/null)" ||
   fail "discover (null) failed: $out"
 has "$(cat "$work/null.xml")" "nothing was named" "the null model"
+
+# --known-noise needs measured sigmas and the held-out rule: a usage error (2) before any simulation.
+rc=0
+err="$("$exe" discover --base model1-ch5 --data "$work/null.csv" --known-noise --out "$work/kn" 2>&1)" || rc=$?
+[ "$rc" -eq 2 ] || fail "discover --known-noise without --noise-from-data: exit $rc, expected 2: $err"
+has "$err" "--noise-from-data" "the --known-noise error"
+[ ! -e "$work/kn" ] || fail "discover --known-noise wrote $work/kn before refusing"
+# --library names a candidate library; an unknown one is a usage error.
+rc=0
+err="$("$exe" discover --base model1-ch5 --data "$work/null.csv" --library nonsense --out "$work/kn" 2>&1)" || rc=$?
+[ "$rc" -eq 2 ] || fail "discover --library nonsense: exit $rc, expected 2: $err"
 echo "OK"

@@ -186,6 +186,49 @@ TEST_F(Loads, ToneIsAPureCoupleMinusKTimesTheRelativeAngle) {
   EXPECT_NEAR(w[a].force.norm(), 0.0, 1e-12);
 }
 
+TEST(ToneTorque, OneSidedActsOnlyOnItsSideAndNeverPullsPastRest) {
+  Model::Tone t{0, 1, 3.0, 0.4, 0.0, ToneSide::both};
+  // Two-sided: the spring-damper everywhere.
+  EXPECT_DOUBLE_EQ(tone_torque(t, 0.07, 0.4), -3.0 * 0.07 - 0.4 * 0.4);
+  EXPECT_DOUBLE_EQ(tone_torque(t, -0.07, 0.0), 3.0 * 0.07);
+  t.resists = ToneSide::extension;
+  EXPECT_DOUBLE_EQ(tone_torque(t, 0.07, 0.4), -3.0 * 0.07 - 0.4 * 0.4);   // extended, extending further
+  EXPECT_DOUBLE_EQ(tone_torque(t, 0.07, -0.1), -3.0 * 0.07 + 0.4 * 0.1);  // extended, coming back slowly
+  EXPECT_DOUBLE_EQ(tone_torque(t, 0.07, -2.0), 0.0);  // coming back fast: the damper would pull, it does not
+  EXPECT_DOUBLE_EQ(tone_torque(t, -0.07, 0.4), 0.0);  // flexed: no tone
+  EXPECT_DOUBLE_EQ(tone_torque(t, -0.07, -0.4), 0.0);
+  EXPECT_DOUBLE_EQ(tone_torque(t, 0.0, 1.0), 0.0);  // at the rest angle
+  t.resists = ToneSide::flexion;                    // the mirror image
+  EXPECT_DOUBLE_EQ(tone_torque(t, -0.07, -0.4), 3.0 * 0.07 + 0.4 * 0.4);
+  EXPECT_DOUBLE_EQ(tone_torque(t, -0.07, 2.0), 0.0);
+  EXPECT_DOUBLE_EQ(tone_torque(t, 0.07, 0.0), 0.0);
+}
+
+TEST_F(Loads, OneSidedToneIsTheSameCouplePathOnlyWhenEngaged) {
+  ModelSpec spec = test::chain_spec();
+  ToneSpec t;
+  t.name = "support";
+  t.body = "head";
+  t.reference = "a";
+  t.stiffness = 3.0;
+  t.damping = 0.4;
+  t.resists = ToneSide::extension;
+  spec.tones.push_back(t);
+  const ModelPtr mm = Model::compile(spec);
+  ForceModel f(mm, scene);
+  const int head = mm->body_index("head");
+  for (double dtheta : {0.07, -0.07}) {
+    SimState s = at_rest(scene);
+    s.bodies[head].pose.theta += dtheta;
+    LoadSet ls = f.evaluate(s);
+    ls.dofs.clear();
+    ls.lines.clear();
+    const auto w = ls.wrenches(*mm, s);
+    EXPECT_NEAR(w[head].torque, dtheta > 0 ? -3.0 * dtheta : 0.0, 1e-12) << dtheta;
+    EXPECT_EQ(ls.points.size(), dtheta > 0 ? 4u : 0u) << dtheta;
+  }
+}
+
 TEST_F(Loads, PhysiologyLoadsAreInternal) {
   const ModelPtr mm = chain_with_physiology(80, 0.7, 2.0, 0.3, 0.0);
   ForceModel f(mm, scene);

@@ -245,6 +245,31 @@ TEST(ModelIo, ExtendsWithScaleAndSet) {
   EXPECT_DOUBLE_EQ(law_of<BilinearLaw>(m, "C45", Dof::axial).k_neg, 700000.0);
 }
 
+TEST(ModelIo, ToneResistsOneSideOrBoth) {
+  const auto dir = temp_dir("tone");
+  auto file = [&](const std::string& resists) {
+    write(dir / "t.xml",
+          "<traction version=\"1\" name=\"t\">\n"
+          "  <extends model=\"model2\"/>\n"
+          "  <tone name=\"head_tone\" body=\"C0\" reference=\"trunk\" stiffness=\"1 Nm/deg\" "
+          "damping=\"0.2 Nm.s/deg\"" +
+              resists +
+              "/>\n"
+              "</traction>\n");
+    return (dir / "t.xml").string();
+  };
+  Diagnostics d;
+  EXPECT_EQ(read_model_file(file(""), d).tones.at(0).resists, ToneSide::both);
+  EXPECT_EQ(read_model_file(file(" resists=\"extension\""), d).tones.at(0).resists, ToneSide::extension);
+  EXPECT_EQ(read_model_file(file(" resists=\"flexion\""), d).tones.at(0).resists, ToneSide::flexion);
+  ASSERT_FALSE(d.has_errors()) << d.str();
+  const Diagnostics bad = validate_file(file(" resists=\"sideways\""));
+  ASSERT_TRUE(bad.has_errors());
+  EXPECT_NE(bad.str().find("t.xml:3"), std::string::npos) << bad.str();
+  EXPECT_NE(bad.str().find("sideways"), std::string::npos) << bad.str();
+  EXPECT_NE(bad.str().find("extension"), std::string::npos) << bad.str();
+}
+
 TEST(ModelIo, ExtendsCycleIsReported) {
   const auto dir = temp_dir("cycle");
   write(dir / "a.xml", "<traction version=\"1\" name=\"a\">\n  <extends model=\"b\"/>\n</traction>\n");

@@ -138,16 +138,12 @@ TEST(PhysiologyEffects, NeutralIsTheBaseBitForBit) {
   }
 }
 
-class HiddenPhysiology : public ::testing::TestWithParam<Hidden> {};
-
-// Disabled: a known failure, not a passing test. Measured on the merged tree
-// (ODE, quick protocol): follower_preload, head_support and halter_pretension
-// (and others of the nine) are not named or not recovered within their
-// tolerances; the candidates need distinct signatures or more data (forces,
-// angles) first. Run with --gtest_also_run_disabled_tests.
-TEST_P(HiddenPhysiology, DISABLED_IsNamedAndRecovered) {
-  REQUIRE_ODE();
-  const Hidden h = GetParam();
+namespace {
+// Zero-noise synthetic data from model2-calibrated with the effect hidden at
+// `values`, screened against the effect and two physically close rivals: the
+// effect must be named, its first value recovered within the tolerance, and
+// the RMSE at least halved.
+void named_and_recovered(const Hidden& h) {
   const auto pts = synth(h.effect, h.values);
   DiscoveryOptions o;
   o.predict = quick();
@@ -164,17 +160,44 @@ TEST_P(HiddenPhysiology, DISABLED_IsNamedAndRecovered) {
   EXPECT_NEAR(r.named[0].values[0], h.values[0], h.tolerance);
   EXPECT_LT(r.rmse_after.overall, 0.5 * r.rmse_before.overall);
 }
+std::string effect_name(const ::testing::TestParamInfo<Hidden>& i) { return i.param.effect; }
+}  // namespace
+
+class HiddenPhysiology : public ::testing::TestWithParam<Hidden> {};
+class HiddenPhysiologyKnownFailure : public ::testing::TestWithParam<Hidden> {};
+
+TEST_P(HiddenPhysiology, IsNamedAndRecovered) {
+  REQUIRE_ODE();
+  named_and_recovered(GetParam());
+}
+
+// Disabled: known failures, not passing tests (run with
+// --gtest_also_run_disabled_tests). Measured 2026-12-16 (ODE, quick protocol):
+// - head_support is named, but its stiffness comes back 0.45 for 1.0 N.m/deg:
+//   the one-sided tone only has to stop the settling sag, and any stiffness
+//   that does gives nearly the same changes (the value is not identifiable);
+// - halter_pretension is named head_support: both hold the head while it
+//   settles (signature cosine 0.96-0.98 on the real data);
+// - follower_preload is recovered 28.8 for 120 N.
+TEST_P(HiddenPhysiologyKnownFailure, DISABLED_IsNamedAndRecovered) {
+  REQUIRE_ODE();
+  named_and_recovered(GetParam());
+}
 
 INSTANTIATE_TEST_SUITE_P(
     EveryPhysiologyEffect, HiddenPhysiology,
     ::testing::Values(
-        Hidden{"follower_preload", {120.0}, 25.0, {"co_contraction", "compression_stiffness"}},
         Hidden{"co_contraction", {0.6}, 0.1, {"follower_preload", "disc_stiffness_scale"}},
-        Hidden{"head_support", {1.0}, 0.3, {"halter_pretension", "rotational_scale"}},
-        Hidden{"halter_pretension", {20.0}, 5.0, {"head_support", "follower_preload"}},
         Hidden{"occiput_position", {10.0, 0.0}, 4.0, {"halter_split", "ap_cor_shift"}},
         Hidden{"ligament_slack", {1.0}, 0.3, {"posterior_ligaments", "rotational_scale"}},
         Hidden{"hip_range", {0.4}, 0.1, {"hip_stiffness", "halter_split"}},
         Hidden{"ap_cor_shift", {3.0}, 1.0, {"cor_shift", "halter_split"}},
         Hidden{"rotational_scale", {1.6}, 0.25, {"disc_stiffness_scale", "compression_stiffness"}}),
-    [](const auto& test_info) { return std::string(test_info.param.effect); });
+    effect_name);
+
+INSTANTIATE_TEST_SUITE_P(
+    PhysiologyEffectsNotYetRecovered, HiddenPhysiologyKnownFailure,
+    ::testing::Values(Hidden{"follower_preload", {120.0}, 25.0, {"co_contraction", "compression_stiffness"}},
+                      Hidden{"head_support", {1.0}, 0.3, {"halter_pretension", "rotational_scale"}},
+                      Hidden{"halter_pretension", {20.0}, 5.0, {"head_support", "follower_preload"}}),
+    effect_name);

@@ -66,7 +66,13 @@ struct DiscoveryOptions {
   std::string sigma_rule;       ///< how the points' sigmas were set, in words (for the report)
   double alpha = 0.05;          ///< family-wise level of the naming test
   double min_delta_aicc = 2.0;  ///< lead over the runner-up needed to name
-  double cosine_flag = 0.95;    ///< signature cosines above this: indistinguishable
+  /// Scale χ² by the dispersion φ = max(1, χ²_best / df_best) (quasi-likelihood;
+  /// the default). False: the points' sigmas are taken as known (φ = 1), as
+  /// when they are the subjects' measured spread (--noise-from-data); then a
+  /// systematic misfit no longer dilutes every later test, and the held-out
+  /// rule is what guards against over-fitting (docs/discovery.md).
+  bool estimate_dispersion = true;
+  double cosine_flag = 0.95;  ///< signature cosines above this: indistinguishable
   int max_effects = 3;
   int refine_top = 4;           ///< candidates refined with real evaluations per round
   int fit_evaluations = 5;      ///< real evaluations per refined fit
@@ -162,6 +168,7 @@ struct DiscoveryResult {
   std::vector<FitPoint> points;
   double noise_mm = 0.0;
   std::string sigma_rule;  ///< how the per-value sigmas were set, in words (empty: noise_mm for all)
+  bool estimated_dispersion = true;  ///< options.estimate_dispersion (false: sigmas known, φ = 1)
   std::uint64_t seed = 0;
   std::vector<std::string> recalibrated;  ///< base free parameters
   std::vector<double> recalibrated_values;

@@ -45,6 +45,12 @@ struct LoadSet {
   std::vector<Wrench> wrenches(const Model& m, const SimState& s) const;
 };
 
+/// A postural tone's couple on its body, N.m, at the departure d (rad) from its
+/// rest angle and the relative angular velocity w (rad/s); -tau acts on the
+/// reference. Two-sided: -k d - c w; one-sided it acts only on the resisted
+/// side and never pulls past the rest angle (docs/theory.md "Postural tone").
+double tone_torque(const Model::Tone& t, double d, double w);
+
 /// Contact state of one contact point (for reporting).
 struct ContactState {
   bool touching = false;

@@ -135,16 +135,30 @@ struct MuscleSpec {
   SourceLoc loc;
 };
 
+/// Which way a postural tone resists a departure d = theta_body - theta_ref - rest
+/// (theta counter-clockwise in the sagittal plane: + is extension of the head).
+enum class ToneSide {
+  both,       ///< a two-sided spring-damper
+  extension,  ///< only d > 0 (the head sagging back): the flexors' tone, a head support
+  flexion,    ///< only d < 0
+};
+/// "both", "extension", "flexion".
+const char* tone_side_name(ToneSide s);
+
 /// Postural tone: a rotational spring-damper that holds a body's
 /// angle relative to a reference body at a rest angle,
-///   tau = -k (theta_body - theta_ref - rest) - c (omega_body - omega_ref)
-/// applied as equal and opposite couples. docs/theory.md "Postural tone".
+///   tau = -k d - c w,   d = theta_body - theta_ref - rest,  w = omega_body - omega_ref
+/// applied as equal and opposite couples. One-sided (`resists`): it acts only
+/// while d is on the resisted side, and only ever pushes back towards the rest
+/// angle (tau = min(0, -k d - c w) for d > 0 when it resists extension, like a
+/// contact's normal force). docs/theory.md "Postural tone".
 struct ToneSpec {
   std::string name;
   std::string body, reference;  ///< the held body (head) and what it is held to (trunk)
   double stiffness = 0.0;       ///< Nm/rad, >= 0 (0: no tone)
   double damping = 0.0;         ///< Nm.s/rad, >= 0
   double rest = 0.0;            ///< rad: relative angle held (0 = the reference pose)
+  ToneSide resists = ToneSide::both;
   SourceLoc loc;
 };
 
@@ -270,6 +284,7 @@ class Model {
   struct Tone {
     int body, reference;
     double k, c, rest;
+    ToneSide resists;
   };
   const std::vector<Tone>& tones() const { return tones_; }
   int halter_body() const { return halter_body_; }

@@ -39,6 +39,7 @@ DiscoveryResult start_result(const ModelSpec& base, const std::vector<FitPoint>&
     if (!(o.noise_mm > 0)) throw std::invalid_argument("discover: the noise (noise_mm) must be > 0");
     for (auto& p : R.points) p.sigma = o.noise_mm * 1e-3;
   }
+  R.estimated_dispersion = o.estimate_dispersion;
   return R;
 }
 

@@ -10,6 +10,7 @@ NamingRule naming_rule(const DiscoveryOptions& o) {
   NamingRule r;
   r.alpha = o.alpha;
   r.min_delta_aicc = o.min_delta_aicc;
+  r.estimate_dispersion = o.estimate_dispersion;
   return r;
 }
 
