@@ -1,6 +1,9 @@
 // The fuzz targets' one helper: the input as a file in a private temporary
 // directory (the readers take paths; <extends> resolves next to the file, so
-// the directory holds nothing else).
+// the directory holds nothing else). The previous input is unlinked, not
+// truncated: on ext4 (auto_da_alloc) truncating a file that holds data and
+// rewriting it forces the data to disk on close, about 3.4 ms per input, which
+// capped the file-based targets at ~300 inputs/s; a fresh file costs ~30 us.
 #pragma once
 #include <unistd.h>
 
@@ -19,7 +22,8 @@ inline std::string input_file(const uint8_t* data, size_t size, const char* ext)
     return t;
   }();
   const std::string path = dir + "/input" + ext;
-  std::ofstream(path, std::ios::binary | std::ios::trunc)
+  ::unlink(path.c_str());
+  std::ofstream(path, std::ios::binary)
       .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
   return path;
 }

@@ -3,8 +3,6 @@
 #include "traction/parse/model_io.hpp"
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "model_io_xml.hpp"
 
@@ -18,18 +16,11 @@ std::string canonical(const std::string& path) {
   return ec ? path : p.string();
 }
 
-std::string file_text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void read_robot(const XmlContext& ctx, const tinyxml2::XMLElement* robot, const std::string& path,
+void read_robot(const XmlContext& ctx, const tinyxml2::XMLElement* robot, const std::string& text,
                 ModelSpec& spec, ReadState& st, const LoadOptions& opt) {
   spec.name = robot->Attribute("name") ? robot->Attribute("name") : "";
   spec.loc = ctx.loc(robot);
-  read_urdf_part(ctx, robot, file_text(path), spec);
+  read_urdf_part(ctx, robot, text, spec);
   check_children(ctx, robot, "robot '" + spec.name + "'",
                  {"link", "joint", "material", "traction", "gazebo", "transmission"});
   const auto* t = robot->FirstChildElement("traction");
@@ -66,11 +57,12 @@ ModelSpec read_model_with_state(const std::string& path, Diagnostics& diags, con
   st.extends_stack.push_back(key);
   const XmlContext ctx{path, &diags, opt.strict};
   tinyxml2::XMLDocument doc;
-  if (load_xml(ctx, doc, path)) {
+  std::string text;  // the file's bytes, read once (urdfdom parses the URDF part from them)
+  if (load_xml(ctx, doc, path, &text)) {
     const auto* root = doc.RootElement();
     const std::string r = root->Name();
     if (r == "robot")
-      read_robot(ctx, root, path, spec, st, opt);
+      read_robot(ctx, root, text, spec, st, opt);
     else if (r == "traction")
       read_traction_element(ctx, root, true, spec, st, opt);
     else

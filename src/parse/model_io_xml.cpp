@@ -6,7 +6,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <sstream>
 
 namespace traction::io {
@@ -231,18 +230,19 @@ int line_at(const std::string& t, std::size_t pos) {
 /// An entity reference other than XML's five and character references: XML
 /// needs a DTD to define it, and tinyxml2 would keep it as text.
 std::optional<std::pair<std::size_t, std::string>> undefined_entity(const std::string& t) {
-  for (std::size_t i = 0; i < t.size(); ++i) {
-    if (t.compare(i, 4, "<!--") == 0) {  // comments and CDATA hold text, not references
-      i = t.find("-->", i + 4);
-      if (i == std::string::npos) return std::nullopt;
+  // Only '<' and '&' matter: jump between them (a compare at every byte was
+  // a tenth of reading a model).
+  for (std::size_t i = t.find_first_of("<&"); i < t.size(); i = t.find_first_of("<&", i + 1)) {
+    if (t[i] == '<') {
+      if (t.compare(i, 4, "<!--") == 0) {  // comments and CDATA hold text, not references
+        i = t.find("-->", i + 4);
+        if (i == std::string::npos) return std::nullopt;
+      } else if (t.compare(i, 9, "<![CDATA[") == 0) {
+        i = t.find("]]>", i + 9);
+        if (i == std::string::npos) return std::nullopt;
+      }
       continue;
     }
-    if (t.compare(i, 9, "<![CDATA[") == 0) {
-      i = t.find("]]>", i + 9);
-      if (i == std::string::npos) return std::nullopt;
-      continue;
-    }
-    if (t[i] != '&') continue;
     const std::size_t semi = t.find(';', i);
     const std::string name = semi == std::string::npos || semi - i > 32 ? "" : t.substr(i + 1, semi - i - 1);
     if (name == "amp" || name == "lt" || name == "gt" || name == "quot" || name == "apos") continue;
@@ -283,7 +283,8 @@ std::string xml_error_text(tinyxml2::XMLError e) {
 
 }  // namespace
 
-bool load_xml(const XmlContext& ctx, tinyxml2::XMLDocument& doc, const std::string& path) {
+bool load_xml(const XmlContext& ctx, tinyxml2::XMLDocument& doc, const std::string& path,
+              std::string* text_out) {
   std::error_code ec;
   const auto size = std::filesystem::file_size(path, ec);
   std::ifstream in(path, std::ios::binary);
@@ -297,7 +298,12 @@ bool load_xml(const XmlContext& ctx, tinyxml2::XMLDocument& doc, const std::stri
                          std::to_string(kMaxFileBytes) + " are read");
     return false;
   }
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string text;
+  {
+    std::ostringstream buf;  // one block read, not a character at a time
+    buf << in.rdbuf();
+    text = buf.str();
+  }
   if (text.size() > kMaxFileBytes) {
     ctx.diags->error({ctx.file, 0}, "", "the file has more than " + std::to_string(kMaxFileBytes) + " bytes");
     return false;
@@ -354,6 +360,7 @@ bool load_xml(const XmlContext& ctx, tinyxml2::XMLDocument& doc, const std::stri
     }
     for (const auto* c = e->LastChildElement(); c; c = c->PreviousSiblingElement()) todo.push_back(c);
   }
+  if (text_out) *text_out = std::move(text);
   return true;
 }
 

@@ -88,7 +88,10 @@ void check_children(const XmlContext& ctx, const tinyxml2::XMLElement* e, const 
 void check_version(Attrs& a);
 
 /// Loads `path` into `doc`; reports a malformed file (with its line) and returns false.
-bool load_xml(const XmlContext& ctx, tinyxml2::XMLDocument& doc, const std::string& path);
+/// The file is read once: `text`, if given, receives its bytes (the URDF part
+/// is parsed again from them by urdfdom, without reading the file again).
+bool load_xml(const XmlContext& ctx, tinyxml2::XMLDocument& doc, const std::string& path,
+              std::string* text = nullptr);
 
 // ---- the model reader's pieces ---------------------------------------------
 
