@@ -225,8 +225,18 @@ ParsedQuantity parse_quantity(const std::string& text, Dimension dim) {
   // from_chars rejects a leading '+', which people write ("+1.5 mm").
   const char* first = t.data() + (t.front() == '+' && t.size() > 1 && t[1] != '-' ? 1 : 0);
   const auto [end, ec] = std::from_chars(first, t.data() + t.size(), v);
+  if (ec == std::errc::result_out_of_range) {
+    r.error = quoted(t) + ": the number is beyond the range of a double (about 1e-308 to 1e308)";
+    return r;
+  }
   if (ec != std::errc() || end == first) {
     r.error = quoted(t) + " does not start with a number";
+    return r;
+  }
+  // from_chars reads "inf", "infinity" and "nan": no quantity of a model is
+  // infinite or undefined, so they are refused here, where the text is known.
+  if (!std::isfinite(v)) {
+    r.error = quoted(t) + " is not a finite number; expected " + expected(dim);
     return r;
   }
   const std::string_view unit = trim(std::string_view(end, t.data() + t.size() - end));
@@ -249,6 +259,8 @@ ParsedQuantity parse_quantity(const std::string& text, Dimension dim) {
     return r;
   }
   r.si = v * u->to_si;
+  if (!std::isfinite(r.si))
+    r.error = quoted(t) + " is beyond the range of a double in SI units (" + si_unit(dim) + ")";
   return r;
 }
 

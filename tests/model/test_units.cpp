@@ -2,8 +2,6 @@
 // the errors for a missing, unknown or wrong unit.
 #include <gtest/gtest.h>
 
-#include <cmath>
-
 #include "traction/model/units.hpp"
 
 using namespace traction;
@@ -79,9 +77,21 @@ TEST(Units, UnknownAndWrongUnitsAreErrors) {
   EXPECT_NE(err("1.5 mm extra", Dimension::length), "");
 }
 
-TEST(Units, NonFiniteValuesParseSoValidationCanNameThem) {
-  EXPECT_TRUE(std::isnan(si("nan N/mm", Dimension::lin_stiffness)));
-  EXPECT_TRUE(std::isinf(si("inf kg", Dimension::mass)));
+// No quantity of a model is infinite or undefined: "inf", "infinity" and
+// "nan" (which from_chars reads) are refused with the text and what was
+// expected, as are literals and unit conversions beyond a double's range.
+TEST(Units, NonFiniteValuesAreRefused) {
+  const std::string inf = err("inf kg", Dimension::mass);
+  EXPECT_NE(inf.find("'inf kg' is not a finite number; expected a mass (e.g. kg)"), std::string::npos) << inf;
+  for (const char* t : {"-inf kg", "infinity kg", "+inf kg", "INF kg"})
+    EXPECT_NE(err(t, Dimension::mass).find("is not a finite number"), std::string::npos) << t;
+  EXPECT_NE(err("nan N/mm", Dimension::lin_stiffness).find("'nan N/mm' is not a finite number"),
+            std::string::npos);
+  EXPECT_NE(err("inf", Dimension::dimensionless).find("is not a finite number"), std::string::npos);
+  EXPECT_NE(err("1e400 kg", Dimension::mass).find("beyond the range of a double"), std::string::npos);
+  const std::string over = err("1e308 N/mm", Dimension::lin_stiffness);  // 1e311 N/m
+  EXPECT_NE(over.find("beyond the range of a double in SI units (N/m)"), std::string::npos) << over;
+  EXPECT_DOUBLE_EQ(si("1e300 N/m", Dimension::lin_stiffness), 1e300);  // large but finite: plausibility's job
 }
 
 TEST(Units, FormatInDisplayUnits) {

@@ -127,10 +127,18 @@ TEST(Validation, NegativeCompressionStiffness) {
   EXPECT_EQ(d.error_count(), 1u) << d.str();  // no follow-on errors
 }
 
+// Refused where the text is read (units.cpp), with the text and the expected
+// dimension, and nothing else follows from it.
 TEST(Validation, NonFiniteStiffness) {
-  Variant v("nan-stiffness");
-  const int line = v.replace("k=\"10 Nm/rad\"", "k=\"nan Nm/rad\"");
-  expect_diag(v.validate(), v.path(), line, "joint 'hip'", "stiffness (k) must be > 0");
+  for (const char* value : {"nan", "inf", "-inf"}) {
+    Variant v(std::string(value) + "-stiffness");
+    const int line = v.replace("k=\"10 Nm/rad\"", "k=\"" + std::string(value) + " Nm/rad\"");
+    const Diagnostics d = v.validate();
+    expect_diag(d, v.path(), line, "joint 'hip'",
+                "attribute 'k': '" + std::string(value) +
+                    " Nm/rad' is not a finite number; expected a rotational stiffness (e.g. Nm/deg)");
+    EXPECT_EQ(d.error_count(), 1u) << d.str();
+  }
 }
 
 TEST(Validation, NegativeDamping) {

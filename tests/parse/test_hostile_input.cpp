@@ -86,6 +86,30 @@ TEST(HostileInput, ExtendsChainDeeperThanTheLimitIsAnError) {
   EXPECT_TRUE(has_error(d, "more than 64 levels deep")) << d.str().substr(0, 2000);
 }
 
+// ... and a chain at the limit loads: 63 derived files over model1 (64 files,
+// the deepest read at depth 64) compile to model1 with every level's change;
+// one more level is refused, naming the limit.
+TEST(HostileInput, ExtendsChainAtTheLimitLoads) {
+  const auto chain = [](const std::string& prefix, int n) {
+    for (int i = 0; i < n; ++i)
+      write(prefix + std::to_string(i) + ".xml",
+            "<traction version=\"1\" name=\"" + prefix + std::to_string(i) + "\"><extends model=\"" +
+                (i + 1 < n ? prefix + std::to_string(i + 1) : std::string("model1")) +
+                "\"/><parameter name=\"p" + std::to_string(i) + "\" value=\"" + std::to_string(i) +
+                "\"/></traction>");
+    return (dir() / (prefix + "0.xml")).string();
+  };
+  const std::string top = chain("ok", 63);
+  const Diagnostics d = check(top);
+  EXPECT_FALSE(d.has_errors()) << errors_of(d);
+  const ModelPtr m = load_model(top);
+  EXPECT_EQ(m->name(), "ok0");
+  EXPECT_EQ(m->spec().bodies.size(), load_model("model1")->spec().bodies.size());
+  EXPECT_EQ(m->spec().parameters.size(), load_model("model1")->spec().parameters.size() + 63);
+  const Diagnostics over = check(chain("over", 64));
+  EXPECT_TRUE(has_error(over, "more than 64 levels deep")) << errors_of(over);
+}
+
 // 2. Absurd but finite geometry is refused at load, with the range.
 TEST(HostileInput, AnchorShiftBeyondTheRangeIsAnError) {
   const auto d = check(write("shift.xml", derived("<joint name=\"C56\" anchor_shift=\"1e300 0 mm\"/>")));
@@ -226,6 +250,60 @@ TEST(HostileInput, PlausibilityTableIsInEnumOrder) {
       << plausibility_error(Quantity::time_step, 1e-300);
   EXPECT_EQ(plausibility_error(Quantity::time_step, 1.0 / 360), "");
   EXPECT_NE(plausibility_warning(Quantity::body_mass, 0.005), "");
+}
+
+// Near the physical range: a value just inside it loads with a warning that
+// names the value, the usual band and the accepted range; just outside it is
+// an error. (anchor shift: usual 30 mm, accepted 100 mm; body mass: usual from
+// 0.01 kg, accepted from 0.001 kg; device force: usual 500 N, accepted 2000 N.)
+TEST(HostileInput, NearTheRangeIsAWarningNotAnError) {
+  const auto warnings_of = [](const Diagnostics& d) {
+    std::string s;
+    for (const auto& i : d.items())
+      if (i.severity == Severity::warning && i.message.find("is unusual") != std::string::npos)
+        s += i.str() + "\n";
+    return s;
+  };
+  const auto shift =
+      check(write("near_shift.xml", derived("<joint name=\"C56\" anchor_shift=\"99 0 mm\"/>")));
+  EXPECT_FALSE(shift.has_errors()) << errors_of(shift);
+  EXPECT_NE(
+      warnings_of(shift).find("near_shift.xml:1: warning: joint 'C56': attribute 'anchor_shift' (anchor "
+                              "shift): 99 mm is unusual (usual range [-30, 30] mm, accepted [-100, 100] mm)"),
+      std::string::npos)
+      << shift.str();
+  const auto over =
+      check(write("over_shift.xml", derived("<joint name=\"C56\" anchor_shift=\"101 0 mm\"/>")));
+  EXPECT_TRUE(has_error(over, "101 mm is outside the accepted range [-100, 100] mm")) << over.str();
+
+  std::ifstream model1(fs::path(TRACTION_SOURCE_MODELS_DIR) / "model1.urdf");
+  std::stringstream m1;
+  m1 << model1.rdbuf();
+  std::string u = m1.str();
+  u.replace(u.find("<mass value=\"1.98\"/>"), 20, "<mass value=\"0.002\"/>");
+  const auto light = check(write("near_mass.urdf", u));
+  EXPECT_FALSE(light.has_errors()) << errors_of(light);
+  EXPECT_NE(warnings_of(light).find("mass (body mass): 0.002 kg is unusual (usual range [0.01, 200] kg"),
+            std::string::npos)
+      << light.str();
+
+  std::ifstream in(fs::path(TRACTION_SOURCE_MODELS_DIR) / "devices" / "inclined.xml");
+  std::stringstream s;
+  s << in.rdbuf();
+  std::string t = s.str();
+  const auto at = t.find("force_max=\"");
+  ASSERT_NE(at, std::string::npos);
+  t.replace(at, t.find('"', at + 11) + 1 - at, "force_max=\"1990 N\"");
+  const auto dev = check(write("near_force.xml", t));
+  EXPECT_FALSE(dev.has_errors()) << errors_of(dev);
+  EXPECT_NE(warnings_of(dev).find("force_max (traction force): 1990 N is unusual (usual range [0, 500] N"),
+            std::string::npos)
+      << dev.str();
+  // The table's boundaries: the accepted bound itself is a warning, beyond it an error.
+  EXPECT_EQ(plausibility_error(Quantity::anchor_shift, 0.1), "");
+  EXPECT_NE(plausibility_warning(Quantity::anchor_shift, 0.1), "");
+  EXPECT_NE(plausibility_error(Quantity::anchor_shift, 0.1000001), "");
+  EXPECT_EQ(plausibility_warning(Quantity::anchor_shift, 0.1000001), "");  // an error, not also a warning
 }
 
 // The shipped models and devices are inside every range, without warnings
