@@ -173,6 +173,7 @@ CalibrationResult calibrate(const CalibrationProblem& pb, const CalibrationOptio
   const std::size_t np = pb.free.size(), n = pb.points.size();
   if (np == 0) throw std::invalid_argument("calibrate: no free parameters");
   if (n < np) throw std::invalid_argument("calibrate: fewer data points than free parameters");
+  const nlopt::algorithm algorithm = algorithm_by_name(opt.algorithm);  // before the first simulation
   std::vector<Scaling> sc;
   CalibrationResult res;
   for (const auto& p : pb.free) {
@@ -198,7 +199,7 @@ CalibrationResult calibrate(const CalibrationProblem& pb, const CalibrationOptio
   res.objective_before = objective(residuals(pb.points, res.predicted_before));
   res.rmse_before = rmse(pb.points, res.predicted_before);
 
-  nlopt::opt o(algorithm_by_name(opt.algorithm), static_cast<unsigned>(np));
+  nlopt::opt o(algorithm, static_cast<unsigned>(np));
   o.set_lower_bounds(std::vector<double>(np, 0.0));
   o.set_upper_bounds(std::vector<double>(np, 1.0));
   o.set_xtol_abs(opt.x_tolerance);

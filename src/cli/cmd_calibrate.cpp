@@ -37,6 +37,27 @@ std::vector<std::string> split_list(const std::string& s) {
   return out;
 }
 
+struct Bounds {
+  std::string name;
+  double lower, upper;
+};
+
+/// --bounds NAME=LO:HI: decimal numbers with LO < HI, else OptionValueError.
+Bounds parse_bounds(const std::string& text) {
+  const auto eq = text.find('='), colon = text.find(':', eq == std::string::npos ? 0 : eq);
+  if (eq == std::string::npos || eq == 0 || colon == std::string::npos)
+    throw OptionValueError("--bounds expects NAME=LO:HI, got '" + text + "'");
+  Bounds b{text.substr(0, eq), 0, 0};
+  const std::string lo = text.substr(eq + 1, colon - eq - 1), hi = text.substr(colon + 1);
+  if (!parse_decimal(lo, b.lower) || !parse_decimal(hi, b.upper))
+    throw OptionValueError("--bounds " + b.name + ": '" + lo + ":" + hi +
+                           "' is not two decimal numbers LO:HI");
+  if (!(b.lower < b.upper))
+    throw OptionValueError("--bounds " + b.name + ": the lower bound " + lo +
+                           " is not below the upper bound " + hi);
+  return b;
+}
+
 int run(const CalibrateOptions& o, const std::string& command_line) {
   const auto t0 = std::chrono::steady_clock::now();
   CalibrationProblem pb;
@@ -48,12 +69,10 @@ int run(const CalibrateOptions& o, const std::string& command_line) {
     throw std::invalid_argument(std::string(opt) + ": '" + name + "' is not a free parameter (--free)");
   };
   for (const auto& b : o.bounds) {
-    const auto eq = b.find('='), colon = b.find(':', eq == std::string::npos ? 0 : eq);
-    if (eq == std::string::npos || colon == std::string::npos)
-      throw std::invalid_argument("--bounds expects NAME=LO:HI, got '" + b + "'");
-    FreeParameter& p = find(b.substr(0, eq), "--bounds");
-    p.lower = std::stod(b.substr(eq + 1, colon - eq - 1));
-    p.upper = std::stod(b.substr(colon + 1));
+    const Bounds bd = parse_bounds(b);
+    FreeParameter& p = find(bd.name, "--bounds");
+    p.lower = bd.lower;
+    p.upper = bd.upper;
   }
   for (const auto& s : o.starts) {
     const auto [n, v] = split_assignment(s, "--start");
@@ -117,20 +136,29 @@ void add_calibrate_command(CLI::App& app, const CommandContext& ctx) {
                 "comma-separated free parameters: rotational_scale, ligament_scale (relative, 1 = the file), "
                 "scale:GROUP, or a --set name (absolute, SI)")
       ->capture_default_str();
-  c->add_option("--bounds", o->bounds, "bounds of a free parameter, NAME=LO:HI; repeatable");
-  c->add_option("--start", o->starts, "start value of a free parameter, NAME=VALUE; repeatable");
+  c->add_option("--bounds", o->bounds, "bounds of a free parameter, NAME=LO:HI; repeatable")
+      ->check(checked_by([](const std::string& text) { parse_bounds(text); }, "NAME=LO:HI"));
+  c->add_option("--start", o->starts, "start value of a free parameter, NAME=VALUE; repeatable")
+      ->check(assignment("--start"));
   c->add_option("--data", o->data, "measured data CSV (experiment layout)")->capture_default_str();
   c->add_option("--devices", o->devices, "use only these devices' rows");
-  c->add_option("--angles", o->angles, "use only these angles' rows, deg");
+  c->add_option("--angles", o->angles, "use only these angles' rows, deg")
+      ->check(angle_deg_number("--angles"));
   c->add_flag("--include-totals", o->include_totals,
               "fit the C2-C7 totals too (they are sums of the segments)");
   c->add_option("--engine", o->engine, "physics engine")->capture_default_str();
   c->add_option("--protocol", o->protocol, "trial protocol")->capture_default_str();
-  c->add_option("--force", o->force, "traction force, N")->capture_default_str();
-  c->add_option("--jobs", o->jobs, "worker threads per evaluation")->capture_default_str();
+  c->add_option("--force", o->force, "traction force, N")
+      ->capture_default_str()
+      ->check(force_n_number("--force"));
+  c->add_option("--jobs", o->jobs, "worker threads per evaluation (0: one per core)")
+      ->capture_default_str()
+      ->check(jobs_number());
   c->add_option("--algorithm", o->algorithm, "NLopt algorithm: bobyqa, neldermead, sbplx, cobyla")
       ->capture_default_str();
-  c->add_option("--max-evals", o->max_evals, "maximum objective evaluations")->capture_default_str();
+  c->add_option("--max-evals", o->max_evals, "maximum objective evaluations")
+      ->capture_default_str()
+      ->check(whole_number("--max-evals", 1, 100000));
   c->add_option("--out", o->out, "report directory")->capture_default_str();
   c->add_option("--name", o->model_name, "name of the fitted model (default: MODEL-calibrated)");
   c->add_option("--write-model", o->write_model,

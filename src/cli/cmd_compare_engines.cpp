@@ -14,6 +14,10 @@ namespace traction::cli {
 
 namespace {
 
+/// --accuracy, --ref-accuracy: Simbody accepts (0, 0.1]; below 1e-12 its
+/// error control would take effectively forever (and cannot resolve it in double).
+constexpr double kMinAccuracy = 1e-12, kMaxAccuracy = 0.1;
+
 struct CompareOptions {
   std::vector<std::string> models{"model1", "model2"}, devices{"sitting", "inclined"}, engines;
   std::vector<double> angles{10, 20, 30, 40}, forces{148};
@@ -207,27 +211,42 @@ void add_compare_engines_command(CLI::App& app, int& rc) {
   CLI::App* c = app.add_subcommand("compare-engines", "run configurations on every built engine and compare");
   c->add_option("--models", o->models, "models")->capture_default_str();
   c->add_option("--devices", o->devices, "devices")->capture_default_str();
-  c->add_option("--angles", o->angles, "traction angles, deg")->capture_default_str();
-  c->add_option("--forces", o->forces, "traction forces, N")->capture_default_str();
+  c->add_option("--angles", o->angles, "traction angles, deg")
+      ->capture_default_str()
+      ->check(angle_deg_number("--angles"));
+  c->add_option("--forces", o->forces, "traction forces, N")
+      ->capture_default_str()
+      ->check(force_n_number("--forces"));
   c->add_option(
        "--engines", o->engines,
        "engines, comma- or space-separated (default: every built fixed-step engine, i.e. not simbody)")
       ->delimiter(',');
   c->add_option("--protocol", o->protocol, "protocol")->capture_default_str();
-  c->add_option("--tol-um", o->abs_um, "absolute tolerance, um")->capture_default_str();
-  c->add_option("--tol-rel", o->rel, "relative tolerance")->capture_default_str();
+  c->add_option("--tol-um", o->abs_um, "absolute tolerance, um")
+      ->capture_default_str()
+      ->check(decimal_number("--tol-um", 0, 1e6, "um"));
+  c->add_option("--tol-rel", o->rel, "relative tolerance")
+      ->capture_default_str()
+      ->check(decimal_number("--tol-rel", 0, 1));
   c->add_option("--rest-mm-s", o->rest_mm_s,
                 "largest body speed over the last second that counts as rest, mm/s")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(decimal_number("--rest-mm-s", 1e3 * plausible_range(Quantity::rest_speed).min,
+                             1e3 * plausible_range(Quantity::rest_speed).max, "mm/s"));
   c->add_option("--accuracy", o->accuracy,
-                "accuracy of error-controlled engines (simbody; default: TRACTION_SIMBODY_ACCURACY or 1e-6)");
+                "accuracy of error-controlled engines (simbody; default: TRACTION_SIMBODY_ACCURACY or 1e-6)")
+      ->check(decimal_number("--accuracy", kMinAccuracy, kMaxAccuracy));
   c->add_option(
       "--reference", o->reference,
       "convergence mode: the other engines at each --steps-per-s against this engine (e.g. simbody)");
-  c->add_option("--ref-accuracy", o->ref_accuracy, "the reference engine's accuracy")->capture_default_str();
+  c->add_option("--ref-accuracy", o->ref_accuracy, "the reference engine's accuracy")
+      ->capture_default_str()
+      ->check(decimal_number("--ref-accuracy", kMinAccuracy, kMaxAccuracy));
+  // 1/steps is a time step: its plausible range [1e-6, 0.1] s.
   c->add_option("--steps-per-s", o->steps_per_s,
                 "convergence mode: trial steps per second of the other engines")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(whole_number("--steps-per-s", 10, 1000000));
   c->add_flag("--json", o->json, "print JSON");
   c->callback([o, &rc] { rc = compare(*o); });
 }

@@ -70,16 +70,22 @@ void add_discover_command(CLI::App& app, const CommandContext& ctx) {
   CLI::App* c = app.add_subcommand(
       "discover", "find which candidate effect the base model is missing against measured data");
   o->add_to(*c);
-  c->add_option("--seed", o->seed, "random seed (bootstrap)")->capture_default_str();
+  c->add_option("--seed", o->seed, "random seed (bootstrap)")->capture_default_str()->check(seed_number());
   c->add_option("--out", o->out, "report directory")->required();
   c->add_flag("--json", o->json, "print the summary JSON");
-  c->add_option("--effects", o->effects, "candidate effects (default: all registered)");
+  c->add_option("--effects", o->effects, "candidate effects (default: all registered)")
+      ->check(checked_by([](const std::string& name) { known_effect("--effects", name); }, "EFFECT"));
   c->add_flag("--no-holdout-rule", o->no_holdout_rule,
               "with --holdout: report the held-out checks but do not use them to reject a name");
-  c->add_option("--max-effects", o->max_effects, "stop after naming this many")->capture_default_str();
-  c->add_option("--bootstrap", o->bootstrap, "parametric bootstrap resamples")->capture_default_str();
+  c->add_option("--max-effects", o->max_effects, "stop after naming this many")
+      ->capture_default_str()
+      ->check(whole_number("--max-effects", 1, 100));
+  c->add_option("--bootstrap", o->bootstrap, "parametric bootstrap resamples (0: none)")
+      ->capture_default_str()
+      ->check(whole_number("--bootstrap", 0, 100000));
   c->add_option("--refine", o->refine, "candidates fitted with real simulations per round")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(whole_number("--refine", 1, 1000));
   c->add_option("--write-model", o->write_model,
                 "write the base with the named effects applied as a model file (extends the base)");
   c->add_option("--name", o->model_name, "name of the written model (default: the file's stem)");

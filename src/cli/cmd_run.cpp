@@ -38,8 +38,6 @@ int run(const RunOptions& o) {
   t.allow_out_of_range = o.allow_out_of_range;
   if (o.view && o.out.empty())
     throw CLI::ValidationError("--view", "needs --out DIR (the page is DIR/view.html)");
-  if (!(o.rate_hz > 0))
-    throw CLI::ValidationError("--rate", "rate " + std::to_string(o.rate_hz) + " Hz must be > 0");
   t.series_stride = std::max(1, static_cast<int>(std::lround(1.0 / (o.rate_hz * t.protocol.dt))));
   ProgressLine progress("traction run " + t.model->name() + " " + t.device.name + " " +
                         std::to_string(int(o.angle_deg)) + " deg");
@@ -95,10 +93,10 @@ void add_run_command(CLI::App& app, int& rc) {
   c->add_option("--device", o->device, "device name (sitting, inclined) or file")->capture_default_str();
   c->add_option("--angle", o->angle_deg, "traction angle, deg")
       ->capture_default_str()
-      ->check(plausible_number("--angle", Quantity::traction_angle, deg2rad(1.0)));
+      ->check(angle_deg_number("--angle"));
   c->add_option("--force", o->force, "traction force, N")
       ->capture_default_str()
-      ->check(plausible_number("--force", Quantity::traction_force));
+      ->check(force_n_number("--force"));
   c->add_option(
        "--engine", o->engine,
        "physics engine (bullet, ode, simbody; simbody's accuracy: TRACTION_SIMBODY_ACCURACY, default 1e-6)")
@@ -111,7 +109,8 @@ void add_run_command(CLI::App& app, int& rc) {
       ->check(whole_number("--substeps", 0, 100000));
   c->add_option("--out", o->out, "directory for summary.json, series.csv, poses.csv and the figures");
   c->add_option("--rate", o->rate_hz, "output rate of series.csv and poses.csv, Hz (rounded to whole steps)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(decimal_number("--rate", 1e-3, 1e6, "Hz"));
   c->add_flag("--view", o->view, "also write DIR/view.html, a page that plays the trial (needs --out)");
   c->add_flag("--json", o->json, "print the summary as JSON on stdout");
   c->add_flag("--allow-out-of-range", o->allow_out_of_range, "run outside the device's angle/force ranges");

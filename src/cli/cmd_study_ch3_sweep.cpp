@@ -19,7 +19,9 @@ void add_ch3_sweep_study(CLI::App& study, const CommandContext& ctx) {
       "ch3-sweep",
       "Model 1, both devices, 10–40° × 60–200 N, Chapter 3 protocol (seed Figs. 27/28; check 1)");
   add_study_options(s, *o);
-  s->add_option("--forces", o->forces, "traction forces, N")->capture_default_str();
+  s->add_option("--forces", o->forces, "traction forces, N")
+      ->capture_default_str()
+      ->check(force_n_number("--forces"));
   auto no_trials = std::make_shared<bool>(false);
   s->add_flag("--no-trial-outputs", *no_trials, "do not write each trial's outputs under OUT/trials/");
   int* rc = ctx.rc;

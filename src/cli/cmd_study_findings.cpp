@@ -22,11 +22,18 @@ void add_findings_study(CLI::App& study, const CommandContext& ctx) {
   c->add_option("--model1-ch45", o->model1_ch45, "Model 1 for checks 2 and 6")->capture_default_str();
   c->add_option("--model2", o->model2, "Model 2")->capture_default_str();
   add_study_options(c, *o);
-  c->add_option("--ch3-angles", o->ch3_angles_deg, "check 1: angles, deg")->capture_default_str();
-  c->add_option("--ch3-forces", o->ch3_forces, "check 1: forces, N")->capture_default_str();
-  c->add_option("--hip-angles", o->hip_angles_deg, "check 7: angles, deg")->capture_default_str();
+  c->add_option("--ch3-angles", o->ch3_angles_deg, "check 1: angles, deg")
+      ->capture_default_str()
+      ->check(angle_deg_number("--ch3-angles"));
+  c->add_option("--ch3-forces", o->ch3_forces, "check 1: forces, N")
+      ->capture_default_str()
+      ->check(force_n_number("--ch3-forces"));
+  c->add_option("--hip-angles", o->hip_angles_deg, "check 7: angles, deg")
+      ->capture_default_str()
+      ->check(angle_deg_number("--hip-angles"));
   c->add_option("--sensitivity-angles", o->sensitivity_angles_deg, "check 8: angles, deg")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(angle_deg_number("--sensitivity-angles"));
   c->add_flag("--json", *json, "print the findings as JSON on stdout");
   int* rc = ctx.rc;
   c->callback([o, json, rc] {

@@ -20,7 +20,9 @@ void add_hip_stiffness_study(CLI::App& study, const CommandContext& ctx) {
       "hip stiffness 30/50/100% of 10 Nm/rad, both devices, 10–40° at 148 N (seed Figs. 70/71; check 7)");
   add_study_options(s, *o);
   s->add_option("--hip-percent", o->hip_percent, "hip stiffness, % of the model's (at least two)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(decimal_number("--hip-percent", 100 * plausible_range(Quantity::scale_factor).min,
+                             100 * plausible_range(Quantity::scale_factor).max, "%"));
   auto no_trials = std::make_shared<bool>(false);
   s->add_flag("--no-trial-outputs", *no_trials, "do not write each trial's outputs under OUT/trials/");
   int* rc = ctx.rc;

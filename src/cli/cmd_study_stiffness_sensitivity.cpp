@@ -20,7 +20,9 @@ void add_stiffness_sensitivity_study(CLI::App& study, const CommandContext& ctx)
       "rotational/axial/shear/all-disc stiffness at ±30%, both devices, 148 N (seed Tables 16/17; check 8)");
   add_study_options(s, *o);
   s->add_option("--groups", o->groups, "parameter groups (see --scale)")->capture_default_str();
-  s->add_option("--factors", o->factors, "scale factors")->capture_default_str();
+  s->add_option("--factors", o->factors, "scale factors")
+      ->capture_default_str()
+      ->check(plausible_number("--factors", Quantity::scale_factor));
   auto no_trials = std::make_shared<bool>(false);
   s->add_flag("--no-trial-outputs", *no_trials, "do not write each trial's outputs under OUT/trials/");
   int* rc = ctx.rc;

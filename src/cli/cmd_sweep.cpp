@@ -126,7 +126,7 @@ void add_sweep_command(CLI::App& app, const CommandContext& ctx) {
   c->add_option("--out", o->out, "result directory (trials/, results.csv, timing.csv)")
       ->capture_default_str();
   c->add_option("--jobs,-j", o->jobs, "worker threads (0: one per core; results do not depend on it)")
-      ->check(whole_number("--jobs", 0, 1024))
+      ->check(jobs_number())
       ->capture_default_str();
   c->add_flag("--list", o->list, "print the grid's trials and their keys, run nothing");
   c->add_flag("--quiet,-q", o->quiet, "no progress bar");

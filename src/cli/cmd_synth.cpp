@@ -1,6 +1,7 @@
 // traction synth: "measured" data from a model with effects, in the experiment CSV layout.
 #include <cstdio>
 
+#include "cli/discovery_options.hpp"
 #include "cli/model_options.hpp"
 #include "cli/registry.hpp"
 #include "report/atomic_file.hpp"
@@ -23,14 +24,22 @@ void add_synth_command(CLI::App& app, const CommandContext& ctx) {
   CLI::App* c = app.add_subcommand(
       "synth", "write synthetic measured data (experiment CSV layout) from a model with effects");
   c->add_option("--model", o->model, "model")->capture_default_str();
-  c->add_option("--effect", o->effects, "EFFECT=VALUE[,VALUE...] (repeatable; see `traction effects`)");
-  c->add_option("--noise-mm", o->noise, "Gaussian noise SD per segment value, mm")->required();
-  c->add_option("--seed", o->seed, "random seed")->required();
+  c->add_option("--effect", o->effects, "EFFECT=VALUE[,VALUE...] (repeatable; see `traction effects`)")
+      ->check(
+          checked_by([](const std::string& text) { parse_effect_values(text); }, "EFFECT=VALUE[,VALUE...]"));
+  c->add_option("--noise-mm", o->noise, "Gaussian noise SD per segment value, mm (0: none)")
+      ->required()
+      ->check(decimal_number("--noise-mm", 0, kMaxNoiseMm, "mm"));
+  c->add_option("--seed", o->seed, "random seed")->required()->check(seed_number());
   c->add_option("--out", o->out, "CSV file to write")->required();
   c->add_option("--engine", o->engine, "physics engine")->capture_default_str();
   c->add_option("--protocol", o->protocol, "ch45, ch3 or quick")->capture_default_str();
-  c->add_option("--angles", o->angles, "traction angles, deg")->capture_default_str();
-  c->add_option("--jobs", o->jobs, "worker threads")->capture_default_str();
+  c->add_option("--angles", o->angles, "traction angles, deg")
+      ->capture_default_str()
+      ->check(angle_deg_number("--angles"));
+  c->add_option("--jobs", o->jobs, "worker threads (0: one per core)")
+      ->capture_default_str()
+      ->check(jobs_number());
   int* rc = ctx.rc;
   c->callback([o, rc] {
     SynthOptions s;
@@ -41,20 +50,7 @@ void add_synth_command(CLI::App& app, const CommandContext& ctx) {
     s.predict.engine = o->engine;
     s.predict.protocol = discovery_protocol(o->protocol);
     s.predict.jobs = o->jobs;
-    for (const auto& e : o->effects) {
-      const auto eq = e.find('=');
-      if (eq == std::string::npos)
-        throw CLI::ValidationError("--effect", "expected NAME=VALUE, got '" + e + "'");
-      std::vector<double> v;
-      std::string rest = e.substr(eq + 1);
-      for (std::size_t p = 0; p <= rest.size();) {
-        const auto q = rest.find(',', p);
-        v.push_back(std::stod(rest.substr(p, q - p)));
-        if (q == std::string::npos) break;
-        p = q + 1;
-      }
-      s.effects.emplace_back(e.substr(0, eq), v);
-    }
+    for (const auto& e : o->effects) s.effects.push_back(parse_effect_values(e));
     const MeasuredData d = synthesize(s);
     report::write_file_atomic(o->out, measured_csv(d));
     std::printf("wrote %s (%zu values)\n", o->out.c_str(), d.values.size());

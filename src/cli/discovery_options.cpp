@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 
+#include "cli/model_options.hpp"
+#include "traction/analysis/effects.hpp"
 #include "traction/analysis/noise.hpp"
 
 namespace traction::cli {
@@ -12,20 +15,67 @@ namespace traction::cli {
 void DiscoveryCli::add_to(CLI::App& c, const std::string& model_flag) {
   c.add_option(model_flag, base, "base model (name or file)")->required();
   c.add_option("--data", data, "measured data CSV (experiment layout)")->required();
-  noise_option = c.add_option("--noise-mm", noise, "noise SD per segment value, mm")->capture_default_str();
+  noise_option = c.add_option("--noise-mm", noise, "noise SD per segment value, mm")
+                     ->capture_default_str()
+                     ->check(decimal_number("--noise-mm", kMinNoiseMm, kMaxNoiseMm, "mm"));
   c.add_flag("--noise-from-data", noise_from_data,
              "per-value sigmas from the subjects' spread (Tables 6, 14 and 5 next to the data file)");
   c.add_option("--noise-floor-mm", noise_floor, "floor of the per-value sigmas, mm (with --noise-from-data)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(decimal_number("--noise-floor-mm", kMinNoiseMm, kMaxNoiseMm, "mm"));
   c.add_option("--engine", engine, "physics engine")->capture_default_str();
   c.add_option("--protocol", protocol, "ch45, ch3 or quick (reduced, for tests)")->capture_default_str();
   c.add_option("--free", free, "base parameters to fit (calibration names, e.g. rotational_scale)")
       ->delimiter(',');
-  c.add_option("--angles", angles, "use only these traction angles of the data, deg");
-  c.add_option("--jobs", jobs, "worker threads (results do not depend on it)")->capture_default_str();
+  c.add_option("--angles", angles, "use only these traction angles of the data, deg")
+      ->check(angle_deg_number("--angles"));
+  c.add_option("--jobs", jobs, "worker threads (0: one per core; results do not depend on it)")
+      ->capture_default_str()
+      ->check(jobs_number());
   c.add_option("--holdout", holdout, "held-out checks: angle (leave one angle out), device (cross-device)")
       ->delimiter(',')
       ->check(CLI::IsMember({"angle", "device"}));
+}
+
+std::pair<std::string, std::vector<double>> parse_effect_values(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw OptionValueError("--effect expects EFFECT=VALUE[,VALUE...], got '" + text + "'");
+  const std::string name = text.substr(0, eq);
+  const EffectPtr e = known_effect("--effect", name);
+  const auto ps = e->parameters();
+  std::vector<double> values;
+  const std::string rest = text.substr(eq + 1);
+  for (std::size_t p = 0; p <= rest.size();) {
+    const std::size_t q = std::min(rest.find(',', p), rest.size());
+    const std::string item = rest.substr(p, q - p);
+    double v = 0;
+    if (!parse_decimal(item, v))
+      throw OptionValueError("--effect " + name + ": '" + item + "' is not a decimal number");
+    if (values.size() < ps.size()) {
+      const EffectParameter& par = ps[values.size()];
+      if (!(v >= par.lower && v <= par.upper)) {
+        char range[96];
+        std::snprintf(range, sizeof range, "[%g, %g]", par.lower, par.upper);
+        throw OptionValueError("--effect " + name + ": " + par.name + " = " + item +
+                               " is outside the accepted range " + range + (par.unit.empty() ? "" : " ") +
+                               par.unit);
+      }
+    }
+    values.push_back(v);
+    p = q + 1;
+  }
+  if (values.size() != ps.size())
+    throw OptionValueError("--effect " + name + ": " + std::to_string(values.size()) +
+                           " value(s) given, the effect has " + std::to_string(ps.size()) + " parameter(s)");
+  return {name, values};
+}
+
+EffectPtr known_effect(const std::string& option, const std::string& name) {
+  if (EffectPtr e = effect_registry().find(name)) return e;
+  std::string list;
+  for (const auto& n : effect_registry().names()) list += (list.empty() ? "" : ", ") + n;
+  throw OptionValueError(option + ": unknown effect '" + name + "' (effects: " + list + ")");
 }
 
 std::string DiscoveryCli::data_path() const { return resolve_data_path(data); }

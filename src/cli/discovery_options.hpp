@@ -7,8 +7,19 @@
 #include <vector>
 
 #include "traction/analysis/discrepancy.hpp"
+#include "traction/analysis/effects.hpp"
 
 namespace traction::cli {
+
+/// --noise-mm and --noise-floor-mm: 1 um to 10 mm (a segment changes by a
+/// fraction of a millimetre; a zero noise would divide the fit's residuals by 0).
+inline constexpr double kMinNoiseMm = 1e-3, kMaxNoiseMm = 10.0;
+
+/// `name` as an effect of the registry, else OptionValueError (exit 2) listing them.
+EffectPtr known_effect(const std::string& option, const std::string& name);
+/// --effect EFFECT=VALUE[,VALUE...]: a known effect, one decimal value per
+/// parameter, each inside the parameter's bounds; else OptionValueError.
+std::pair<std::string, std::vector<double>> parse_effect_values(const std::string& text);
 
 struct DiscoveryCli {
   std::string base = "model1-ch5", data = "segment_changes.csv", engine = "ode", protocol = "ch45";

@@ -28,13 +28,30 @@ bool parse_decimal(const std::string& text, double& v) {
   return std::isfinite(v);
 }
 
+namespace {
+
+/// The option's value as a decimal number, or OptionValueError naming the text
+/// and the accepted range.
+double decimal_or_throw(const std::string& option, const std::string& text, const std::string& range,
+                        const char* kind = "a decimal number") {
+  double v = 0;
+  if (!parse_decimal(text, v))
+    throw OptionValueError(option + ": '" + text + "' is not " + kind + " (accepted range " + range + ")");
+  return v;
+}
+
+std::string number_text(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", v);
+  return b;
+}
+
+}  // namespace
+
 CLI::Validator plausible_number(const std::string& option, Quantity q, double to_si) {
   return CLI::Validator(
       [option, q, to_si](std::string& text) -> std::string {
-        double v = 0;
-        if (!parse_decimal(text, v))
-          throw OptionValueError(option + ": '" + text + "' is not a decimal number (accepted range " +
-                                 plausible_range_text(q) + ")");
+        const double v = decimal_or_throw(option, text, plausible_range_text(q));
         if (const std::string e = plausibility_error(q, v * to_si); !e.empty())
           throw OptionValueError(option + ": " + e);
         return "";
@@ -42,20 +59,45 @@ CLI::Validator plausible_number(const std::string& option, Quantity q, double to
       plausible_range_text(q), "plausible");
 }
 
-CLI::Validator whole_number(const std::string& option, long lo, long hi) {
+CLI::Validator angle_deg_number(const std::string& option) {
+  return plausible_number(option, Quantity::traction_angle, deg2rad(1.0));
+}
+
+CLI::Validator force_n_number(const std::string& option) {
+  return plausible_number(option, Quantity::traction_force);
+}
+
+CLI::Validator decimal_number(const std::string& option, double lo, double hi, const std::string& unit) {
+  const std::string range =
+      "[" + number_text(lo) + ", " + number_text(hi) + "]" + (unit.empty() ? "" : " " + unit);
   return CLI::Validator(
-      [option, lo, hi](std::string& text) -> std::string {
-        double v = 0;
-        const std::string range = "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
-        if (!parse_decimal(text, v) || v != std::floor(v) || text.find_first_of(".eE") != std::string::npos)
+      [option, lo, hi, range](std::string& text) -> std::string {
+        const double v = decimal_or_throw(option, text, range);
+        if (!(v >= lo && v <= hi))
+          throw OptionValueError(option + ": " + text + " is outside the accepted range " + range);
+        return "";
+      },
+      "NUMBER in " + range, "decimal");
+}
+
+CLI::Validator whole_number(const std::string& option, long lo, long hi) {
+  const std::string range = "[" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  return CLI::Validator(
+      [option, lo, hi, range](std::string& text) -> std::string {
+        const double v = decimal_or_throw(option, text, range, "a whole number");
+        if (v != std::floor(v) || text.find_first_of(".eE") != std::string::npos)
           throw OptionValueError(option + ": '" + text + "' is not a whole number (accepted range " + range +
                                  ")");
         if (v < lo || v > hi)
           throw OptionValueError(option + ": " + text + " is outside the accepted range " + range);
         return "";
       },
-      "INT in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]", "whole");
+      "INT in " + range, "whole");
 }
+
+CLI::Validator jobs_number() { return whole_number("--jobs", 0, 1024); }
+
+CLI::Validator seed_number() { return whole_number("--seed", 0, 4294967295L); }
 
 CLI::Validator scale_assignment() {
   return CLI::Validator(
@@ -73,6 +115,27 @@ CLI::Validator scale_assignment() {
       "GROUP=FACTOR", "scale");
 }
 
+CLI::Validator checked_by(std::function<void(const std::string&)> check, const std::string& description) {
+  return CLI::Validator(
+      [check = std::move(check)](std::string& text) {
+        check(text);
+        return std::string();
+      },
+      description, description);
+}
+
+CLI::Validator assignment(const std::string& option) {
+  return checked_by(
+      [option](const std::string& text) {
+        try {
+          split_assignment(text, option);
+        } catch (const std::invalid_argument& e) {
+          throw OptionValueError(e.what());
+        }
+      },
+      "NAME=VALUE");
+}
+
 void ModelOptions::add_to(CLI::App& app) {
   app.add_option("--model", model, "model name (e.g. model2) or file")->capture_default_str();
   app.add_option("--scale", scales,
@@ -80,7 +143,8 @@ void ModelOptions::add_to(CLI::App& app) {
                  "compression, shear, ligament, hip, all_disc); repeatable")
       ->check(scale_assignment());
   app.add_option("--set", sets,
-                 "set a named parameter in SI units, NAME=VALUE (e.g. hip.theta.k=3); repeatable");
+                 "set a named parameter in SI units, NAME=VALUE (e.g. hip.theta.k=3); repeatable")
+      ->check(assignment("--set"));
 }
 
 std::pair<std::string, double> split_assignment(const std::string& text, const std::string& option) {

@@ -1,6 +1,7 @@
 // Options shared by the commands that build a model: --model, --scale, --set.
 #pragma once
 #include <CLI/CLI.hpp>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -35,10 +36,28 @@ bool parse_decimal(const std::string& text, double& v);
 /// Validator: a decimal number inside `q`'s plausibility range, the option's
 /// value in its own unit times `to_si` (e.g. deg -> rad). Throws OptionValueError.
 CLI::Validator plausible_number(const std::string& option, Quantity q, double to_si = 1.0);
+/// plausible_number for a traction angle in degrees (--angle, --angles, ...)
+/// and a traction force in newtons (--force, --forces, ...).
+CLI::Validator angle_deg_number(const std::string& option);
+CLI::Validator force_n_number(const std::string& option);
+/// Validator: a decimal number in [lo, hi], given and shown in `unit` ("mm",
+/// "" for a plain number), for the options no plausibility quantity covers
+/// (noise SDs, tolerances, accuracies, rates). Throws OptionValueError.
+CLI::Validator decimal_number(const std::string& option, double lo, double hi, const std::string& unit = "");
 /// Validator: a whole number in [lo, hi]. Throws OptionValueError.
 CLI::Validator whole_number(const std::string& option, long lo, long hi);
+/// --jobs: worker threads, 0 (one per core) to 1024.
+CLI::Validator jobs_number();
+/// --seed: a random seed, a whole number in [0, 4294967295].
+CLI::Validator seed_number();
 /// Validator for --scale GROUP=FACTOR: syntax and the factor's range.
 CLI::Validator scale_assignment();
+/// Validator from a function that throws OptionValueError for a bad value
+/// (and returns normally for a good one); `description` is --help's.
+CLI::Validator checked_by(std::function<void(const std::string&)> check, const std::string& description);
+/// Validator for NAME=VALUE options (--set, --start): the syntax and a decimal
+/// VALUE (its range depends on NAME and is checked when the model is read).
+CLI::Validator assignment(const std::string& option);
 
 /// A progress line on stderr, shown once a run has taken longer than a second.
 class ProgressLine {

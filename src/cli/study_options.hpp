@@ -20,18 +20,18 @@ void add_study_options(CLI::App* s, O& o) {
   if constexpr (requires { o.angles_deg; })
     s->add_option("--angles", o.angles_deg, "traction angles, deg")
         ->capture_default_str()
-        ->check(plausible_number("--angles", Quantity::traction_angle, deg2rad(1.0)));
+        ->check(angle_deg_number("--angles"));
   if constexpr (requires { o.force; })
     s->add_option("--force", o.force, "traction force, N")
         ->capture_default_str()
-        ->check(plausible_number("--force", Quantity::traction_force));
+        ->check(force_n_number("--force"));
   if constexpr (requires { o.data; })
     s->add_option("--data", o.data, "measured data CSV")->capture_default_str();
   if constexpr (requires { o.out; }) s->add_option("--out", o.out, "report directory")->capture_default_str();
   if constexpr (requires { o.jobs; })
     s->add_option("--jobs", o.jobs, "worker threads (0: one per core; results do not depend on it)")
         ->capture_default_str()
-        ->check(whole_number("--jobs", 0, 1024));
+        ->check(jobs_number());
 }
 
 }  // namespace traction::cli

@@ -8,17 +8,8 @@ set -uo pipefail
 exe="$1" src="$2"
 work="$(mktemp -d "${TMPDIR:-/tmp}/traction-hostile.XXXXXX")"
 trap 'chmod -R u+w "$work" 2>/dev/null; rm -rf "$work"' EXIT
-fail() { echo "FAIL: $*" >&2; exit 1; }
-# expect RC NEEDLE ARGS...: runs traction ARGS, checks the exit code and the message.
-expect() {
-  local rc=$1 needle=$2
-  shift 2
-  local out got
-  out="$(timeout 60 "$exe" "$@" 2>&1)"
-  got=$?
-  [ "$got" = "$rc" ] || fail "traction $* exited $got, expected $rc:"$'\n'"$out"
-  grep -qF -- "$needle" <<<"$out" || fail "expected '$needle' from traction $*:"$'\n'"$out"
-}
+# shellcheck source=lib/expect.sh
+. "$(dirname "${BASH_SOURCE[0]}")/lib/expect.sh"
 
 # 3. --dt: every absurd value is a usage error naming it and the range.
 for v in 0 -1 nan inf 1e-300 1e9; do
