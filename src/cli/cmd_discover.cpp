@@ -29,21 +29,6 @@ struct DiscoverCli : DiscoveryCli {
   std::string library = "builtin";
 };
 
-/// The candidates a --library names (when --effects does not list them):
-/// "builtin" (effect_registry()'s built-in rescalings), "physiology"
-/// (physiology_effects()) or "all" (both). The physiology candidates are
-/// registered in every case, so --effects may name any of them.
-std::vector<std::string> library_effects(const std::string& library) {
-  for (const auto& e : physiology_effects())
-    if (!effect_registry().find(e->name())) effect_registry().add(e);
-  std::vector<std::string> names;
-  if (library != "physiology")
-    for (const auto& e : builtin_effects()) names.push_back(e->name());
-  if (library != "builtin")
-    for (const auto& e : physiology_effects()) names.push_back(e->name());
-  return names;
-}
-
 /// What <extends model="..."/> names: the base's name when it resolves by name
 /// from the written file's folder or the search path, else its absolute path.
 std::string extends_name(const std::string& base, const std::string& file) {
@@ -87,10 +72,11 @@ void add_discover_command(CLI::App& app, const CommandContext& ctx) {
   CLI::App* c = app.add_subcommand(
       "discover", "find which candidate effect the base model is missing against measured data");
   o->add_to(*c);
-  c->add_option("--seed", o->seed, "random seed (bootstrap)")->capture_default_str();
+  c->add_option("--seed", o->seed, "random seed (bootstrap)")->capture_default_str()->check(seed_number());
   c->add_option("--out", o->out, "report directory")->required();
   c->add_flag("--json", o->json, "print the summary JSON");
-  c->add_option("--effects", o->effects, "candidate effects (default: those of --library)");
+  c->add_option("--effects", o->effects, "candidate effects (default: those of --library)")
+      ->check(checked_by([](const std::string& name) { known_effect("--effects", name); }, "EFFECT"));
   c->add_option("--library", o->library,
                 "candidate library when --effects is not given: builtin (rescalings), physiology "
                 "(docs/discovery.md \"Model 3\") or all")
@@ -101,10 +87,15 @@ void add_discover_command(CLI::App& app, const CommandContext& ctx) {
   c->add_flag("--known-noise", o->known_noise,
               "take the sigmas as known (dispersion 1) instead of scaling by the best fit's chi2/dof; "
               "needs --noise-from-data and --holdout (the held-out rule then guards against over-fitting)");
-  c->add_option("--max-effects", o->max_effects, "stop after naming this many")->capture_default_str();
-  c->add_option("--bootstrap", o->bootstrap, "parametric bootstrap resamples")->capture_default_str();
+  c->add_option("--max-effects", o->max_effects, "stop after naming this many")
+      ->capture_default_str()
+      ->check(whole_number("--max-effects", 1, 100));
+  c->add_option("--bootstrap", o->bootstrap, "parametric bootstrap resamples (0: none)")
+      ->capture_default_str()
+      ->check(whole_number("--bootstrap", 0, 100000));
   c->add_option("--refine", o->refine, "candidates fitted with real simulations per round")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(whole_number("--refine", 1, 1000));
   c->add_option("--write-model", o->write_model,
                 "write the base with the named effects applied as a model file (extends the base)");
   c->add_option("--name", o->model_name, "name of the written model (default: the file's stem)");
