@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <sstream>
 
 #include "report/atomic_file.hpp"
@@ -93,16 +94,24 @@ Ch3SweepResult compute_ch3_sweep(const Ch3SweepOptions& o, const StudyProgress& 
   return res;
 }
 
-std::string write_ch3_sweep_report(const Ch3SweepOptions& o, const Ch3SweepResult& r) {
-  auto value = [&](const std::string& dev, int side, double a, double f) {
+namespace {
+
+/// The report's view of the numbers: the C2–C7 change per cell and the
+/// inclined − sitting difference, mm.
+struct Ch3View {
+  const Ch3SweepResult& r;
+  double value(const std::string& dev, int side, double a, double f) const {
     const auto* c = r.find(dev, a, f);
     return c ? side_of(c->changes.c2c7, side) * kMmPerM : NAN;
-  };
-  auto diff = [&](int side, double a, double f) {
+  }
+  double diff(int side, double a, double f) const {
     return value("inclined", side, a, f) - value("sitting", side, a, f);
-  };
+  }
+};
 
-  // ---- numbers --------------------------------------------------------------
+// ---- numbers ------------------------------------------------------------------
+
+std::string ch3_results_csv(const Ch3SweepResult& r) {
   std::ostringstream csv;
   csv << "device,angle_deg,force_N,side,segment,change_mm\n";
   for (const auto& c : r.cells)
@@ -113,14 +122,20 @@ std::string write_ch3_sweep_report(const Ch3SweepOptions& o, const Ch3SweepResul
       csv << c.device << "," << c.angle_deg << "," << c.force << "," << kSides[side] << ",C27,"
           << side_of(c.changes.c2c7, side) * kMmPerM << "\n";
     }
-  write_file_atomic(o.out + "/results.csv", csv.str());
+  return csv.str();
+}
+
+std::string ch3_check1_csv(const Ch3SweepResult& r) {
   std::ostringstream ccsv;
   ccsv << "angle_deg,force_N,inclined_posterior_mm,sitting_posterior_mm,difference_mm,pass\n";
   for (const auto& k : r.check1)
     ccsv << k.angle_deg << "," << k.force << "," << k.inclined_posterior * kMmPerM << ","
          << k.sitting_posterior * kMmPerM << "," << k.difference() * kMmPerM << "," << (k.pass() ? 1 : 0)
          << "\n";
-  write_file_atomic(o.out + "/check1.csv", ccsv.str());
+  return ccsv.str();
+}
+
+nlohmann::ordered_json ch3_results_json(const Ch3SweepResult& r) {
   nlohmann::ordered_json js = study_json("ch3-sweep", r.model, r.engine, r.protocol, r.ramp_s, r.hold_s);
   js["angles_deg"] = r.angles_deg;
   js["forces_N"] = r.forces;
@@ -153,107 +168,107 @@ std::string write_ch3_sweep_report(const Ch3SweepOptions& o, const Ch3SweepResul
       {"pass", r.check1_pass()},
       {"per_cell", chk}};
   js["total_wall_time_s"] = r.total_wall_time_s;
-  write_file_atomic(o.out + "/results.json", js.dump(2) + "\n");
+  return js;
+}
 
-  // ---- figures ----------------------------------------------------------------
-  std::vector<std::string> xcats, ycats;
-  for (double f : r.forces) xcats.push_back(plain(f));
-  for (double a : r.angles_deg) ycats.push_back(angle_label(a));
-  std::vector<std::pair<std::string, std::string>> figs;  // file, caption
-  auto fig = [&](const std::string& file, const std::string& svg, const std::string& caption) {
-    write_file_atomic(o.out + "/" + file, svg);
-    figs.emplace_back(file, caption);
-  };
-  const std::string who = r.model + " (" + r.engine + ")";
-  for (int side = 0; side < 2; ++side) {  // seed Figs. 27 (anterior) and 28 (posterior)
-    HeatMap h;
-    h.title = std::string("C2-C7 ") + kSides[side] + " change, " + who;
-    h.xlabel = "traction force (N)";
-    h.ylabel = "traction angle";
-    h.unit = "mm";
-    h.xcats = xcats;
-    h.ycats = ycats;
+// ---- figures --------------------------------------------------------------------
+
+/// An angle × force heat map (no panels yet).
+HeatMap angle_force_heatmap(const Ch3SweepResult& r, const std::string& title) {
+  HeatMap h;
+  h.title = title;
+  h.xlabel = "traction force (N)";
+  h.ylabel = "traction angle";
+  h.unit = "mm";
+  for (double f : r.forces) h.xcats.push_back(plain(f));
+  for (double a : r.angles_deg) h.ycats.push_back(angle_label(a));
+  return h;
+}
+
+/// Seed Figs. 27 (anterior) and 28 (posterior): one panel per device; then the
+/// inclined − sitting difference, marked where check 1 fails.
+void ch3_heatmaps(const Ch3View& v, const std::string& who, FigureSet& figs) {
+  const Ch3SweepResult& r = v.r;
+  for (int side = 0; side < 2; ++side) {
+    HeatMap h = angle_force_heatmap(r, std::string("C2-C7 ") + kSides[side] + " change, " + who);
     for (const char* dev : kDevices) {
       HeatMapPanel p;
       p.title = dev;
       for (double a : r.angles_deg) {
         std::vector<double> row;
-        for (double f : r.forces) row.push_back(value(dev, side, a, f));
+        for (double f : r.forces) row.push_back(v.value(dev, side, a, f));
         p.z.push_back(row);
       }
       h.panels.push_back(p);
     }
-    fig(std::string("heatmap_") + kSides[side] + ".svg", h.svg(),
-        std::string("C2–C7 ") + kSides[side] +
-            " change over angle × force, inclined (left) and sitting (right), "
-            "one colour scale (seed Fig. " +
-            (side ? "28" : "27") + ").");
+    figs.add(std::string("heatmap_") + kSides[side] + ".svg", h.svg(),
+             std::string("C2–C7 ") + kSides[side] +
+                 " change over angle × force, inclined (left) and sitting (right), "
+                 "one colour scale (seed Fig. " +
+                 (side ? "28" : "27") + ").");
   }
-  {
-    HeatMap h;
-    h.title = "Inclined - sitting, C2-C7 change, " + who;
-    h.xlabel = "traction force (N)";
-    h.ylabel = "traction angle";
-    h.unit = "mm";
-    h.xcats = xcats;
-    h.ycats = ycats;
-    for (int side = 0; side < 2; ++side) {
-      HeatMapPanel p;
-      p.title = std::string(kSides[side]) + (side ? " (✗ = check 1 fails)" : "");
-      for (double a : r.angles_deg) {
-        std::vector<double> row;
-        std::vector<std::string> marks;
-        for (double f : r.forces) {
-          row.push_back(diff(side, a, f));
-          marks.push_back(side == 1 && !(diff(side, a, f) > 0) ? "✗" : "");
-        }
-        p.z.push_back(row);
-        p.marks.push_back(marks);
-      }
-      h.panels.push_back(p);
-    }
-    fig("heatmap_difference.svg", h.svg(),
-        "Inclined − sitting C2–C7 change, anterior (left) and posterior (right); red = the inclined position "
-        "opens more. Check 1 asks for red at every posterior cell.");
-  }
-  for (int side = 0; side < 2; ++side)  // line families: one line per angle
-    for (const char* dev : kDevices) {
-      LinePlot p;
-      p.title = std::string("C2-C7 ") + kSides[side] + ", " + dev + ", " + who;
-      p.xlabel = "traction force (N)";
-      p.ylabel = "change of disc space, C2-C7 (mm)";
-      int k = 0;
-      for (double a : r.angles_deg) {
-        Series s{angle_label(a), {}, {}, palette(k++), false, true};
-        for (double f : r.forces) {
-          s.x.push_back(f);
-          s.y.push_back(value(dev, side, a, f));
-        }
-        p.series.push_back(s);
-      }
-      fig(std::string("c2c7_") + kSides[side] + "_" + dev + "_vs_force.svg", p.svg(),
-          std::string("C2–C7 ") + kSides[side] + ", " + dev + ": one line per traction angle.");
-    }
+  HeatMap h = angle_force_heatmap(r, "Inclined - sitting, C2-C7 change, " + who);
   for (int side = 0; side < 2; ++side) {
-    LinePlot p;
-    p.title = std::string("Inclined - sitting, C2-C7 ") + kSides[side] + ", " + who;
-    p.xlabel = "traction force (N)";
-    p.ylabel = "inclined - sitting (mm)";
-    int k = 0;
+    HeatMapPanel p;
+    p.title = std::string(kSides[side]) + (side ? " (✗ = check 1 fails)" : "");
     for (double a : r.angles_deg) {
-      Series s{angle_label(a), {}, {}, palette(k++), false, true};
+      std::vector<double> row;
+      std::vector<std::string> marks;
       for (double f : r.forces) {
-        s.x.push_back(f);
-        s.y.push_back(diff(side, a, f));
+        row.push_back(v.diff(side, a, f));
+        marks.push_back(side == 1 && !(v.diff(side, a, f) > 0) ? "✗" : "");
       }
-      p.series.push_back(s);
+      p.z.push_back(row);
+      p.marks.push_back(marks);
     }
-    fig(std::string("difference_") + kSides[side] + "_vs_force.svg", p.svg(),
+    h.panels.push_back(p);
+  }
+  figs.add("heatmap_difference.svg", h.svg(),
+           "Inclined − sitting C2–C7 change, anterior (left) and posterior (right); red = the inclined "
+           "position opens more. Check 1 asks for red at every posterior cell.");
+}
+
+/// A line family against force, one line per angle, of y(angle, force).
+LinePlot lines_per_angle(const Ch3SweepResult& r, const std::string& title, const std::string& ylabel,
+                         const std::function<double(double, double)>& y) {
+  LinePlot p;
+  p.title = title;
+  p.xlabel = "traction force (N)";
+  p.ylabel = ylabel;
+  int k = 0;
+  for (double a : r.angles_deg) {
+    Series s{angle_label(a), {}, {}, palette(k++), false, true};
+    for (double f : r.forces) {
+      s.x.push_back(f);
+      s.y.push_back(y(a, f));
+    }
+    p.series.push_back(s);
+  }
+  return p;
+}
+
+void ch3_line_families(const Ch3View& v, const std::string& who, FigureSet& figs) {
+  for (int side = 0; side < 2; ++side)
+    for (const char* dev : kDevices)
+      figs.add(std::string("c2c7_") + kSides[side] + "_" + dev + "_vs_force.svg",
+               lines_per_angle(v.r, std::string("C2-C7 ") + kSides[side] + ", " + dev + ", " + who,
+                               "change of disc space, C2-C7 (mm)",
+                               [&](double a, double f) { return v.value(dev, side, a, f); })
+                   .svg(),
+               std::string("C2–C7 ") + kSides[side] + ", " + dev + ": one line per traction angle.");
+  for (int side = 0; side < 2; ++side)
+    figs.add(
+        std::string("difference_") + kSides[side] + "_vs_force.svg",
+        lines_per_angle(v.r, std::string("Inclined - sitting, C2-C7 ") + kSides[side] + ", " + who,
+                        "inclined - sitting (mm)", [&](double a, double f) { return v.diff(side, a, f); })
+            .svg(),
         std::string("Inclined − sitting C2–C7 ") + kSides[side] + ", one line per angle" +
             (side ? " (check 1: every point above zero)." : "."));
-  }
+}
 
-  // ---- report -------------------------------------------------------------------
+// ---- report text ------------------------------------------------------------------
+
+std::string ch3_intro_md(const Ch3SweepResult& r) {
   std::ostringstream md;
   md << "# Chapter 3 sweep: traction angle × force, inclined vs sitting\n\n"
      << "Model `" << r.model << "` on engine `" << r.engine << "`, protocol `" << r.protocol << "` ("
@@ -263,6 +278,12 @@ std::string write_ch3_sweep_report(const Ch3SweepOptions& o, const Ch3SweepResul
   for (double f : r.forces) md << " " << plain(f);
   md << " N; " << r.cells.size() << " trials (seed §3.2.6, §3.3.3, Figs. 27/28). Changes are the C2–C7 sums "
      << "(ΔC23 + … + ΔC67) of during − before traction, mm; + opens the disc space.\n\n";
+  return md.str();
+}
+
+std::string ch3_summary_md(const Ch3View& v) {
+  const Ch3SweepResult& r = v.r;
+  std::ostringstream md;
   md << "## Summary\n\n";
   md << "- **Spec §9 check 1** (inclined posterior C2–C7 > sitting at every angle and force): **"
      << (r.check1_pass() ? "PASS" : "FAIL") << "**, " << r.check1_passed << " of " << r.check1.size()
@@ -281,91 +302,94 @@ std::string write_ch3_sweep_report(const Ch3SweepOptions& o, const Ch3SweepResul
     }
   }
   md << "\n";
-  {
-    int ant_more = 0;
-    for (double a : r.angles_deg)
-      for (double f : r.forces) ant_more += diff(0, a, f) > 0;
-    md << "- Anterior C2–C7: inclined − sitting > 0 (the sitting position ends more closed anteriorly; the "
-          "seed: "
-          "\"always compressed further in the sitting position\") at "
-       << ant_more << " of " << r.check1.size() << " cells.\n";
-  }
+  int ant_more = 0;
+  for (double a : r.angles_deg)
+    for (double f : r.forces) ant_more += v.diff(0, a, f) > 0;
+  md << "- Anterior C2–C7: inclined − sitting > 0 (the sitting position ends more closed anteriorly; the "
+        "seed: "
+        "\"always compressed further in the sitting position\") at "
+     << ant_more << " of " << r.check1.size() << " cells.\n";
   for (const char* dev : kDevices)
     for (int side = 0; side < 2; ++side) {
       double lo = INFINITY, hi = -INFINITY;
       int neg = 0;
       for (double a : r.angles_deg)
         for (double f : r.forces) {
-          const double v = value(dev, side, a, f);
-          lo = std::min(lo, v);
-          hi = std::max(hi, v);
-          neg += v < 0;
+          const double x = v.value(dev, side, a, f);
+          lo = std::min(lo, x);
+          hi = std::max(hi, x);
+          neg += x < 0;
         }
       md << "- " << dev << ", " << kSides[side] << ": " << fmt(lo) << " to " << fmt(hi)
          << " mm; negative (closing) at " << neg << " of " << r.check1.size() << " cells.\n";
     }
-  md << "\n## Check 1 per cell (inclined − sitting posterior C2–C7, mm; ✗ = fails)\n\n| angle |";
+  return md.str();
+}
+
+/// A Markdown section: `heading`, then a table with a row per angle and a
+/// column per force whose cells are cell(angle, force).
+std::string angle_force_table(const Ch3SweepResult& r, const std::string& heading,
+                              const std::function<std::string(double, double)>& cell) {
+  std::ostringstream md;
+  md << "\n## " << heading << "\n\n| angle |";
   for (double f : r.forces) md << " " << force_label(f) << " |";
   md << "\n|---|";
   for (std::size_t i = 0; i < r.forces.size(); ++i) md << "---|";
   md << "\n";
   for (double a : r.angles_deg) {
     md << "| " << angle_label(a) << " |";
-    for (double f : r.forces) {
-      const double d = diff(1, a, f);
-      md << " " << fmt(d, 3) << (d > 0 ? "" : " ✗") << " |";
-    }
+    for (double f : r.forces) md << " " << cell(a, f) << " |";
     md << "\n";
   }
+  return md.str();
+}
+
+std::string ch3_tables_md(const Ch3View& v) {
+  const Ch3SweepResult& r = v.r;
+  std::string md = angle_force_table(
+      r, "Check 1 per cell (inclined − sitting posterior C2–C7, mm; ✗ = fails)", [&](double a, double f) {
+        const double d = v.diff(1, a, f);
+        return fmt(d, 3) + (d > 0 ? "" : " ✗");
+      });
   for (int side = 0; side < 2; ++side)
-    for (const char* dev : kDevices) {
-      md << "\n## C2–C7 " << kSides[side] << ", " << dev << " (mm)\n\n| angle |";
-      for (double f : r.forces) md << " " << force_label(f) << " |";
-      md << "\n|---|";
-      for (std::size_t i = 0; i < r.forces.size(); ++i) md << "---|";
-      md << "\n";
-      for (double a : r.angles_deg) {
-        md << "| " << angle_label(a) << " |";
-        for (double f : r.forces) md << " " << fmt(value(dev, side, a, f)) << " |";
-        md << "\n";
-      }
-    }
-  md << "\n## Anterior inclined − sitting (mm)\n\n| angle |";
-  for (double f : r.forces) md << " " << force_label(f) << " |";
-  md << "\n|---|";
-  for (std::size_t i = 0; i < r.forces.size(); ++i) md << "---|";
-  md << "\n";
-  for (double a : r.angles_deg) {
-    md << "| " << angle_label(a) << " |";
-    for (double f : r.forces) md << " " << fmt(diff(0, a, f), 3) << " |";
-    md << "\n";
-  }
-  for (const char* dev : kDevices) {  // body movement: explains jumps in the maps
-    md << "\n## Trunk lean, " << dev << " (deg, + = backward; * = the back left the backrest)\n\n| angle |";
-    for (double f : r.forces) md << " " << force_label(f) << " |";
-    md << "\n|---|";
-    for (std::size_t i = 0; i < r.forces.size(); ++i) md << "---|";
-    md << "\n";
-    for (double a : r.angles_deg) {
-      md << "| " << angle_label(a) << " |";
-      for (double f : r.forces) {
-        const auto* c = r.find(dev, a, f);
-        md << " " << fmt(rad2deg(c->movement.trunk_lean), 1) << (c->movement.left_backrest ? "*" : "")
-           << " |";
-      }
-      md << "\n";
-    }
-  }
-  md << "\n## Figures\n\nHow to read the heat maps: rows are traction angles (10° at the bottom), columns "
-        "forces; each "
-        "cell is coloured on one scale shared by its panels (blue closing, white zero, red opening) and "
-        "carries its "
-        "value in mm. The line families show the same numbers against force, one line per angle.\n\n";
-  md << figure_list(figs);
-  md << how_made_section(o.command_line,
+    for (const char* dev : kDevices)
+      md += angle_force_table(r, std::string("C2–C7 ") + kSides[side] + ", " + dev + " (mm)",
+                              [&](double a, double f) { return fmt(v.value(dev, side, a, f)); });
+  md += angle_force_table(r, "Anterior inclined − sitting (mm)",
+                          [&](double a, double f) { return fmt(v.diff(0, a, f), 3); });
+  for (const char* dev : kDevices)  // body movement: explains jumps in the maps
+    md += angle_force_table(
+        r, std::string("Trunk lean, ") + dev + " (deg, + = backward; * = the back left the backrest)",
+        [&](double a, double f) {
+          const auto* c = r.find(dev, a, f);
+          return fmt(rad2deg(c->movement.trunk_lean), 1) + (c->movement.left_backrest ? "*" : "");
+        });
+  return md;
+}
+
+}  // namespace
+
+std::string write_ch3_sweep_report(const Ch3SweepOptions& o, const Ch3SweepResult& r) {
+  const Ch3View v{r};
+  write_file_atomic(o.out + "/results.csv", ch3_results_csv(r));
+  write_file_atomic(o.out + "/check1.csv", ch3_check1_csv(r));
+  write_file_atomic(o.out + "/results.json", ch3_results_json(r).dump(2) + "\n");
+  FigureSet figs{o.out, {}};
+  const std::string who = r.model + " (" + r.engine + ")";
+  ch3_heatmaps(v, who, figs);
+  ch3_line_families(v, who, figs);
+  std::string md = ch3_intro_md(r) + ch3_summary_md(v) + ch3_tables_md(v);
+  md +=
+      "\n## Figures\n\nHow to read the heat maps: rows are traction angles (10° at the bottom), columns "
+      "forces; each "
+      "cell is coloured on one scale shared by its panels (blue closing, white zero, red opening) and "
+      "carries its "
+      "value in mm. The line families show the same numbers against force, one line per angle.\n\n";
+  md += figs.markdown();
+  md += how_made_section(o.command_line,
                          "`results.csv` (per segment and C2–C7), `check1.csv` and `results.json`",
                          o.write_trials, r.total_wall_time_s, wall_times(r.cells));
-  write_file_atomic(o.out + "/report.md", md.str());
+  write_file_atomic(o.out + "/report.md", md);
   return o.out + "/report.md";
 }
 

@@ -79,22 +79,24 @@ ExperimentResults run_experiment_trials(const ExperimentStudyOptions& o,
   return res;
 }
 
-std::string write_experiment_report(const ExperimentStudyOptions& o, const ExperimentResults& res) {
-  const MeasuredData data = read_measured_csv(resolve_data_path(o.data));
-  auto measured = [&](const std::string& dev, int side, const std::string& seg, double a) {
+namespace {
+
+/// A measured change (mm) from the data file: device, side, segment, angle; NaN if none.
+struct Measured {
+  const MeasuredData& data;
+  double operator()(const std::string& dev, int side, const std::string& seg, double a) const {
     const auto v = data.find(dev, kSides[side], seg, a);
     return v ? *v * kMmPerM : NAN;
-  };
-  const auto& names = res.cells.front().r.changes.names;
+  }
+};
 
-  // ---- numbers --------------------------------------------------------------
+// ---- numbers ------------------------------------------------------------------
+
+std::string experiment_results_csv(const ExperimentResults& res, const Measured& measured) {
+  const auto& names = res.cells.front().r.changes.names;
   std::ostringstream csv;
   csv << "model,device,angle_deg,side,segment,simulated_mm,measured_mm\n";
-  nlohmann::ordered_json js;
-  js["engine"] = o.engine;
-  js["force_N"] = o.force;
-  auto& jt = js["trials"] = nlohmann::ordered_json::array();
-  for (const auto& c : res.cells) {
+  for (const auto& c : res.cells)
     for (int side = 0; side < 2; ++side) {
       for (std::size_t i = 0; i < names.size(); ++i)
         csv << c.model << "," << c.device << "," << c.angle_deg << "," << kSides[side] << "," << names[i]
@@ -104,32 +106,48 @@ std::string write_experiment_report(const ExperimentStudyOptions& o, const Exper
           << side_of(c.r.changes.c2c7, side) * kMmPerM << "," << measured(c.device, side, "C27", c.angle_deg)
           << "\n";
     }
-    jt.push_back(summary_json(c.r));
-  }
+  return csv.str();
+}
+
+/// Points of the data in RMSE group `g` (a device, a side or "device/side").
+int points_in_group(const ExperimentResults& res, const std::string& g) {
+  int n = 0;
+  for (const auto& p : res.points) n += p.device == g || p.side == g || p.device + "/" + p.side == g;
+  return n;
+}
+
+std::string experiment_rmse_csv(const ExperimentStudyOptions& o, const ExperimentResults& res) {
   std::ostringstream rcsv;
   rcsv << "model,group,rmse_mm,n\n";
-  auto& jr = js["rmse_mm"];
   for (const auto& m : o.models) {
     const RmseTable& t = res.rmse.at(m);
     rcsv << m << ",all," << t.overall * kMmPerM << "," << res.points.size() << "\n";
-    jr[m]["all"] = t.overall * kMmPerM;
-    for (const auto& [g, v] : t.by_group) {
-      int n = 0;
-      for (const auto& p : res.points) n += p.device == g || p.side == g || p.device + "/" + p.side == g;
-      rcsv << m << "," << g << "," << v * kMmPerM << "," << n << "\n";
-      jr[m][g] = v * kMmPerM;
-    }
+    for (const auto& [g, v] : t.by_group)
+      rcsv << m << "," << g << "," << v * kMmPerM << "," << points_in_group(res, g) << "\n";
   }
-  write_file_atomic(o.out + "/results.csv", csv.str());
-  write_file_atomic(o.out + "/rmse.csv", rcsv.str());
-  write_file_atomic(o.out + "/results.json", js.dump(2) + "\n");
+  return rcsv.str();
+}
 
-  // ---- figures (seed Figs. 67–69) -----------------------------------------------
-  std::vector<std::string> figs;
-  auto fig = [&](const std::string& file, const std::string& svg) {
-    write_file_atomic(o.out + "/" + file, svg);
-    figs.push_back(file);
-  };
+nlohmann::ordered_json experiment_results_json(const ExperimentStudyOptions& o,
+                                               const ExperimentResults& res) {
+  nlohmann::ordered_json js;
+  js["engine"] = o.engine;
+  js["force_N"] = o.force;
+  auto& jt = js["trials"] = nlohmann::ordered_json::array();
+  for (const auto& c : res.cells) jt.push_back(summary_json(c.r));
+  auto& jr = js["rmse_mm"];
+  for (const auto& m : o.models) {
+    const RmseTable& t = res.rmse.at(m);
+    jr[m]["all"] = t.overall * kMmPerM;
+    for (const auto& [g, v] : t.by_group) jr[m][g] = v * kMmPerM;
+  }
+  return js;
+}
+
+// ---- figures (seed Figs. 67–69) -----------------------------------------------------
+
+void experiment_line_figures(const ExperimentStudyOptions& o, const ExperimentResults& res,
+                             const Measured& measured, FigureSet& figs) {
   struct Measure {
     std::string key, title;
     std::vector<std::string> segs;
@@ -167,29 +185,34 @@ std::string write_experiment_report(const ExperimentStudyOptions& o, const Exper
           }
         }
         if (!mea.x.empty()) p.series.push_back(mea);
-        fig(ms.key + "_" + kSides[side] + "_" + dev + ".svg", p.svg());
+        figs.add(ms.key + "_" + kSides[side] + "_" + dev + ".svg", p.svg());
       }
-  {
-    BarChart b;
-    b.title = "RMSE per segment value against Tables 7/8";
-    b.ylabel = "RMSE (mm)";
-    for (const auto& dev : o.devices)
-      for (const char* side : kSides) b.categories.push_back(dev + " " + side);
-    int k = 0;
-    for (const auto& m : o.models) {
-      BarSeries s{m, {}, palette(k++), {}};
-      for (const auto& dev : o.devices)
-        for (const char* side : kSides) {
-          const auto& g = res.rmse.at(m).by_group;
-          const auto it = g.find(dev + "/" + side);
-          s.values.push_back(it == g.end() ? NAN : it->second * kMmPerM);
-        }
-      b.series.push_back(s);
-    }
-    fig("rmse.svg", b.svg());
-  }
+}
 
-  // ---- report -------------------------------------------------------------------
+void experiment_rmse_figure(const ExperimentStudyOptions& o, const ExperimentResults& res, FigureSet& figs) {
+  BarChart b;
+  b.title = "RMSE per segment value against Tables 7/8";
+  b.ylabel = "RMSE (mm)";
+  for (const auto& dev : o.devices)
+    for (const char* side : kSides) b.categories.push_back(dev + " " + side);
+  int k = 0;
+  for (const auto& m : o.models) {
+    BarSeries s{m, {}, palette(k++), {}};
+    for (const auto& dev : o.devices)
+      for (const char* side : kSides) {
+        const auto& g = res.rmse.at(m).by_group;
+        const auto it = g.find(dev + "/" + side);
+        s.values.push_back(it == g.end() ? NAN : it->second * kMmPerM);
+      }
+    b.series.push_back(s);
+  }
+  figs.add("rmse.svg", b.svg());
+}
+
+// ---- report text ------------------------------------------------------------------
+
+std::string experiment_rmse_md(const ExperimentStudyOptions& o, const ExperimentResults& res,
+                               const MeasuredData& data) {
   std::ostringstream md;
   md << "# Experiment vs Model 1, Model 1 modified and Model 2 (seed Figs. 67–69)\n\n"
      << "Engine `" << o.engine << "`, protocol `"
@@ -216,6 +239,12 @@ std::string write_experiment_report(const ExperimentStudyOptions& o, const Exper
       md << " " << (t.by_group.count(g) ? fmt_u(t.by_group.at(g) * kMmPerM) : "–") << " |";
     md << "\n";
   }
+  return md.str();
+}
+
+std::string experiment_sums_md(const ExperimentStudyOptions& o, const ExperimentResults& res,
+                               const Measured& measured) {
+  std::ostringstream md;
   md << "\n## C2–C7 and upper/lower spine (simulated; measured in the last rows)\n\n";
   for (const auto& dev : o.devices) {
     md << "**" << dev
@@ -240,6 +269,13 @@ std::string write_experiment_report(const ExperimentStudyOptions& o, const Exper
          << " | | | | |\n";
     md << "\n";
   }
+  return md.str();
+}
+
+std::string experiment_segments_md(const ExperimentStudyOptions& o, const ExperimentResults& res,
+                                   const Measured& measured) {
+  const auto& names = res.cells.front().r.changes.names;
+  std::ostringstream md;
   md << "## Per segment (simulated / measured, mm)\n\n";
   for (const auto& m : o.models)
     for (const auto& dev : o.devices)
@@ -259,8 +295,24 @@ std::string write_experiment_report(const ExperimentStudyOptions& o, const Exper
         }
         md << "\n";
       }
-  md << "## Figures\n\n";
-  for (const auto& f : figs) md << "![" << f << "](" << f << ")\n\n";
+  return md.str();
+}
+
+}  // namespace
+
+std::string write_experiment_report(const ExperimentStudyOptions& o, const ExperimentResults& res) {
+  const MeasuredData data = read_measured_csv(resolve_data_path(o.data));
+  const Measured measured{data};
+  write_file_atomic(o.out + "/results.csv", experiment_results_csv(res, measured));
+  write_file_atomic(o.out + "/rmse.csv", experiment_rmse_csv(o, res));
+  write_file_atomic(o.out + "/results.json", experiment_results_json(o, res).dump(2) + "\n");
+  FigureSet figs{o.out, {}};
+  experiment_line_figures(o, res, measured, figs);
+  experiment_rmse_figure(o, res, figs);
+  std::ostringstream md;
+  md << experiment_rmse_md(o, res, data) << experiment_sums_md(o, res, measured)
+     << experiment_segments_md(o, res, measured) << "## Figures\n\n";
+  for (const auto& [f, caption] : figs.files_and_captions) md << "![" << f << "](" << f << ")\n\n";
   md << "## How this was made\n\n```\n"
      << (o.command_line.empty() ? "(library call)" : o.command_line) << "\n```\n\n"
      << provenance_markdown() << "\n\nAll numbers: `results.csv`, `rmse.csv`, `results.json`.\n";

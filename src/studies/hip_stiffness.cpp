@@ -132,14 +132,18 @@ HipStiffnessResult compute_hip_stiffness(const HipStiffnessOptions& o, const Stu
   return res;
 }
 
-std::string write_hip_stiffness_report(const HipStiffnessOptions& o, const HipStiffnessResult& r) {
-  const double lo = *std::min_element(r.hip_percent.begin(), r.hip_percent.end());
-  const double hi = *std::max_element(r.hip_percent.begin(), r.hip_percent.end());
-  const std::string who = r.model + " (" + r.engine + ")";
-  const std::string k_text = std::isfinite(r.hip_k_base) ? plain(r.hip_k_base) + " Nm/rad"
-                                                         : std::string("the model's hip stiffness");
+namespace {
 
-  // ---- numbers --------------------------------------------------------------
+/// The loosest and the stiffest hip of the study, % of the model's.
+struct HipRange {
+  double lo, hi;
+  explicit HipRange(const std::vector<double>& pct)
+      : lo(*std::min_element(pct.begin(), pct.end())), hi(*std::max_element(pct.begin(), pct.end())) {}
+};
+
+// ---- numbers ------------------------------------------------------------------
+
+std::string hip_results_csv(const HipStiffnessResult& r) {
   std::ostringstream csv;
   csv << "device,hip_percent,hip_k_Nm_per_rad,angle_deg,side,segment,change_mm\n";
   for (const auto& c : r.cells)
@@ -154,7 +158,10 @@ std::string write_hip_stiffness_report(const HipStiffnessOptions& o, const HipSt
       row("C24", side_of(c.changes.upper, side));
       row("C47", side_of(c.changes.lower, side));
     }
-  write_file_atomic(o.out + "/results.csv", csv.str());
+  return csv.str();
+}
+
+nlohmann::ordered_json hip_results_json(const HipStiffnessResult& r, const HipRange& range) {
   nlohmann::ordered_json js = study_json("hip-stiffness", r.model, r.engine, r.protocol, r.ramp_s, r.hold_s);
   js["force_N"] = r.force;
   js["hip_k_base_Nm_per_rad"] = r.hip_k_base;
@@ -183,104 +190,109 @@ std::string write_hip_stiffness_report(const HipStiffnessOptions& o, const HipSt
                     {"sensitivity_posterior_c2c4_mm", s.upper_sensitivity * kMmPerM},
                     {"sensitivity_posterior_c4c7_mm", s.lower_sensitivity * kMmPerM},
                     {"max_trunk_lean_change_deg", rad2deg(s.max_trunk_lean_change)}});
-  js["sensitivity"] = {{"definition", "max over angles of |posterior C2-C7 change at " + pct_label(lo) +
-                                          " - at " + pct_label(hi) + " hip stiffness|, mm"},
+  js["sensitivity"] = {{"definition", "max over angles of |posterior C2-C7 change at " + pct_label(range.lo) +
+                                          " - at " + pct_label(range.hi) + " hip stiffness|, mm"},
                        {"per_device", sens}};
   js["check7"] = {
       {"statement", "sitting more sensitive to hip stiffness than inclined (docs/model-spec.md §9 check 7)"},
       {"pass", r.check7_pass}};
   js["total_wall_time_s"] = r.total_wall_time_s;
-  write_file_atomic(o.out + "/results.json", js.dump(2) + "\n");
+  return js;
+}
 
-  // ---- figures ----------------------------------------------------------------
-  std::vector<std::pair<std::string, std::string>> figs;
-  auto fig = [&](const std::string& file, const std::string& svg, const std::string& caption) {
-    write_file_atomic(o.out + "/" + file, svg);
-    figs.emplace_back(file, caption);
-  };
-  for (const char* dev : kDevices) {  // seed Fig. 70 (sitting), 71 (inclined)
-    for (int side = 1; side >= 0; --side) {
-      LinePlot p;
-      p.title = std::string("Hip stiffness, ") + dev + ", C2-C7 " + kSides[side] + ", " + who;
-      p.xlabel = "traction angle (deg)";
-      p.ylabel = "change of disc space, C2-C7 (mm)";
-      int k = 0;
-      for (double pct : r.hip_percent) {
-        Series s{"hip " + pct_label(pct), {}, {}, palette(k++), false, true};
-        for (double a : r.angles_deg) {
-          s.x.push_back(a);
-          s.y.push_back(side_of(r.find(dev, pct, a)->changes.c2c7, side) * kMmPerM);
-        }
-        p.series.push_back(s);
-      }
-      fig(std::string("hip_") + dev + "_c2c7_" + kSides[side] + ".svg", p.svg(),
-          std::string("C2–C7 ") + kSides[side] + ", " + dev + ", one line per hip stiffness" +
-              (side ? std::string(" (seed Fig. ") + (std::string(dev) == "sitting" ? "70" : "71") + ")."
-                    : "."));
-    }
+// ---- figures --------------------------------------------------------------------
+
+/// Seed Figs. 70 (sitting) and 71 (inclined): one line per hip stiffness, per
+/// side; and the upper/lower posterior spine.
+void hip_device_figures(const HipStiffnessResult& r, const char* dev, const std::string& who,
+                        FigureSet& figs) {
+  for (int side = 1; side >= 0; --side) {
     LinePlot p;
-    p.title = std::string("Hip stiffness, ") + dev + ", upper/lower posterior, " + who;
+    p.title = std::string("Hip stiffness, ") + dev + ", C2-C7 " + kSides[side] + ", " + who;
     p.xlabel = "traction angle (deg)";
-    p.ylabel = "posterior change (mm)";
+    p.ylabel = "change of disc space, C2-C7 (mm)";
     int k = 0;
     for (double pct : r.hip_percent) {
-      Series up{"C2-C4 hip " + pct_label(pct), {}, {}, palette(k), false, true};
-      Series low{"C4-C7 hip " + pct_label(pct), {}, {}, palette(k), true, true};
+      Series s{"hip " + pct_label(pct), {}, {}, palette(k++), false, true};
       for (double a : r.angles_deg) {
-        const auto* c = r.find(dev, pct, a);
-        up.x.push_back(a);
-        up.y.push_back(c->changes.upper.posterior * kMmPerM);
-        low.x.push_back(a);
-        low.y.push_back(c->changes.lower.posterior * kMmPerM);
+        s.x.push_back(a);
+        s.y.push_back(side_of(r.find(dev, pct, a)->changes.c2c7, side) * kMmPerM);
       }
-      p.series.push_back(up);
-      p.series.push_back(low);
-      ++k;
+      p.series.push_back(s);
     }
-    fig(std::string("hip_") + dev + "_upper_lower_posterior.svg", p.svg(),
-        std::string("Posterior upper (C2–C4, solid) and lower (C4–C7, dashed) spine, ") + dev +
-            ": how the hip stiffness shifts the distribution.");
+    figs.add(std::string("hip_") + dev + "_c2c7_" + kSides[side] + ".svg", p.svg(),
+             std::string("C2–C7 ") + kSides[side] + ", " + dev + ", one line per hip stiffness" +
+                 (side ? std::string(" (seed Fig. ") + (std::string(dev) == "sitting" ? "70" : "71") + ")."
+                       : "."));
   }
-  {
-    LinePlot p;
-    p.title = "Trunk lean vs angle, " + who;
-    p.xlabel = "traction angle (deg)";
-    p.ylabel = "trunk lean during traction (deg, + = backward)";
-    for (const char* dev : kDevices) {
-      for (std::size_t pi = 0; pi < r.hip_percent.size(); ++pi) {
-        Series s{std::string(dev) + " hip " + pct_label(r.hip_percent[pi]),
-                 {},
-                 {},
-                 palette(int(pi)),
-                 std::string(dev) == "sitting",
-                 true};
-        for (double a : r.angles_deg) {
-          s.x.push_back(a);
-          s.y.push_back(rad2deg(r.find(dev, r.hip_percent[pi], a)->movement.trunk_lean));
-        }
-        p.series.push_back(s);
-      }
+  LinePlot p;
+  p.title = std::string("Hip stiffness, ") + dev + ", upper/lower posterior, " + who;
+  p.xlabel = "traction angle (deg)";
+  p.ylabel = "posterior change (mm)";
+  int k = 0;
+  for (double pct : r.hip_percent) {
+    Series up{"C2-C4 hip " + pct_label(pct), {}, {}, palette(k), false, true};
+    Series low{"C4-C7 hip " + pct_label(pct), {}, {}, palette(k), true, true};
+    for (double a : r.angles_deg) {
+      const auto* c = r.find(dev, pct, a);
+      up.x.push_back(a);
+      up.y.push_back(c->changes.upper.posterior * kMmPerM);
+      low.x.push_back(a);
+      low.y.push_back(c->changes.lower.posterior * kMmPerM);
     }
-    fig("trunk_lean.svg", p.svg(),
-        "Change of the hip angle during traction (solid inclined, dashed sitting).");
+    p.series.push_back(up);
+    p.series.push_back(low);
+    ++k;
   }
-  {
-    BarChart b;
-    b.title = "Sensitivity to hip stiffness (" + pct_label(lo) + " vs " + pct_label(hi) + "), " + who;
-    b.ylabel = "max over angles |difference| (mm)";
-    b.categories = {"post C2-C7", "post C2-C4", "post C4-C7"};
-    int k = 0;
-    for (const auto& s : r.sensitivity)
-      b.series.push_back(
-          {s.device,
-           {s.sensitivity * kMmPerM, s.upper_sensitivity * kMmPerM, s.lower_sensitivity * kMmPerM},
-           palette(k++),
-           {}});
-    fig("sensitivity.svg", b.svg(),
-        "Spec §9 check 7: the sitting bars should be taller than the inclined ones (C2–C7).");
-  }
+  figs.add(std::string("hip_") + dev + "_upper_lower_posterior.svg", p.svg(),
+           std::string("Posterior upper (C2–C4, solid) and lower (C4–C7, dashed) spine, ") + dev +
+               ": how the hip stiffness shifts the distribution.");
+}
 
-  // ---- report -------------------------------------------------------------------
+void hip_summary_figures(const HipStiffnessResult& r, const HipRange& range, const std::string& who,
+                         FigureSet& figs) {
+  LinePlot p;
+  p.title = "Trunk lean vs angle, " + who;
+  p.xlabel = "traction angle (deg)";
+  p.ylabel = "trunk lean during traction (deg, + = backward)";
+  for (const char* dev : kDevices) {
+    for (std::size_t pi = 0; pi < r.hip_percent.size(); ++pi) {
+      Series s{std::string(dev) + " hip " + pct_label(r.hip_percent[pi]),
+               {},
+               {},
+               palette(int(pi)),
+               std::string(dev) == "sitting",
+               true};
+      for (double a : r.angles_deg) {
+        s.x.push_back(a);
+        s.y.push_back(rad2deg(r.find(dev, r.hip_percent[pi], a)->movement.trunk_lean));
+      }
+      p.series.push_back(s);
+    }
+  }
+  figs.add("trunk_lean.svg", p.svg(),
+           "Change of the hip angle during traction (solid inclined, dashed sitting).");
+  BarChart b;
+  b.title =
+      "Sensitivity to hip stiffness (" + pct_label(range.lo) + " vs " + pct_label(range.hi) + "), " + who;
+  b.ylabel = "max over angles |difference| (mm)";
+  b.categories = {"post C2-C7", "post C2-C4", "post C4-C7"};
+  int k = 0;
+  for (const auto& s : r.sensitivity)
+    b.series.push_back(
+        {s.device,
+         {s.sensitivity * kMmPerM, s.upper_sensitivity * kMmPerM, s.lower_sensitivity * kMmPerM},
+         palette(k++),
+         {}});
+  figs.add("sensitivity.svg", b.svg(),
+           "Spec §9 check 7: the sitting bars should be taller than the inclined ones (C2–C7).");
+}
+
+// ---- report text ------------------------------------------------------------------
+
+std::string hip_intro_md(const HipStiffnessResult& r, const HipRange& range) {
+  const std::string k_text = std::isfinite(r.hip_k_base) ? plain(r.hip_k_base) + " Nm/rad"
+                                                         : std::string("the model's hip stiffness");
   std::ostringstream md;
   md << "# Hip stiffness: inclined vs sitting\n\n"
      << "Model `" << r.model << "` on engine `" << r.engine << "`, protocol `" << r.protocol << "` ("
@@ -295,11 +307,17 @@ std::string write_hip_stiffness_report(const HipStiffnessOptions& o, const HipSt
         "opens.\n\n";
   md << "**Sensitivity** of a device, as used here: the largest over the traction angles of |Δ posterior "
         "C2–C7 at "
-     << pct_label(lo) << " − Δ posterior C2–C7 at " << pct_label(hi)
+     << pct_label(range.lo) << " − Δ posterior C2–C7 at " << pct_label(range.hi)
      << "| (mm). Also shown: the mean of that "
      << "difference over the angles, the largest range over all stiffnesses at one angle, and the same "
         "difference "
      << "for the upper (C2–C4) and lower (C4–C7) spine.\n\n";
+  return md.str();
+}
+
+std::string hip_summary_md(const HipStiffnessResult& r, const HipRange& range) {
+  const double lo = range.lo, hi = range.hi;
+  std::ostringstream md;
   md << "## Summary\n\n";
   const auto* si = r.sensitivity_of("inclined");
   const auto* ss = r.sensitivity_of("sitting");
@@ -341,6 +359,11 @@ std::string write_hip_stiffness_report(const HipStiffnessOptions& o, const HipSt
                ? "; the seed (§5.4.1) reports that a loose hip reduces the separation.\n"
                : ".\n");
   }
+  return md.str();
+}
+
+std::string hip_tables_md(const HipStiffnessResult& r) {
+  std::ostringstream md;
   md << "\n## Sensitivity per device (mm)\n\n| device | max abs Δ post C2–C7 | at angle | mean abs Δ post "
         "C2–C7 | "
         "max range post C2–C7 | max abs Δ post C2–C4 | max abs Δ post C4–C7 | max abs Δ trunk lean ° "
@@ -365,13 +388,28 @@ std::string write_hip_stiffness_report(const HipStiffnessOptions& o, const HipSt
            << fmt(c->max_body_speed_end * kMmPerM, 3) << " |\n";
       }
   }
-  md << "\n## Figures\n\nEach line plot has one line per hip stiffness against the traction angle; the "
-        "farther the "
-        "lines lie apart, the more the device depends on how stiffly the subject holds the hip.\n\n";
-  md << figure_list(figs);
-  md << how_made_section(o.command_line, "`results.csv` and `results.json`", o.write_trials,
+  return md.str();
+}
+
+}  // namespace
+
+std::string write_hip_stiffness_report(const HipStiffnessOptions& o, const HipStiffnessResult& r) {
+  const HipRange range(r.hip_percent);
+  const std::string who = r.model + " (" + r.engine + ")";
+  write_file_atomic(o.out + "/results.csv", hip_results_csv(r));
+  write_file_atomic(o.out + "/results.json", hip_results_json(r, range).dump(2) + "\n");
+  FigureSet figs{o.out, {}};
+  for (const char* dev : kDevices) hip_device_figures(r, dev, who, figs);
+  hip_summary_figures(r, range, who, figs);
+  std::string md = hip_intro_md(r, range) + hip_summary_md(r, range) + hip_tables_md(r);
+  md +=
+      "\n## Figures\n\nEach line plot has one line per hip stiffness against the traction angle; the "
+      "farther the "
+      "lines lie apart, the more the device depends on how stiffly the subject holds the hip.\n\n";
+  md += figs.markdown();
+  md += how_made_section(o.command_line, "`results.csv` and `results.json`", o.write_trials,
                          r.total_wall_time_s, wall_times(r.cells));
-  write_file_atomic(o.out + "/report.md", md.str());
+  write_file_atomic(o.out + "/report.md", md);
   return o.out + "/report.md";
 }
 

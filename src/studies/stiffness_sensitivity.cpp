@@ -173,10 +173,11 @@ StiffnessSensitivityResult compute_stiffness_sensitivity(const StiffnessSensitiv
   return res;
 }
 
-std::string write_stiffness_sensitivity_report(const StiffnessSensitivityOptions& o,
-                                               const StiffnessSensitivityResult& r) {
-  const std::string who = r.model + " (" + r.engine + ")";
-  // ---- numbers --------------------------------------------------------------
+namespace {
+
+// ---- numbers ------------------------------------------------------------------
+
+std::string sensitivity_results_csv(const StiffnessSensitivityResult& r) {
   std::ostringstream csv;
   csv << "device,angle_deg,group,factor,measure,value_mm,change_mm,percent_change\n";
   for (const auto& row : r.rows)
@@ -184,7 +185,30 @@ std::string write_stiffness_sensitivity_report(const StiffnessSensitivityOptions
       csv << row.device << "," << row.angle_deg << "," << (row.group.empty() ? "unscaled" : row.group) << ","
           << row.factor << "," << SensitivityMeasures::key(i) << "," << row.value[i] * kMmPerM << ","
           << row.change[i] * kMmPerM << "," << row.percent[i] << "\n";
-  write_file_atomic(o.out + "/results.csv", csv.str());
+  return csv.str();
+}
+
+nlohmann::ordered_json sensitivity_row_json(const StiffnessSensitivityRow& row) {
+  nlohmann::ordered_json j, v, c, p;
+  j["device"] = row.device;
+  j["angle_deg"] = row.angle_deg;
+  j["group"] = row.group.empty() ? "unscaled" : row.group;
+  j["factor"] = row.factor;
+  for (int i = 0; i < SensitivityMeasures::size; ++i) {
+    v[std::string(SensitivityMeasures::key(i)) + "_mm"] = row.value[i] * kMmPerM;
+    c[std::string(SensitivityMeasures::key(i)) + "_mm"] = row.change[i] * kMmPerM;
+    p[SensitivityMeasures::key(i)] =
+        std::isfinite(row.percent[i]) ? nlohmann::ordered_json(row.percent[i]) : nullptr;
+  }
+  j["value"] = v;
+  j["change"] = c;
+  j["percent_change"] = p;
+  j["axial_mean_c2c7_mm"] = row.axial_mean_c2c7 * kMmPerM;
+  j["trunk_lean_deg"] = rad2deg(row.movement.trunk_lean);
+  return j;
+}
+
+nlohmann::ordered_json sensitivity_results_json(const StiffnessSensitivityResult& r) {
   nlohmann::ordered_json js =
       study_json("stiffness-sensitivity", r.model, r.engine, r.protocol, r.ramp_s, r.hold_s);
   js["force_N"] = r.force;
@@ -192,25 +216,7 @@ std::string write_stiffness_sensitivity_report(const StiffnessSensitivityOptions
   js["groups"] = r.groups;
   js["factors"] = r.factors;
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
-  for (const auto& row : r.rows) {
-    nlohmann::ordered_json j, v, c, p;
-    j["device"] = row.device;
-    j["angle_deg"] = row.angle_deg;
-    j["group"] = row.group.empty() ? "unscaled" : row.group;
-    j["factor"] = row.factor;
-    for (int i = 0; i < SensitivityMeasures::size; ++i) {
-      v[std::string(SensitivityMeasures::key(i)) + "_mm"] = row.value[i] * kMmPerM;
-      c[std::string(SensitivityMeasures::key(i)) + "_mm"] = row.change[i] * kMmPerM;
-      p[SensitivityMeasures::key(i)] =
-          std::isfinite(row.percent[i]) ? nlohmann::ordered_json(row.percent[i]) : nullptr;
-    }
-    j["value"] = v;
-    j["change"] = c;
-    j["percent_change"] = p;
-    j["axial_mean_c2c7_mm"] = row.axial_mean_c2c7 * kMmPerM;
-    j["trunk_lean_deg"] = rad2deg(row.movement.trunk_lean);
-    rows.push_back(j);
-  }
+  for (const auto& row : r.rows) rows.push_back(sensitivity_row_json(row));
   js["rows"] = rows;
   nlohmann::ordered_json eff = nlohmann::ordered_json::array();
   for (const auto& e : r.effects)
@@ -229,51 +235,50 @@ std::string write_stiffness_sensitivity_report(const StiffnessSensitivityOptions
                   {"top_single_direction_group", tops},
                   {"pass_single_direction_groups", r.check8_single_pass}};
   js["total_wall_time_s"] = r.total_wall_time_s;
-  write_file_atomic(o.out + "/results.json", js.dump(2) + "\n");
+  return js;
+}
 
-  // ---- figures ----------------------------------------------------------------
-  std::vector<std::pair<std::string, std::string>> figs;
-  auto fig = [&](const std::string& file, const std::string& svg, const std::string& caption) {
-    write_file_atomic(o.out + "/" + file, svg);
-    figs.emplace_back(file, caption);
-  };
-  for (const char* dev : kDevices)
-    for (double a : r.angles_deg) {
-      const std::string suffix = std::string(dev) + "_" + std::to_string(int(std::lround(a)));
-      BarChart b;  // seed Fig. 72: the change of the posterior separation
-      b.title = std::string("Posterior C2-C7 change vs unscaled, ") + dev + " " + angle_label(a) + ", " + who;
-      b.ylabel = "scaled - unscaled (mm)";
-      for (const auto& g : r.groups) b.categories.push_back(g);
-      int k = 0;
-      for (double f : r.factors) {
-        BarSeries s{factor_label(f), {}, palette(k++), {}};
-        for (const auto& g : r.groups)
-          s.values.push_back(r.find(dev, a, g, f)->change.posterior_c2c7 * kMmPerM);
-        b.series.push_back(s);
+// ---- figures --------------------------------------------------------------------
+
+/// Seed Fig. 72 (the change of the posterior separation per group and
+/// factor) and the table's % changes as bars, for one device and angle.
+void sensitivity_figures(const StiffnessSensitivityResult& r, const char* dev, double a,
+                         const std::string& who, FigureSet& figs) {
+  const std::string suffix = std::string(dev) + "_" + std::to_string(int(std::lround(a)));
+  BarChart b;
+  b.title = std::string("Posterior C2-C7 change vs unscaled, ") + dev + " " + angle_label(a) + ", " + who;
+  b.ylabel = "scaled - unscaled (mm)";
+  for (const auto& g : r.groups) b.categories.push_back(g);
+  int k = 0;
+  for (double f : r.factors) {
+    BarSeries s{factor_label(f), {}, palette(k++), {}};
+    for (const auto& g : r.groups) s.values.push_back(r.find(dev, a, g, f)->change.posterior_c2c7 * kMmPerM);
+    b.series.push_back(s);
+  }
+  figs.add("posterior_c2c7_change_" + suffix + ".svg", b.svg(),
+           std::string("Change of posterior C2–C7 (mm) when one group is scaled, ") + dev + " " +
+               angle_label(a) + " (seed Fig. 72).");
+  BarChart p;
+  p.title = std::string("% change vs unscaled, ") + dev + " " + angle_label(a) + ", " + who;
+  p.ylabel = "% change";
+  for (int i = 0; i < SensitivityMeasures::size; ++i) p.categories.push_back(SensitivityMeasures::name(i));
+  k = 0;
+  for (const auto& g : r.groups)
+    for (double f : r.factors) {
+      BarSeries s{g + " " + factor_label(f), {}, palette(k++), {}};
+      for (int i = 0; i < SensitivityMeasures::size; ++i) {
+        const double v = r.find(dev, a, g, f)->percent[i];
+        s.values.push_back(std::isfinite(v) ? v : 0.0);
       }
-      fig("posterior_c2c7_change_" + suffix + ".svg", b.svg(),
-          std::string("Change of posterior C2–C7 (mm) when one group is scaled, ") + dev + " " +
-              angle_label(a) + " (seed Fig. 72).");
-      BarChart p;
-      p.title = std::string("% change vs unscaled, ") + dev + " " + angle_label(a) + ", " + who;
-      p.ylabel = "% change";
-      for (int i = 0; i < SensitivityMeasures::size; ++i)
-        p.categories.push_back(SensitivityMeasures::name(i));
-      k = 0;
-      for (const auto& g : r.groups)
-        for (double f : r.factors) {
-          BarSeries s{g + " " + factor_label(f), {}, palette(k++), {}};
-          for (int i = 0; i < SensitivityMeasures::size; ++i) {
-            const double v = r.find(dev, a, g, f)->percent[i];
-            s.values.push_back(std::isfinite(v) ? v : 0.0);
-          }
-          p.series.push_back(s);
-        }
-      fig("percent_change_" + suffix + ".svg", p.svg(),
-          std::string("The table's % changes as bars, ") + dev + " " + angle_label(a) + ".");
+      p.series.push_back(s);
     }
+  figs.add("percent_change_" + suffix + ".svg", p.svg(),
+           std::string("The table's % changes as bars, ") + dev + " " + angle_label(a) + ".");
+}
 
-  // ---- report -------------------------------------------------------------------
+// ---- report text ------------------------------------------------------------------
+
+std::string sensitivity_intro_md(const StiffnessSensitivityResult& r) {
   std::ostringstream md;
   md << "# Stiffness sensitivity: ±30% disc stiffness groups\n\n"
      << "Model `" << r.model << "` on engine `" << r.engine << "`, protocol `" << r.protocol << "` ("
@@ -292,12 +297,18 @@ std::string write_stiffness_sensitivity_report(const StiffnessSensitivityOptions
         "larger "
         "of its |scaled − unscaled| posterior C2–C7 changes in mm over the factors";
   if (r.angles_deg.size() > 1) md << " and angles";
-  md << ".\n\n## Summary\n\n";
+  md << ".\n\n";
+  return md.str();
+}
+
+std::string sensitivity_summary_md(const StiffnessSensitivityResult& r) {
   auto top_of = [](const std::vector<std::pair<std::string, std::string>>& v, const std::string& dev) {
     for (const auto& [d, g] : v)
       if (d == dev) return g;
     return std::string("–");
   };
+  std::ostringstream md;
+  md << "## Summary\n\n";
   md << "- **Spec §9 check 8** (tension/compression changes posterior C2–C7 the most, both devices): **"
      << (r.check8_pass ? "PASS" : "FAIL") << "** over all groups (largest: inclined `"
      << top_of(r.top_group, "inclined") << "`, sitting `" << top_of(r.top_group, "sitting")
@@ -311,39 +322,59 @@ std::string write_stiffness_sensitivity_report(const StiffnessSensitivityOptions
       if (e.device == dev) md << " `" << e.group << "` " << fmt(e.effect * kMmPerM, 3) << ";";
     md << "\n";
   }
-  int table = 16;
-  for (const char* dev : kDevices) {
-    for (double a : r.angles_deg) {
-      const auto* b = r.baseline(dev, a);
-      md << "\n## Table " << table << ": " << dev << ", " << angle_label(a)
-         << " — % change relative to the unscaled "
-         << "model\n\nUnscaled model:";
+  return md.str();
+}
+
+/// The seed's Table `table` for one device and angle: % change per group and factor.
+std::string sensitivity_table_md(const StiffnessSensitivityResult& r, int table, const char* dev, double a) {
+  std::ostringstream md;
+  const auto* b = r.baseline(dev, a);
+  md << "\n## Table " << table << ": " << dev << ", " << angle_label(a)
+     << " — % change relative to the unscaled "
+     << "model\n\nUnscaled model:";
+  for (int i = 0; i < SensitivityMeasures::size; ++i)
+    md << " " << SensitivityMeasures::name(i) << " " << fmt(b->value[i] * kMmPerM, 3) << " mm"
+       << (i < 3 ? ";" : ".");
+  md << "\n\n| group | scale |";
+  for (int i = 0; i < SensitivityMeasures::size; ++i) md << " " << SensitivityMeasures::name(i) << " |";
+  md << "\n|---|---|---|---|---|---|\n";
+  for (const auto& g : r.groups)
+    for (double f : r.factors) {
+      const auto* row = r.find(dev, a, g, f);
+      md << "| " << group_label(g) << " | " << factor_label(f) << " |";
       for (int i = 0; i < SensitivityMeasures::size; ++i)
-        md << " " << SensitivityMeasures::name(i) << " " << fmt(b->value[i] * kMmPerM, 3) << " mm"
-           << (i < 3 ? ";" : ".");
-      md << "\n\n| group | scale |";
-      for (int i = 0; i < SensitivityMeasures::size; ++i) md << " " << SensitivityMeasures::name(i) << " |";
-      md << "\n|---|---|---|---|---|---|\n";
-      for (const auto& g : r.groups)
-        for (double f : r.factors) {
-          const auto* row = r.find(dev, a, g, f);
-          md << "| " << group_label(g) << " | " << factor_label(f) << " |";
-          for (int i = 0; i < SensitivityMeasures::size; ++i)
-            md << " " << fmt(row->percent[i], 1) << "% (" << fmt(row->change[i] * kMmPerM, 3) << " mm) |";
-          md << "\n";
-        }
+        md << " " << fmt(row->percent[i], 1) << "% (" << fmt(row->change[i] * kMmPerM, 3) << " mm) |";
+      md << "\n";
     }
+  return md.str();
+}
+
+}  // namespace
+
+std::string write_stiffness_sensitivity_report(const StiffnessSensitivityOptions& o,
+                                               const StiffnessSensitivityResult& r) {
+  const std::string who = r.model + " (" + r.engine + ")";
+  write_file_atomic(o.out + "/results.csv", sensitivity_results_csv(r));
+  write_file_atomic(o.out + "/results.json", sensitivity_results_json(r).dump(2) + "\n");
+  FigureSet figs{o.out, {}};
+  for (const char* dev : kDevices)
+    for (double a : r.angles_deg) sensitivity_figures(r, dev, a, who, figs);
+  std::string md = sensitivity_intro_md(r) + sensitivity_summary_md(r);
+  int table = 16;  // the seed's numbering: 16 inclined, 17 sitting
+  for (const char* dev : kDevices) {
+    for (double a : r.angles_deg) md += sensitivity_table_md(r, table, dev, a);
     ++table;
   }
-  md << "\nIn brackets: the change in mm (scaled − unscaled). Tables 16 (inclined) and 17 (sitting) are the "
-        "seed's "
-        "numbering; the seed's own values are withheld from our copy, so there is nothing to compare against "
-        "here.\n";
-  md << "\n## Figures\n\n";
-  md << figure_list(figs);
-  md << how_made_section(o.command_line, "`results.csv` and `results.json`", o.write_trials,
+  md +=
+      "\nIn brackets: the change in mm (scaled − unscaled). Tables 16 (inclined) and 17 (sitting) are the "
+      "seed's "
+      "numbering; the seed's own values are withheld from our copy, so there is nothing to compare against "
+      "here.\n";
+  md += "\n## Figures\n\n";
+  md += figs.markdown();
+  md += how_made_section(o.command_line, "`results.csv` and `results.json`", o.write_trials,
                          r.total_wall_time_s, wall_times(r.rows));
-  write_file_atomic(o.out + "/report.md", md.str());
+  write_file_atomic(o.out + "/report.md", md);
   return o.out + "/report.md";
 }
 

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "report/atomic_file.hpp"
 #include "report/provenance.hpp"
 #include "traction/sim/batch.hpp"
 
@@ -39,6 +40,19 @@ inline std::string figure_list(const std::vector<std::pair<std::string, std::str
   for (const auto& [f, cap] : files_and_captions) md += "![" + f + "](" + f + ")\n\n*" + cap + "*\n\n";
   return md;
 }
+
+/// A report's figures: each SVG is written (atomically) into the report
+/// directory as it is added, and listed with its caption.
+struct FigureSet {
+  std::string dir;  ///< the report directory
+  std::vector<std::pair<std::string, std::string>> files_and_captions;
+  void add(const std::string& file, const std::string& svg, const std::string& caption = "") {
+    write_file_atomic(dir + "/" + file, svg);
+    files_and_captions.emplace_back(file, caption);
+  }
+  /// figure_list() of the figures.
+  std::string markdown() const { return figure_list(files_and_captions); }
+};
 
 /// The wall time of each of a study's trials (any rows with wall_time_s).
 template <class Rows>
