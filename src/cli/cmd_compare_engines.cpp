@@ -9,6 +9,7 @@
 #include "traction/parse/model_io.hpp"
 #include "traction/sim/engine_comparison.hpp"
 #include "traction/sim/engine_convergence.hpp"
+#include "traction/sweep/sweep.hpp"
 
 namespace traction::cli {
 
@@ -31,32 +32,24 @@ struct CompareOptions {
   std::vector<int> steps_per_s{360, 720, 1440};
 };
 
-/// --reference: every configuration's fixed-step engines at each dt against
-/// the reference engine (engine_convergence.hpp).
 /// Every configuration of the options' grid (models x devices x angles x
-/// forces), in that order, as a trial of the options' protocol.
+/// forces), in that order, as a trial of the options' protocol: the sweep
+/// layer's grid expansion, engine left to the comparison.
 template <class F>
 void for_each_configuration(const CompareOptions& o, F&& fn) {
-  for (const auto& model_name : o.models) {
-    ModelOptions mo;
-    mo.model = model_name;
-    const ModelPtr model = mo.build();
-    for (const auto& dev : o.devices) {
-      const DeviceSpec device = load_device(dev);
-      for (double a : o.angles)
-        for (double f : o.forces) {
-          TrialSpec t;
-          t.model = model;
-          t.device = device;
-          t.angle = deg2rad(a);
-          t.force = f;
-          t.protocol = protocol_by_name(o.protocol);
-          fn(t);
-        }
-    }
-  }
+  SweepGrid g;
+  g.models = o.models;
+  g.devices = o.devices;
+  g.angles_deg = o.angles;
+  g.forces_N = o.forces;
+  g.protocols = {protocol_by_name(o.protocol)};
+  g.engines = {""};                             // each configuration runs on every compared engine
+  g.series_stride = TrialSpec{}.series_stride;  // the series agreement needs the series
+  for (auto& t : expand_grid(g)) fn(t.spec);
 }
 
+/// --reference: every configuration's fixed-step engines at each dt against
+/// the reference engine (engine_convergence.hpp).
 int convergence(const CompareOptions& o, const std::vector<std::string>& all) {
   std::vector<std::string> engines;
   for (const auto& e : all)

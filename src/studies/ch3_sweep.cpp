@@ -39,9 +39,7 @@ const Ch3SweepCell* Ch3SweepResult::find(const std::string& device, double angle
 }
 
 Ch3SweepResult compute_ch3_sweep(const Ch3SweepOptions& o, const StudyProgress& progress) {
-  const ModelPtr model = load_model(o.model);
   const Protocol protocol = protocol_of(o);
-  std::vector<TrialSpec> trials;
   Ch3SweepResult res;
   res.model = o.model;
   res.engine = o.engine;
@@ -50,33 +48,15 @@ Ch3SweepResult compute_ch3_sweep(const Ch3SweepOptions& o, const StudyProgress& 
   res.hold_s = protocol.profile.hold_s;
   res.angles_deg = o.angles_deg;
   res.forces = o.forces;
-  for (const char* dev : kDevices) {
-    const DeviceSpec device = load_device(dev);
-    for (double a : o.angles_deg)
-      for (double f : o.forces) {
-        TrialSpec t;
-        t.model = model;
-        t.device = device;
-        t.angle = deg2rad(a);
-        t.force = f;
-        t.protocol = protocol;
-        t.engine = o.engine;
-        trials.push_back(t);
-        Ch3SweepCell c;
-        c.device = dev;
-        c.angle_deg = a;
-        c.force = f;
-        res.cells.push_back(c);
-      }
-  }
-  auto results = run_study_trials(trials, o.jobs, progress, &res.total_wall_time_s);
+  const SweepGrid g = study_grid({o.model}, study_devices(), o.angles_deg, o.forces, protocol, o.engine);
+  const StudyTrials trials(g);
+  auto results = run_study_trials(trials.specs, o.jobs, progress, &res.total_wall_time_s);
   for (std::size_t i = 0; i < results.size(); ++i) {
-    auto& c = res.cells[i];
-    c.changes = results[i].changes;
-    c.movement = results[i].movement;
-    c.max_body_speed_end = results[i].max_body_speed_end;
-    c.wall_time_s = results[i].wall_time_s;
-    if (o.write_trials) write_trial_outputs(o.out + "/trials/" + trial_dir(c), *model, results[i]);
+    auto c = cell_of<Ch3SweepCell>(g, trials.points[i], results[i]);
+    c.force = g.forces_N[trials.points[i].force];
+    if (o.write_trials)
+      write_trial_outputs(o.out + "/trials/" + trial_dir(c), *trials.specs[i].model, results[i]);
+    res.cells.push_back(c);
   }
   if (!res.cells.empty()) res.segment_names = res.cells.front().changes.names;
   for (double a : o.angles_deg)

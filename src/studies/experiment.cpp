@@ -51,25 +51,11 @@ ExperimentResults run_experiment_trials(const ExperimentStudyOptions& o,
                                 angles + ") deg");
   }
   const Protocol protocol = o.use_override ? o.protocol_override : protocol_by_name(o.protocol);
-  std::vector<TrialSpec> trials;
-  for (const auto& name : o.models) {
-    const ModelPtr model = load_model(name);
-    for (const auto& dev : o.devices) {
-      const DeviceSpec device = load_device(dev);
-      for (double a : o.angles_deg) {
-        TrialSpec t;
-        t.model = model;
-        t.device = device;
-        t.angle = deg2rad(a);
-        t.force = o.force;
-        t.protocol = protocol;
-        t.engine = o.engine;
-        trials.push_back(t);
-        res.cells.push_back({name, dev, a, {}});
-      }
-    }
-  }
-  auto results = run_study_trials(trials, o.jobs, progress);
+  const SweepGrid g = study_grid(o.models, o.devices, o.angles_deg, {o.force}, protocol, o.engine);
+  const StudyTrials trials(g);
+  for (const GridPoint& p : trials.points)
+    res.cells.push_back({g.models[p.model], g.devices[p.device], g.angles_deg[p.angle], {}});
+  auto results = run_study_trials(trials.specs, o.jobs, progress);
   for (std::size_t i = 0; i < results.size(); ++i) res.cells[i].r = std::move(results[i]);
   for (const auto& name : o.models) {
     auto& y = res.predicted[name];

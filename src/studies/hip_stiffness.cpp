@@ -58,43 +58,20 @@ HipStiffnessResult compute_hip_stiffness(const HipStiffnessOptions& o, const Stu
   res.hip_k_base = hip_stiffness(base);
   res.angles_deg = o.angles_deg;
   res.hip_percent = o.hip_percent;
-  std::vector<ModelPtr> models;
-  for (double p : o.hip_percent) {
-    ModelSpec s = base;
-    scale_group(s, "hip", p / 100.0);
-    models.push_back(Model::compile(std::move(s)));
-  }
-  std::vector<TrialSpec> trials;
-  for (const char* dev : kDevices) {
-    const DeviceSpec device = load_device(dev);
-    for (std::size_t pi = 0; pi < o.hip_percent.size(); ++pi)
-      for (double a : o.angles_deg) {
-        TrialSpec t;
-        t.model = models[pi];
-        t.device = device;
-        t.angle = deg2rad(a);
-        t.force = o.force;
-        t.protocol = protocol;
-        t.engine = o.engine;
-        trials.push_back(t);
-        HipStiffnessCell c;
-        c.device = dev;
-        c.hip_percent = o.hip_percent[pi];
-        c.angle_deg = a;
-        res.cells.push_back(c);
-      }
-  }
-  auto results = run_study_trials(trials, o.jobs, progress, &res.total_wall_time_s);
+  SweepGrid g = study_grid({o.model}, study_devices(), o.angles_deg, {o.force}, protocol, o.engine);
+  g.variants.clear();
+  for (double p : o.hip_percent) g.variants.push_back({{{"hip", p / 100.0}}, {}});
+  StudyTrials trials(g);
+  trials.sort_by([](const GridPoint& p) { return std::pair(p.device, p.variant); });  // device, hip, angle
+  auto results = run_study_trials(trials.specs, o.jobs, progress, &res.total_wall_time_s);
   for (std::size_t i = 0; i < results.size(); ++i) {
-    auto& c = res.cells[i];
-    c.changes = results[i].changes;
-    c.movement = results[i].movement;
-    c.max_body_speed_end = results[i].max_body_speed_end;
-    c.wall_time_s = results[i].wall_time_s;
+    auto c = cell_of<HipStiffnessCell>(g, trials.points[i], results[i]);
+    c.hip_percent = o.hip_percent[trials.points[i].variant];
     if (o.write_trials)
       write_trial_outputs(o.out + "/trials/" + c.device + "_hip" + plain(c.hip_percent) + "_" +
                               std::to_string(int(std::lround(c.angle_deg))),
-                          *trials[i].model, results[i]);
+                          *trials.specs[i].model, results[i]);
+    res.cells.push_back(c);
   }
   if (!res.cells.empty()) res.segment_names = res.cells.front().changes.names;
   const double lo = *std::min_element(o.hip_percent.begin(), o.hip_percent.end());

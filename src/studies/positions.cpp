@@ -103,31 +103,22 @@ std::string sign_flag(double sim, double meas) {
 
 void run_trials(Study& st) {
   const auto& o = st.o;
-  std::vector<TrialSpec> trials;
-  std::vector<std::pair<std::string, double>> where;
-  for (const auto& dev : o.devices) {
-    const DeviceSpec device = load_device(dev);
-    for (double a : o.angles_deg) {
-      TrialSpec t;
-      t.model = st.model;
-      t.device = device;
-      t.angle = deg2rad(a);
-      t.force = o.force;
-      t.protocol = protocol_by_name(o.protocol);
-      t.engine = o.engine;
-      t.allow_out_of_range = dev == "supine";  // no measured range: the seed never ran it
-      trials.push_back(t);
-      where.emplace_back(device.name, a);
-    }
-  }
-  auto results = run_study_trials(trials, o.jobs, st.progress_fn);
+  const SweepGrid g =
+      study_grid({o.model}, o.devices, o.angles_deg, {o.force}, protocol_by_name(o.protocol), o.engine);
+  StudyTrials trials(g);
+  for (std::size_t i = 0; i < trials.specs.size(); ++i)  // no measured range: the seed never ran supine
+    trials.specs[i].allow_out_of_range = g.devices[trials.points[i].device] == "supine";
+  st.model = trials.specs.front().model;
+  auto results = run_study_trials(trials.specs, o.jobs, st.progress_fn);
   for (std::size_t i = 0; i < results.size(); ++i) {
-    const std::string dir = "trials/" + where[i].first + "_" + std::to_string(int(where[i].second));
+    const std::string device = trials.specs[i].device.name;
+    const double a = g.angles_deg[trials.points[i].angle];
+    const std::string dir = "trials/" + device + "_" + std::to_string(int(a));
     write_trial_outputs(o.out + "/" + dir, *st.model, results[i]);
-    write_trial_view({o.out + "/" + dir}, {where[i].first + " " + angle_label(where[i].second)},
-                     "traction: " + o.model + ", " + where[i].first + " " + angle_label(where[i].second),
+    write_trial_view({o.out + "/" + dir}, {device + " " + angle_label(a)},
+                     "traction: " + o.model + ", " + device + " " + angle_label(a),
                      o.out + "/" + dir + "/view.html");
-    st.cells.push_back({where[i].first, where[i].second, std::move(results[i]), dir});
+    st.cells.push_back({device, a, std::move(results[i]), dir});
   }
   st.names = st.cells.front().r.changes.names;
   // Side-by-side pages: the first two devices at each angle.
@@ -418,7 +409,7 @@ void write_tables(std::ostringstream& md, const Study& st) {
 std::string run_positions_study(const PositionsStudyOptions& o,
                                 const std::function<void(double, const std::string&)>& progress) {
   Study st{o,
-           load_model(o.model),
+           nullptr,  // the grid's (run_trials)
            read_measured_csv(resolve_data_path(o.data)),
            read_spread(o.spread_data),
            {},

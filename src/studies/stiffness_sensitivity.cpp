@@ -43,6 +43,39 @@ std::string row_dir(const StiffnessSensitivityRow& r) {
          (r.group.empty() ? std::string("unscaled") : r.group + "_x" + plain(r.factor));
 }
 
+/// The study's trials (unscaled first, then group × factor, per device and
+/// angle), run: the rows' values, movement and wall time.
+void run_rows(const StiffnessSensitivityOptions& o, const Protocol& protocol, const StudyProgress& progress,
+              StiffnessSensitivityResult& res) {
+  SweepGrid grid = study_grid({o.model}, study_devices(), o.angles_deg, {o.force}, protocol, o.engine);
+  std::vector<std::pair<std::string, double>> variants{{"", 1.0}};  // group, factor of each
+  for (const auto& gr : o.groups)
+    for (double f : o.factors) {
+      grid.variants.push_back({{{gr, f}}, {}});
+      variants.emplace_back(gr, f);
+    }
+  StudyTrials trials(grid);
+  trials.sort_by([](const GridPoint& p) { return std::pair(p.device, p.angle); });  // device, angle, variant
+  for (const GridPoint& p : trials.points) {
+    StiffnessSensitivityRow r;
+    r.device = grid.devices[p.device];
+    r.angle_deg = grid.angles_deg[p.angle];
+    r.group = variants[p.variant].first;
+    r.factor = variants[p.variant].second;
+    res.rows.push_back(r);
+  }
+  auto results = run_study_trials(trials.specs, o.jobs, progress, &res.total_wall_time_s);
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    auto& r = res.rows[i];
+    r.value = measures_of(results[i].changes);
+    r.axial_mean_c2c7 = 0.5 * (results[i].changes.c2c7.anterior + results[i].changes.c2c7.posterior);
+    r.movement = results[i].movement;
+    r.wall_time_s = results[i].wall_time_s;
+    if (o.write_trials)
+      write_trial_outputs(o.out + "/trials/" + row_dir(r), *trials.specs[i].model, results[i]);
+  }
+}
+
 }  // namespace
 
 double SensitivityMeasures::operator[](int i) const {
@@ -79,7 +112,6 @@ const StiffnessSensitivityRow* StiffnessSensitivityResult::find(const std::strin
 StiffnessSensitivityResult compute_stiffness_sensitivity(const StiffnessSensitivityOptions& o,
                                                          const StudyProgress& progress) {
   const Protocol protocol = o.protocol_override ? *o.protocol_override : protocol_by_name(o.protocol);
-  const ModelSpec base = load_model_spec(o.model);
   StiffnessSensitivityResult res;
   res.model = o.model;
   res.engine = o.engine;
@@ -90,49 +122,7 @@ StiffnessSensitivityResult compute_stiffness_sensitivity(const StiffnessSensitiv
   res.angles_deg = o.angles_deg;
   res.factors = o.factors;
   res.groups = o.groups;
-  // The variants: unscaled first, then group × factor.
-  struct Variant {
-    std::string group;
-    double factor;
-    ModelPtr model;
-  };
-  std::vector<Variant> variants{{"", 1.0, Model::compile(base)}};
-  for (const auto& g : o.groups)
-    for (double f : o.factors) {
-      ModelSpec s = base;
-      scale_group(s, g, f);
-      variants.push_back({g, f, Model::compile(std::move(s))});
-    }
-  std::vector<TrialSpec> trials;
-  for (const char* dev : kDevices) {
-    const DeviceSpec device = load_device(dev);
-    for (double a : o.angles_deg)
-      for (const auto& v : variants) {
-        TrialSpec t;
-        t.model = v.model;
-        t.device = device;
-        t.angle = deg2rad(a);
-        t.force = o.force;
-        t.protocol = protocol;
-        t.engine = o.engine;
-        trials.push_back(t);
-        StiffnessSensitivityRow r;
-        r.device = dev;
-        r.angle_deg = a;
-        r.group = v.group;
-        r.factor = v.factor;
-        res.rows.push_back(r);
-      }
-  }
-  auto results = run_study_trials(trials, o.jobs, progress, &res.total_wall_time_s);
-  for (std::size_t i = 0; i < results.size(); ++i) {
-    auto& r = res.rows[i];
-    r.value = measures_of(results[i].changes);
-    r.axial_mean_c2c7 = 0.5 * (results[i].changes.c2c7.anterior + results[i].changes.c2c7.posterior);
-    r.movement = results[i].movement;
-    r.wall_time_s = results[i].wall_time_s;
-    if (o.write_trials) write_trial_outputs(o.out + "/trials/" + row_dir(r), *trials[i].model, results[i]);
-  }
+  run_rows(o, protocol, progress, res);
   for (auto& r : res.rows) {
     const auto* b = res.baseline(r.device, r.angle_deg);
     double ch[4], pc[4];

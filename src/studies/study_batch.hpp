@@ -1,21 +1,89 @@
 // Running a study's trials: the shared engine room (batch.hpp) with the
 // study's progress callback and the total wall time.
 #pragma once
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <functional>
+#include <numeric>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "report/atomic_file.hpp"
 #include "report/provenance.hpp"
+#include "report/report_format.hpp"
 #include "traction/sim/batch.hpp"
+#include "traction/sweep/sweep.hpp"
 
 namespace traction::report {
 
 /// Progress of a study: fraction done and a label ("3/8 trials").
 using StudyProgress = std::function<void(double fraction, const std::string& label)>;
+
+/// A study's grid: its models (names or files), devices, angles and forces on
+/// one protocol and engine, unscaled, with the time series kept as a single
+/// run keeps it (for the trial outputs). A study may add parameter variants.
+inline SweepGrid study_grid(std::vector<std::string> models, std::vector<std::string> devices,
+                            std::vector<double> angles_deg, std::vector<double> forces_N,
+                            const Protocol& protocol, const std::string& engine) {
+  SweepGrid g;
+  g.models = std::move(models);
+  g.devices = std::move(devices);
+  g.angles_deg = std::move(angles_deg);
+  g.forces_N = std::move(forces_N);
+  g.variants = {ParameterVariant{}};  // unscaled
+  g.protocols = {protocol};
+  g.engines = {engine};
+  g.series_stride = TrialSpec{}.series_stride;
+  return g;
+}
+
+/// A study's cell for the trial at `p` of `g`: its device and angle, and what
+/// it keeps of the result (the changes, the movement, the end speed and the
+/// wall time); the study adds its own axis.
+template <class Cell>
+Cell cell_of(const SweepGrid& g, const GridPoint& p, const TrialResult& r) {
+  Cell c;
+  c.device = g.devices[p.device];
+  c.angle_deg = g.angles_deg[p.angle];
+  c.changes = r.changes;
+  c.movement = r.movement;
+  c.max_body_speed_end = r.max_body_speed_end;
+  c.wall_time_s = r.wall_time_s;
+  return c;
+}
+
+/// The two devices every seed study compares, as a grid axis.
+inline std::vector<std::string> study_devices() { return {std::begin(kDevices), std::end(kDevices)}; }
+
+/// A study's trials, made by the sweep layer's grid expansion: the specs to
+/// run and where each stands on the grid's axes, in the same order.
+struct StudyTrials {
+  std::vector<TrialSpec> specs;
+  std::vector<GridPoint> points;
+
+  explicit StudyTrials(const SweepGrid& g) : points(grid_points(g)) {
+    for (auto& t : expand_grid(g)) specs.push_back(std::move(t.spec));
+  }
+  /// Reorders the trials stably by key(point), for a study whose tables list
+  /// another axis first than the grid does (which changes no result).
+  template <class Key>
+  void sort_by(const Key& key) {
+    std::vector<std::size_t> idx(points.size());
+    std::iota(idx.begin(), idx.end(), std::size_t{0});
+    std::stable_sort(idx.begin(), idx.end(),
+                     [&](std::size_t a, std::size_t b) { return key(points[a]) < key(points[b]); });
+    std::vector<TrialSpec> s;
+    std::vector<GridPoint> p;
+    for (const std::size_t i : idx) {
+      s.push_back(std::move(specs[i]));
+      p.push_back(points[i]);
+    }
+    specs = std::move(s);
+    points = std::move(p);
+  }
+};
 
 /// Runs `trials` on `jobs` threads (results in input order, independent of
 /// `jobs`), reporting "done/total trials"; throws naming the first failed

@@ -16,6 +16,19 @@ std::string ParameterVariant::label() const {
   return s;
 }
 
+std::vector<GridPoint> grid_points(const SweepGrid& g) {
+  std::vector<GridPoint> out;
+  GridPoint p;
+  for (p.model = 0; p.model < g.models.size(); ++p.model)
+    for (p.variant = 0; p.variant < g.variants.size(); ++p.variant)
+      for (p.device = 0; p.device < g.devices.size(); ++p.device)
+        for (p.angle = 0; p.angle < g.angles_deg.size(); ++p.angle)
+          for (p.force = 0; p.force < g.forces_N.size(); ++p.force)
+            for (p.protocol = 0; p.protocol < g.protocols.size(); ++p.protocol)
+              for (p.engine = 0; p.engine < g.engines.size(); ++p.engine) out.push_back(p);
+  return out;
+}
+
 std::vector<SweepTrial> expand_grid(const SweepGrid& g) {
   auto need = [](bool ok, const char* axis) {
     if (!ok) throw std::invalid_argument(std::string("sweep grid: '") + axis + "' is empty");
@@ -31,32 +44,31 @@ std::vector<SweepTrial> expand_grid(const SweepGrid& g) {
   std::vector<DeviceSpec> devices;
   for (const auto& d : g.devices) devices.push_back(load_device(d));
   std::vector<SweepTrial> out;
-  for (const auto& model : g.models) {
-    const ModelSpec base = load_model_spec(model);
-    for (const auto& var : g.variants) {
+  ModelSpec base;
+  ModelPtr model;  // the variant of the point's model, compiled once for its trials
+  GridPoint at;  // the point `model` was compiled for; none yet
+  at.model = g.models.size();
+  for (const GridPoint& p : grid_points(g)) {
+    if (p.model != at.model) base = load_model_spec(g.models[p.model]);
+    if (p.model != at.model || p.variant != at.variant) {
       ModelSpec spec = base;
-      for (const auto& [group, f] : var.scales) scale_group(spec, group, f);
-      for (const auto& [name, v] : var.sets) set_parameter(spec, name, v);
-      const ModelPtr m = Model::compile(std::move(spec));
-      for (const auto& dev : devices)
-        for (const double a : g.angles_deg)
-          for (const double f : g.forces_N)
-            for (const auto& p : g.protocols)
-              for (const auto& e : g.engines) {
-                SweepTrial t;
-                t.spec.model = m;
-                t.spec.device = dev;
-                t.spec.angle = deg2rad(a);
-                t.spec.force = f;
-                t.spec.protocol = p;
-                t.spec.engine = e;
-                t.spec.substeps = g.substeps;
-                t.spec.allow_out_of_range = g.allow_out_of_range;
-                t.spec.series_stride = g.series_stride;
-                t.tags = {{"parameters", var.label()}};
-                out.push_back(std::move(t));
-              }
+      for (const auto& [group, f] : g.variants[p.variant].scales) scale_group(spec, group, f);
+      for (const auto& [name, v] : g.variants[p.variant].sets) set_parameter(spec, name, v);
+      model = Model::compile(std::move(spec));
+      at = p;
     }
+    SweepTrial t;
+    t.spec.model = model;
+    t.spec.device = devices[p.device];
+    t.spec.angle = deg2rad(g.angles_deg[p.angle]);
+    t.spec.force = g.forces_N[p.force];
+    t.spec.protocol = g.protocols[p.protocol];
+    t.spec.engine = g.engines[p.engine];
+    t.spec.substeps = g.substeps;
+    t.spec.allow_out_of_range = g.allow_out_of_range;
+    t.spec.series_stride = g.series_stride;
+    t.tags = {{"parameters", g.variants[p.variant].label()}};
+    out.push_back(std::move(t));
   }
   return out;
 }

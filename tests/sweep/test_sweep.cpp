@@ -277,4 +277,36 @@ TEST(SweepKey, StableForTheSameInputsAndDifferentOtherwise) {
   EXPECT_NE(sweep_key(t), sweep_key(a[0]));
 }
 
+TEST(SweepGrid, PointsSayWhereEachTrialStandsAndVariantsAreCompiledOnce) {
+  SweepGrid g;
+  g.models = {"model1", "model2"};
+  g.variants = {ParameterVariant{}, ParameterVariant{{{"hip", 2.0}}, {}}};
+  g.devices = {"inclined", "sitting"};
+  g.angles_deg = {10, 20, 30};
+  g.forces_N = {100, 148};
+  g.protocols = {short_protocol()};
+  g.engines = {"bullet", "ode"};
+  const auto trials = expand_grid(g);
+  const auto points = grid_points(g);
+  ASSERT_EQ(points.size(), 2u * 2 * 2 * 3 * 2 * 2);
+  ASSERT_EQ(trials.size(), points.size());
+  std::set<const Model*> models;
+  for (std::size_t i = 0; i < trials.size(); ++i) {
+    const GridPoint& p = points[i];
+    const TrialSpec& t = trials[i].spec;
+    EXPECT_EQ(t.model->name(), load_model_spec(g.models[p.model]).name);
+    EXPECT_EQ(trials[i].tags.front().second, g.variants[p.variant].label());
+    EXPECT_EQ(t.device.name, g.devices[p.device]);
+    EXPECT_EQ(t.angle, deg2rad(g.angles_deg[p.angle]));
+    EXPECT_EQ(t.force, g.forces_N[p.force]);
+    EXPECT_EQ(t.engine, g.engines[p.engine]);
+    models.insert(t.model.get());
+  }
+  EXPECT_EQ(models.size(), 4u);  // one compiled model per model and variant, shared by its trials
+  // Engines vary fastest, models slowest.
+  EXPECT_EQ(points[1].engine, 1u);
+  EXPECT_EQ(points[2].force, 1u);
+  EXPECT_EQ(points.back().model, 1u);
+}
+
 }  // namespace

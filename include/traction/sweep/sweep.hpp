@@ -203,7 +203,16 @@ struct SweepGrid {
   int series_stride = 0;  ///< the series is not kept in result files
 };
 
-/// The grid's trials in grid order, each model variant compiled once and
+/// Where one trial of a grid stands on each of its axes: indices into the
+/// grid's models, variants, devices, angles_deg, forces_N, protocols and engines.
+struct GridPoint {
+  std::size_t model = 0, variant = 0, device = 0, angle = 0, force = 0, protocol = 0, engine = 0;
+};
+/// The grid's points in grid order (engines fastest): the i-th is where the
+/// i-th trial of expand_grid(g) stands. The one enumeration of a grid.
+std::vector<GridPoint> grid_points(const SweepGrid& g);
+
+/// The grid's trials in grid order (grid_points), each model variant compiled once and
 /// shared. Throws (ModelError, std::invalid_argument, std::runtime_error) for
 /// an unreadable model or device, an unknown group or parameter, or an empty axis.
 /// Tags: "parameters" (the variant's label).
