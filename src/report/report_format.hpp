@@ -38,10 +38,6 @@ inline std::string fixed(double v, int prec) {
   return b;
 }
 
-/// An angle in degrees for JSON, rounded to 1e-9 deg so that 30° prints 30,
-/// not 29.999999999999996 (the round trip through radians).
-inline double angle_deg_value(double rad) { return std::round(rad2deg(rad) * 1e9) / 1e9; }
-
 inline std::string angle_label(double a) { return std::to_string(int(std::lround(a))) + "°"; }
 inline bool same(double a, double b) { return std::abs(a - b) < 1e-9; }
 

@@ -13,16 +13,6 @@
 
 namespace traction::report {
 
-nlohmann::ordered_json sides_json(const SidePair& p) {
-  return {{"anterior_mm", p.anterior * kMmPerM}, {"posterior_mm", p.posterior * kMmPerM}};
-}
-
-void add_sums_json(nlohmann::ordered_json& j, const SeparationSummary& changes) {
-  j["c2c7"] = sides_json(changes.c2c7);
-  j["upper_c2c4"] = sides_json(changes.upper);
-  j["lower_c4c7"] = sides_json(changes.lower);
-}
-
 nlohmann::ordered_json study_json(const std::string& study, const std::string& model,
                                   const std::string& engine, const std::string& protocol, double ramp_s,
                                   double hold_s, const Model* m) {
@@ -69,42 +59,16 @@ nlohmann::ordered_json cycles_json(const TrialResult& r) {
 }
 
 nlohmann::ordered_json summary_json(const TrialResult& r, const Model* m) {
-  nlohmann::ordered_json j;
-  j["engine"] = r.engine;
-  j["model"] = r.model;
-  j["device"] = r.device;
-  const double angle = angle_deg_value(r.angle);  // 30, not 29.999999999999996 or 30.0
-  if (angle == std::floor(angle) && std::abs(angle) < 1e6)
-    j["angle_deg"] = static_cast<long long>(angle);
-  else
-    j["angle_deg"] = angle;
-  j["force_N"] = r.force;
-  j["protocol"] = r.protocol;
-  j["dt_s"] = r.dt;
-  j["substeps"] = r.substeps;
-  nlohmann::ordered_json seg;
-  for (std::size_t i = 0; i < r.changes.names.size(); ++i)
-    seg[r.changes.names[i]] = sides_json(r.changes.segments[i]);
-  j["segments"] = seg;
-  add_sums_json(j, r.changes);
-  j["movement"] = {{"head_displacement_mm", r.movement.head_displacement * kMmPerM},
-                   {"c2_displacement_mm", r.movement.c2_displacement * kMmPerM},
-                   {"c2_rotation_deg", rad2deg(r.movement.c2_rotation)},
-                   {"trunk_lean_deg", rad2deg(r.movement.trunk_lean)},
-                   {"left_backrest", r.movement.left_backrest}};
-  j["end_state"] = {{"max_body_speed_mm_s", r.max_body_speed_end * kMmPerM},
-                    {"fastest_body", r.fastest_body_end}};
-  j["settle"] = {{"time_s", r.settle_time_s},
-                 {"max_body_speed_mm_s", r.max_body_speed_settle * kMmPerM},
-                 {"fastest_body", r.fastest_body_settle},
-                 {"at_rest", r.settled}};
-  if (r.protocol == "intermittent") {
+  nlohmann::ordered_json j = trial_result_json(r);
+  if (r.protocol == "intermittent") {  // the cycles stand before the warnings
+    nlohmann::ordered_json warnings = std::move(j["warnings"]);
+    j.erase("warnings");
     j["cycles"] = cycles_json(r);
     j["cycles_note"] =
         "segments/c2c7 above are the last measurement window, in the off phase; per cycle: the peak and the "
         "mean over the hold (force at its target) of the C2-C7 change, from the time series";
+    j["warnings"] = std::move(warnings);
   }
-  j["warnings"] = r.warnings;
   j["wall_time_s"] = r.wall_time_s;
   j["series_csv"] = {
       {"t_s", "time since the start of traction, s"},

@@ -46,7 +46,7 @@ std::vector<SweepTrial> expand_grid(const SweepGrid& g) {
   std::vector<SweepTrial> out;
   ModelSpec base;
   ModelPtr model;  // the variant of the point's model, compiled once for its trials
-  GridPoint at;  // the point `model` was compiled for; none yet
+  GridPoint at;    // the point `model` was compiled for; none yet
   at.model = g.models.size();
   for (const GridPoint& p : grid_points(g)) {
     if (p.model != at.model) base = load_model_spec(g.models[p.model]);

@@ -21,38 +21,6 @@ std::string exact(double v) {
   return std::string(b, r.ptr);
 }
 
-std::string json_quote(const std::string& s) {
-  std::string o = "\"";
-  for (const unsigned char c : s) {
-    switch (c) {
-      case '"':
-        o += "\\\"";
-        break;
-      case '\\':
-        o += "\\\\";
-        break;
-      case '\n':
-        o += "\\n";
-        break;
-      case '\t':
-        o += "\\t";
-        break;
-      case '\r':
-        o += "\\r";
-        break;
-      default:
-        if (c < 0x20) {
-          char b[8];
-          std::snprintf(b, sizeof b, "\\u%04x", c);
-          o += b;
-        } else {
-          o += static_cast<char>(c);
-        }
-    }
-  }
-  return o + "\"";
-}
-
 }  // namespace sweep_detail
 
 using sweep_detail::exact;

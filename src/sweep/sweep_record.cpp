@@ -1,6 +1,7 @@
-// Result files of a sweep: one flat JSON object per trial, one field per line,
-// ending with a checksum of everything before it; and the combined CSV.
-#include <charconv>
+// Result files of a sweep: one JSON object per trial (written with
+// nlohmann-json, the result as trial_result_json), ending with a checksum of
+// everything before it; and the combined CSV. Files of the first format (flat,
+// one field per line) are still read.
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -12,132 +13,98 @@
 #include "sweep_internal.hpp"
 #include "traction/model/units.hpp"
 #include "traction/sweep/sweep.hpp"
+#include "trial_json.hpp"
 
 namespace traction {
 
-using sweep_detail::exact;
-using sweep_detail::json_quote;
+using nlohmann::ordered_json;
+using sweep_detail::JsonFields;
 
 namespace {
 
-constexpr const char* kFormat = "traction-sweep-result/1";
+constexpr const char* kFormat = "traction-sweep-result/2";
+/// The first format: flat, "input.NAME", "change.SEG.anterior_mm", ... (read only).
+constexpr const char* kFormat1 = "traction-sweep-result/1";
 
-struct Writer {
-  std::string s = "{\n";
-  void raw(const std::string& k, const std::string& v) { s += "  " + json_quote(k) + ": " + v + ",\n"; }
-  void str(const std::string& k, const std::string& v) { raw(k, json_quote(v)); }
-  void num(const std::string& k, double v) { raw(k, exact(v)); }
-  void boolean(const std::string& k, bool v) { raw(k, v ? "true" : "false"); }
-  void strings(const std::string& k, const std::vector<std::string>& v) {
-    std::string a = "[";
-    for (std::size_t i = 0; i < v.size(); ++i) a += (i ? ", " : "") + json_quote(v[i]);
-    raw(k, a + "]");
-  }
-};
-
-// ---- a strict reader of exactly what Writer writes ---------------------------
-
-struct Value {
-  enum Kind { string, number, boolean, null, strings } kind = null;
-  std::string text;
-  double num = 0;
-  bool b = false;
-  std::vector<std::string> list;
-};
-
-bool parse_string(const std::string& s, std::size_t& i, std::string& out) {
-  if (i >= s.size() || s[i] != '"') return false;
-  ++i;
-  out.clear();
-  while (i < s.size() && s[i] != '"') {
-    char c = s[i++];
-    if (c != '\\') {
-      out += c;
-      continue;
-    }
-    if (i >= s.size()) return false;
-    c = s[i++];
-    switch (c) {
-      case '"':
-        out += '"';
-        break;
-      case '\\':
-        out += '\\';
-        break;
-      case '/':
-        out += '/';
-        break;
-      case 'n':
-        out += '\n';
-        break;
-      case 't':
-        out += '\t';
-        break;
-      case 'r':
-        out += '\r';
-        break;
-      case 'b':
-        out += '\b';
-        break;
-      case 'f':
-        out += '\f';
-        break;
-      case 'u': {
-        if (i + 4 > s.size()) return false;
-        unsigned v = 0;
-        const auto r = std::from_chars(s.data() + i, s.data() + i + 4, v, 16);
-        if (r.ptr != s.data() + i + 4) return false;
-        i += 4;
-        if (v >= 0x80) return false;  // the writer escapes control characters only
-        out += static_cast<char>(v);
-        break;
-      }
-      default:
-        return false;
-    }
-  }
-  if (i >= s.size()) return false;
-  ++i;
-  return true;
-}
-
-bool parse_value(const std::string& s, std::size_t& i, Value& v) {
-  if (i >= s.size()) return false;
-  if (s[i] == '"') {
-    v.kind = Value::string;
-    return parse_string(s, i, v.text);
-  }
-  if (s[i] == '[') {
-    v.kind = Value::strings;
-    ++i;
-    if (i < s.size() && s[i] == ']') return ++i, true;
-    for (;;) {
-      std::string e;
-      if (!parse_string(s, i, e)) return false;
-      v.list.push_back(e);
-      if (i < s.size() && s[i] == ']') return ++i, true;
-      if (s.compare(i, 2, ", ") != 0) return false;
-      i += 2;
-    }
-  }
-  for (const char* w : {"true", "false", "null"})
-    if (s.compare(i, std::strlen(w), w) == 0) {
-      i += std::strlen(w);
-      v.kind = w[0] == 'n' ? Value::null : Value::boolean;
-      v.b = w[0] == 't';
-      v.num = NAN;
-      return true;
-    }
-  v.kind = Value::number;
-  const auto r = std::from_chars(s.data() + i, s.data() + s.size(), v.num);
-  if (r.ec != std::errc()) return false;
-  i = static_cast<std::size_t>(r.ptr - s.data());
-  return true;
-}
+const std::string kChecksumHead = "  \"checksum\": \"fnv1a64:";
 
 bool fail(std::string* why, const std::string& w) {
   if (why) *why = w;
   return false;
+}
+
+/// Per segment, the disc heights at baseline: {SEG: sides}.
+ordered_json baseline_json(const TrialResult& r) {
+  ordered_json j = ordered_json::object();
+  for (std::size_t i = 0; i < r.baseline.size() && i < r.changes.names.size(); ++i)
+    j[r.changes.names[i]] = sides_json(r.baseline[i]);
+  return j;
+}
+
+/// The baseline of every segment of `x` from baseline_json's object.
+bool baseline_from(const ordered_json& j, TrialResult& x, std::string* why) {
+  JsonFields f(j);
+  for (const auto& name : x.changes.names) {
+    JsonFields s(f.object(name));
+    x.baseline.push_back({s.num("anterior_mm") / kMmPerM, s.num("posterior_mm") / kMmPerM});
+    if (!s.problem().empty()) return fail(why, "baseline of " + name + ": " + s.problem());
+  }
+  return f.problem().empty() || fail(why, "baseline: " + f.problem());
+}
+
+bool read_current(const ordered_json& j, SweepRecord& r, std::string* why) {
+  JsonFields f(j);
+  for (const auto& [k, v] : f.object("inputs").items()) {
+    if (!v.is_string()) return fail(why, "input '" + k + "' is not a string");
+    r.inputs.emplace_back(k, v.get<std::string>());
+  }
+  if (!f.problem().empty()) return fail(why, f.problem());
+  if (!r.ok) return true;
+  return trial_result_from_json(f.object("result"), r.result, why) &&
+         baseline_from(f.object("baseline"), r.result, why);
+}
+
+/// A record of the first format (every field at the top level: "input.NAME",
+/// "change.SEG.anterior_mm", "movement.trunk_lean_deg", ...) in the current
+/// shape, for the one reader. A missing field stays missing, so the reader
+/// names it.
+ordered_json from_format1(const ordered_json& flat) {
+  ordered_json j, inputs = ordered_json::object(), result = ordered_json::object();
+  for (const char* k : {"format", "key", "status", "error"})
+    if (flat.contains(k)) j[k] = flat[k];
+  for (const auto& [k, v] : flat.items())
+    if (k.rfind("input.", 0) == 0) inputs[k.substr(6)] = v;
+  j["inputs"] = inputs;
+  auto copy = [&](ordered_json& to, const std::string& key, const std::string& from) {
+    if (flat.contains(from)) to[key] = flat[from];
+  };
+  auto sides = [&](const std::string& prefix) {
+    ordered_json s = ordered_json::object();
+    for (const char* side : {"anterior_mm", "posterior_mm"}) copy(s, side, prefix + "." + side);
+    return s;
+  };
+  for (const char* k : {"engine", "model", "device", "protocol"}) {  // as the inputs say ("" if not)
+    const auto in = flat.find(std::string("input.") + k);
+    result[k] = in != flat.end() && in->is_string() ? *in : ordered_json("");
+  }
+  for (const char* k : {"angle_deg", "force_N", "dt_s", "substeps", "warnings"}) copy(result, k, k);
+  ordered_json baseline = ordered_json::object();
+  if (flat.contains("segments") && flat["segments"].is_array()) {
+    ordered_json segments = ordered_json::object();
+    for (const auto& n : flat["segments"]) {
+      if (!n.is_string()) return ordered_json::object();  // not a record (the reader says so)
+      segments[n.get<std::string>()] = sides("change." + n.get<std::string>());
+      baseline[n.get<std::string>()] = sides("baseline." + n.get<std::string>());
+    }
+    result["segments"] = segments;
+  }
+  for (const char* k : {"c2c7", "upper_c2c4", "lower_c4c7"}) result[k] = sides(std::string("change.") + k);
+  for (const auto& [k, v] : flat.items())  // movement.*, end_state.*, settle.*
+    for (const char* group : {"movement", "end_state", "settle"})
+      if (k.rfind(std::string(group) + ".", 0) == 0) result[group][k.substr(std::strlen(group) + 1)] = v;
+  j["result"] = result;
+  j["baseline"] = baseline;
+  return j;
 }
 
 }  // namespace
@@ -149,149 +116,54 @@ std::string SweepRecord::input(const std::string& name) const {
 }
 
 std::string format_sweep_record(const SweepRecord& rec) {
-  Writer w;
-  w.str("format", kFormat);
-  w.str("key", rec.key);
-  for (const auto& [k, v] : rec.inputs) w.str("input." + k, v);
-  w.str("status", rec.ok ? "ok" : "error");
+  ordered_json j;
+  j["format"] = kFormat;
+  j["key"] = rec.key;
+  ordered_json inputs = ordered_json::object();
+  for (const auto& [k, v] : rec.inputs) inputs[k] = v;
+  j["inputs"] = inputs;
+  j["status"] = rec.ok ? "ok" : "error";
   if (!rec.ok) {
-    w.str("error", rec.error);
+    j["error"] = rec.error;
   } else {
-    const TrialResult& r = rec.result;
-    const SeparationSummary& c = r.changes;
-    w.num("angle_deg", rad2deg(r.angle));
-    w.num("force_N", r.force);
-    w.num("dt_s", r.dt);
-    w.num("substeps", r.substeps);
-    w.strings("segments", c.names);
-    auto side = [&](const std::string& p, const SidePair& x) {
-      w.num(p + ".anterior_mm", x.anterior * kMmPerM);
-      w.num(p + ".posterior_mm", x.posterior * kMmPerM);
-    };
-    for (std::size_t i = 0; i < c.names.size(); ++i) side("change." + c.names[i], c.segments[i]);
-    side("change.c2c7", c.c2c7);
-    side("change.upper_c2c4", c.upper);
-    side("change.lower_c4c7", c.lower);
-    for (std::size_t i = 0; i < r.baseline.size() && i < c.names.size(); ++i)
-      side("baseline." + c.names[i], r.baseline[i]);
-    w.num("movement.head_displacement_mm", r.movement.head_displacement * kMmPerM);
-    w.num("movement.c2_displacement_mm", r.movement.c2_displacement * kMmPerM);
-    w.num("movement.c2_rotation_deg", rad2deg(r.movement.c2_rotation));
-    w.num("movement.trunk_lean_deg", rad2deg(r.movement.trunk_lean));
-    w.boolean("movement.left_backrest", r.movement.left_backrest);
-    w.num("end_state.max_body_speed_mm_s", r.max_body_speed_end * kMmPerM);
-    w.str("end_state.fastest_body", r.fastest_body_end);
-    w.num("settle.time_s", r.settle_time_s);
-    w.num("settle.max_body_speed_mm_s", r.max_body_speed_settle * kMmPerM);
-    w.str("settle.fastest_body", r.fastest_body_settle);
-    w.boolean("settle.at_rest", r.settled);
-    w.strings("warnings", r.warnings);
+    j["result"] = trial_result_json(rec.result);
+    j["baseline"] = baseline_json(rec.result);
   }
-  const std::string body = w.s;
-  return body + "  \"checksum\": \"fnv1a64:" + hex64(fnv1a64(body)) + "\"\n}\n";
+  // The object without its closing brace, then the checksum of every byte before its line.
+  std::string body = j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace);
+  body.replace(body.size() - 2, 2, ",\n");
+  return body + kChecksumHead + hex64(fnv1a64(body)) + "\"\n}\n";
 }
 
 bool parse_sweep_record(const std::string& content, SweepRecord& out, std::string* why) {
-  static const std::string tail_head = "  \"checksum\": \"fnv1a64:";
-  static const std::size_t tail_len = tail_head.size() + 16 + std::string("\"\n}\n").size();
+  static const std::size_t tail_len = kChecksumHead.size() + 16 + std::string("\"\n}\n").size();
   if (content.size() < tail_len + 2) return fail(why, "truncated (too short)");
   const std::size_t t = content.size() - tail_len;
-  if (content.compare(t, tail_head.size(), tail_head) != 0 ||
+  if (content.compare(t, kChecksumHead.size(), kChecksumHead) != 0 ||
       content.compare(content.size() - 4, 4, "\"\n}\n") != 0)
     return fail(why, "truncated (no checksum at the end)");
   const std::string body = content.substr(0, t);
-  if (content.substr(t + tail_head.size(), 16) != hex64(fnv1a64(body))) return fail(why, "checksum mismatch");
-  if (body.compare(0, 2, "{\n") != 0) return fail(why, "not a result file");
-
-  std::map<std::string, Value> f;
+  if (content.substr(t + kChecksumHead.size(), 16) != hex64(fnv1a64(body)))
+    return fail(why, "checksum mismatch");
+  ordered_json j;
+  try {
+    j = ordered_json::parse(content);
+  } catch (const nlohmann::json::exception& e) {
+    return fail(why, std::string("not a result file (") + e.what() + ")");
+  }
+  JsonFields f(j);
+  const std::string format = f.str("format"), status = f.str("status");
   SweepRecord r;
-  std::size_t pos = 2;
-  while (pos < body.size()) {
-    const std::size_t eol = body.find('\n', pos);
-    if (eol == std::string::npos) return fail(why, "unterminated line");
-    const std::string line = body.substr(pos, eol - pos);
-    pos = eol + 1;
-    std::size_t i = 2;
-    std::string k;
-    Value v;
-    if (line.compare(0, 2, "  ") != 0 || !parse_string(line, i, k) || line.compare(i, 2, ": ") != 0)
-      return fail(why, "malformed line '" + line + "'");
-    i += 2;
-    if (!parse_value(line, i, v) || i + 1 != line.size() || line[i] != ',')
-      return fail(why, "malformed value in '" + line + "'");
-    if (k.rfind("input.", 0) == 0) {
-      if (v.kind != Value::string) return fail(why, "input '" + k + "' is not a string");
-      r.inputs.emplace_back(k.substr(6), v.text);
-    }
-    if (!f.emplace(k, std::move(v)).second) return fail(why, "duplicate field '" + k + "'");
+  r.key = f.str("key");
+  if (format != kFormat && format != kFormat1) return fail(why, "unknown format '" + format + "'");
+  if (!f.problem().empty()) return fail(why, "no key or status (" + f.problem() + ")");
+  if (status != "ok" && status != "error") return fail(why, "unknown status '" + status + "'");
+  r.ok = status == "ok";
+  if (!r.ok) {
+    r.error = f.str("error");
+    if (!f.problem().empty()) return fail(why, "error record without a message");
   }
-  auto str = [&](const std::string& k, std::string& dst) {
-    const auto it = f.find(k);
-    if (it == f.end() || it->second.kind != Value::string) return false;
-    dst = it->second.text;
-    return true;
-  };
-  auto num = [&](const std::string& k, double& dst, double scale = 1.0) {
-    const auto it = f.find(k);
-    if (it == f.end() || (it->second.kind != Value::number && it->second.kind != Value::null)) return false;
-    dst = it->second.num / scale;
-    return true;
-  };
-  std::string format, status;
-  if (!str("format", format) || format != kFormat) return fail(why, "unknown format '" + format + "'");
-  if (!str("key", r.key) || !str("status", status)) return fail(why, "no key or status");
-  if (status == "error") {
-    if (!str("error", r.error)) return fail(why, "error record without a message");
-    r.ok = false;
-  } else if (status == "ok") {
-    r.ok = true;
-    TrialResult& x = r.result;
-    SeparationSummary& c = x.changes;
-    double substeps = 0;
-    bool good = num("angle_deg", x.angle) && num("force_N", x.force) && num("dt_s", x.dt) &&
-                num("substeps", substeps);
-    x.angle = deg2rad(x.angle);
-    x.substeps = static_cast<int>(substeps);
-    const auto seg = f.find("segments");
-    if (!good || seg == f.end() || seg->second.kind != Value::strings)
-      return fail(why, "missing result fields");
-    c.names = seg->second.list;
-    auto side = [&](const std::string& p, SidePair& s) {
-      return num(p + ".anterior_mm", s.anterior, kMmPerM) && num(p + ".posterior_mm", s.posterior, kMmPerM);
-    };
-    c.segments.resize(c.names.size());
-    x.baseline.resize(c.names.size());
-    for (std::size_t i = 0; i < c.names.size(); ++i)
-      good = good && side("change." + c.names[i], c.segments[i]) &&
-             side("baseline." + c.names[i], x.baseline[i]);
-    good = good && side("change.c2c7", c.c2c7) && side("change.upper_c2c4", c.upper) &&
-           side("change.lower_c4c7", c.lower);
-    good = good && num("movement.head_displacement_mm", x.movement.head_displacement, kMmPerM) &&
-           num("movement.c2_displacement_mm", x.movement.c2_displacement, kMmPerM) &&
-           num("movement.c2_rotation_deg", x.movement.c2_rotation) &&
-           num("movement.trunk_lean_deg", x.movement.trunk_lean) &&
-           num("end_state.max_body_speed_mm_s", x.max_body_speed_end, kMmPerM) &&
-           str("end_state.fastest_body", x.fastest_body_end) && num("settle.time_s", x.settle_time_s) &&
-           num("settle.max_body_speed_mm_s", x.max_body_speed_settle, kMmPerM) &&
-           str("settle.fastest_body", x.fastest_body_settle);
-    x.movement.c2_rotation = deg2rad(x.movement.c2_rotation);
-    x.movement.trunk_lean = deg2rad(x.movement.trunk_lean);
-    const auto lb = f.find("movement.left_backrest");
-    const auto wn = f.find("warnings");
-    const auto sr = f.find("settle.at_rest");
-    if (!good || lb == f.end() || lb->second.kind != Value::boolean || wn == f.end() ||
-        wn->second.kind != Value::strings || sr == f.end() || sr->second.kind != Value::boolean)
-      return fail(why, "missing result fields");
-    x.movement.left_backrest = lb->second.b;
-    x.settled = sr->second.b;
-    x.warnings = wn->second.list;
-    x.engine = r.input("engine");
-    x.model = r.input("model");
-    x.device = r.input("device");
-    x.protocol = r.input("protocol");
-  } else {
-    return fail(why, "unknown status '" + status + "'");
-  }
+  if (!read_current(format == kFormat ? j : from_format1(j), r, why)) return false;
   out = std::move(r);
   return true;
 }

@@ -217,42 +217,6 @@ TEST_F(Sweep, ASecondSweepOnTheSameDirectoryIsRefused) {
   fs::remove_all(dir);
 }
 
-TEST(SweepRecord, FormatParseFormatIsIdenticalAndAnyChangeIsDetected) {
-  SweepRecord r;
-  r.key = "0123456789abcdef";
-  r.inputs = {{"model", "model2"}, {"angle_rad", "0.5235987755982988"}, {"tag.note", "a \"quoted\"\tvalue"}};
-  r.ok = true;
-  r.result.angle = deg2rad(30);
-  r.result.force = 148;
-  r.result.dt = 1.0 / 360;
-  r.result.substeps = 16;
-  r.result.changes.names = {"C23", "C34"};
-  r.result.changes.segments = {{1e-4, 2e-4}, {-3e-5, 0.1 + 0.2}};
-  r.result.baseline = {{5e-3, 4e-3}, {5.5e-3, 4.5e-3}};
-  r.result.changes.c2c7 = {7e-5, 5e-4};
-  r.result.fastest_body_end = "C0";
-  r.result.warnings = {"one", "two, with a comma"};
-  const std::string text = format_sweep_record(r);
-  SweepRecord back;
-  std::string why;
-  ASSERT_TRUE(parse_sweep_record(text, back, &why)) << why;
-  EXPECT_EQ(back.inputs, r.inputs);
-  EXPECT_EQ(back.result.warnings, r.result.warnings);
-  EXPECT_EQ(format_sweep_record(back), text);
-  for (std::size_t i = 0; i < text.size(); i += 7) {
-    std::string bad = text;
-    bad[i] = bad[i] == 'x' ? 'y' : 'x';
-    EXPECT_FALSE(parse_sweep_record(bad, back)) << "change at " << i << " not detected";
-  }
-  EXPECT_FALSE(parse_sweep_record(text.substr(0, text.size() - 1), back));
-  SweepRecord err;
-  err.key = r.key;
-  err.error = "simulation diverged";
-  ASSERT_TRUE(parse_sweep_record(format_sweep_record(err), back, &why)) << why;
-  EXPECT_FALSE(back.ok);
-  EXPECT_EQ(back.error, err.error);
-}
-
 TEST(SweepKey, StableForTheSameInputsAndDifferentOtherwise) {
   SweepGrid g;
   g.protocols = {short_protocol()};

@@ -62,7 +62,8 @@ struct SweepRecord {
   std::string error;  ///< the trial's error when !ok (divergence, out-of-range inputs)
   /// The trial's summary: engine, model, device, protocol, angle, force, dt,
   /// substeps, changes, baseline, movement, end speed, warnings. No series,
-  /// poses, scene or wall time. Lengths round-trip through mm (not bit-exact).
+  /// poses, scene or wall time. Lengths round-trip through mm (not bit-exact),
+  /// the angle through degrees rounded to 1e-9 deg (the exact one is an input).
   TrialResult result;
   /// Input value by name ("" if none).
   std::string input(const std::string& name) const;
@@ -70,7 +71,8 @@ struct SweepRecord {
 
 /// The file content for a record (deterministic: the same record gives the same bytes).
 std::string format_sweep_record(const SweepRecord& r);
-/// Parses and verifies a result file's content: format, checksum, fields.
+/// Parses and verifies a result file's content: format (the current one, or
+/// the first one, which earlier versions wrote), checksum, fields.
 /// Returns false (with the reason in `why`) for anything unexpected.
 bool parse_sweep_record(const std::string& content, SweepRecord& out, std::string* why = nullptr);
 /// Reads DIR/trials/KEY.json; false if missing, corrupted or not for `key`.
