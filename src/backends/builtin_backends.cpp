@@ -32,7 +32,9 @@ void register_builtin_backends() {
         "ode", "traction was built without ODE (configure with -DTRACTION_WITH_ODE=ON)");
 #endif
 #ifdef TRACTION_HAVE_SIMBODY
-    register_backend("simbody", [] { return make_simbody_backend(); });
+    // Error-controlled: the reference, minutes per model trial (docs/engines.md).
+    register_backend(
+        "simbody", [] { return make_simbody_backend(); }, BackendTraits{.fixed_step = false});
 #else
     register_unavailable_backend(
         "simbody", "traction was built without Simbody (configure with -DTRACTION_WITH_SIMBODY=ON)");

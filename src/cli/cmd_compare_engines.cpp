@@ -119,12 +119,9 @@ int convergence(const CompareOptions& o, const std::vector<std::string>& all) {
 }
 
 int compare(const CompareOptions& o) {
-  // By default the fixed-step engines: Simbody, the error-controlled reference,
-  // costs minutes per trial (docs/engines.md, "Simbody"); name it to include it.
-  std::vector<std::string> engines = o.engines;
-  if (engines.empty())
-    for (const auto& e : available_backends())
-      if (e != "simbody") engines.push_back(e);
+  // By default the fixed-step engines: an error-controlled reference (Simbody)
+  // costs minutes per trial (BackendTraits, docs/engines.md); name it to include it.
+  const std::vector<std::string> engines = o.engines.empty() ? fixed_step_backends() : o.engines;
   if (engines.size() < 2)
     throw std::runtime_error("compare-engines needs two engines; this build has " +
                              std::to_string(engines.size()));

@@ -53,10 +53,10 @@ class Consistency : public ::testing::TestWithParam<Config> {};
 
 TEST_P(Consistency, EnginesAgreeAtTheEndOfTheTrial) {
   register_builtin_backends();
-  auto engines = available_backends();
+  // The error-controlled reference (Simbody) only when asked for: minutes per trial.
   const char* with_simbody = std::getenv("TRACTION_CONSISTENCY_SIMBODY");
-  if (!with_simbody || std::string(with_simbody) != "1")
-    engines.erase(std::remove(engines.begin(), engines.end(), "simbody"), engines.end());
+  const auto engines =
+      with_simbody && std::string(with_simbody) == "1" ? available_backends() : fixed_step_backends();
   if (engines.size() < 2) GTEST_SKIP() << "needs two engines, this build has " << engines.size();
   const Config& c = GetParam();
   TrialSpec t;

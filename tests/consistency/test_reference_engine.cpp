@@ -59,9 +59,7 @@ class ReferenceEngine : public ::testing::TestWithParam<Config> {};
 TEST_P(ReferenceEngine, FixedStepEnginesConvergeToTheReference) {
   register_builtin_backends();
   if (!built("simbody")) GTEST_SKIP() << "built without Simbody";
-  std::vector<std::string> fixed;
-  for (const char* e : {"bullet", "ode"})
-    if (built(e)) fixed.push_back(e);
+  const std::vector<std::string> fixed = fixed_step_backends();
   if (fixed.empty()) GTEST_SKIP() << "no fixed-step engine";
   const Config& c = GetParam();
   TrialSpec t;

@@ -52,8 +52,18 @@ class Backend {
 
 using BackendFactory = std::function<std::unique_ptr<Backend>()>;
 
+/// What a caller may need to know of a backend without making one.
+struct BackendTraits {
+  /// Integrates with a fixed step (the trial's dt, split into substeps), so a
+  /// model trial costs a fraction of a second. False for an error-controlled
+  /// (variable-step) reference integrator, whose model trial costs minutes
+  /// (docs/engines.md): `compare-engines` and the tests that run whole trials
+  /// on every engine leave those out unless named.
+  bool fixed_step = true;
+};
+
 /// Registers a backend under `name` (replacing one of that name).
-void register_backend(const std::string& name, BackendFactory factory);
+void register_backend(const std::string& name, BackendFactory factory, BackendTraits traits = {});
 /// The backend called `name`. Throws std::runtime_error naming the known
 /// backends if there is none; a backend compiled out throws its own message
 /// ("traction was built without ODE ...").
@@ -62,6 +72,12 @@ std::unique_ptr<Backend> make_backend(const std::string& name);
 std::vector<std::string> available_backends();
 /// Names of every registered backend, stubs included.
 std::vector<std::string> registered_backends();
+/// The built backends whose traits say fixed_step, by name: the default set
+/// of whatever runs a trial on "every engine".
+std::vector<std::string> fixed_step_backends();
+/// The traits `name` was registered with (a stub's are the defaults). Throws
+/// std::runtime_error naming the known backends if there is none.
+BackendTraits backend_traits(const std::string& name);
 /// Registers a stub that throws `message` when used.
 void register_unavailable_backend(const std::string& name, const std::string& message);
 
