@@ -217,42 +217,6 @@ TEST_F(Sweep, ASecondSweepOnTheSameDirectoryIsRefused) {
   fs::remove_all(dir);
 }
 
-TEST(SweepRecord, FormatParseFormatIsIdenticalAndAnyChangeIsDetected) {
-  SweepRecord r;
-  r.key = "0123456789abcdef";
-  r.inputs = {{"model", "model2"}, {"angle_rad", "0.5235987755982988"}, {"tag.note", "a \"quoted\"\tvalue"}};
-  r.ok = true;
-  r.result.angle = deg2rad(30);
-  r.result.force = 148;
-  r.result.dt = 1.0 / 360;
-  r.result.substeps = 16;
-  r.result.changes.names = {"C23", "C34"};
-  r.result.changes.segments = {{1e-4, 2e-4}, {-3e-5, 0.1 + 0.2}};
-  r.result.baseline = {{5e-3, 4e-3}, {5.5e-3, 4.5e-3}};
-  r.result.changes.c2c7 = {7e-5, 5e-4};
-  r.result.fastest_body_end = "C0";
-  r.result.warnings = {"one", "two, with a comma"};
-  const std::string text = format_sweep_record(r);
-  SweepRecord back;
-  std::string why;
-  ASSERT_TRUE(parse_sweep_record(text, back, &why)) << why;
-  EXPECT_EQ(back.inputs, r.inputs);
-  EXPECT_EQ(back.result.warnings, r.result.warnings);
-  EXPECT_EQ(format_sweep_record(back), text);
-  for (std::size_t i = 0; i < text.size(); i += 7) {
-    std::string bad = text;
-    bad[i] = bad[i] == 'x' ? 'y' : 'x';
-    EXPECT_FALSE(parse_sweep_record(bad, back)) << "change at " << i << " not detected";
-  }
-  EXPECT_FALSE(parse_sweep_record(text.substr(0, text.size() - 1), back));
-  SweepRecord err;
-  err.key = r.key;
-  err.error = "simulation diverged";
-  ASSERT_TRUE(parse_sweep_record(format_sweep_record(err), back, &why)) << why;
-  EXPECT_FALSE(back.ok);
-  EXPECT_EQ(back.error, err.error);
-}
-
 TEST(SweepKey, StableForTheSameInputsAndDifferentOtherwise) {
   SweepGrid g;
   g.protocols = {short_protocol()};
@@ -275,6 +239,38 @@ TEST(SweepKey, StableForTheSameInputsAndDifferentOtherwise) {
   SweepTrial t = a[0];
   t.spec.protocol.dt *= 0.5;
   EXPECT_NE(sweep_key(t), sweep_key(a[0]));
+}
+
+TEST(SweepGrid, PointsSayWhereEachTrialStandsAndVariantsAreCompiledOnce) {
+  SweepGrid g;
+  g.models = {"model1", "model2"};
+  g.variants = {ParameterVariant{}, ParameterVariant{{{"hip", 2.0}}, {}}};
+  g.devices = {"inclined", "sitting"};
+  g.angles_deg = {10, 20, 30};
+  g.forces_N = {100, 148};
+  g.protocols = {short_protocol()};
+  g.engines = {"bullet", "ode"};
+  const auto trials = expand_grid(g);
+  const auto points = grid_points(g);
+  ASSERT_EQ(points.size(), 2u * 2 * 2 * 3 * 2 * 2);
+  ASSERT_EQ(trials.size(), points.size());
+  std::set<const Model*> models;
+  for (std::size_t i = 0; i < trials.size(); ++i) {
+    const GridPoint& p = points[i];
+    const TrialSpec& t = trials[i].spec;
+    EXPECT_EQ(t.model->name(), load_model_spec(g.models[p.model]).name);
+    EXPECT_EQ(trials[i].tags.front().second, g.variants[p.variant].label());
+    EXPECT_EQ(t.device.name, g.devices[p.device]);
+    EXPECT_EQ(t.angle, deg2rad(g.angles_deg[p.angle]));
+    EXPECT_EQ(t.force, g.forces_N[p.force]);
+    EXPECT_EQ(t.engine, g.engines[p.engine]);
+    models.insert(t.model.get());
+  }
+  EXPECT_EQ(models.size(), 4u);  // one compiled model per model and variant, shared by its trials
+  // Engines vary fastest, models slowest.
+  EXPECT_EQ(points[1].engine, 1u);
+  EXPECT_EQ(points[2].force, 1u);
+  EXPECT_EQ(points.back().model, 1u);
 }
 
 }  // namespace

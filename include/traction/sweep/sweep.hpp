@@ -62,7 +62,8 @@ struct SweepRecord {
   std::string error;  ///< the trial's error when !ok (divergence, out-of-range inputs)
   /// The trial's summary: engine, model, device, protocol, angle, force, dt,
   /// substeps, changes, baseline, movement, end speed, warnings. No series,
-  /// poses, scene or wall time. Lengths round-trip through mm (not bit-exact).
+  /// poses, scene or wall time. Lengths round-trip through mm (not bit-exact),
+  /// the angle through degrees rounded to 1e-9 deg (the exact one is an input).
   TrialResult result;
   /// Input value by name ("" if none).
   std::string input(const std::string& name) const;
@@ -70,7 +71,8 @@ struct SweepRecord {
 
 /// The file content for a record (deterministic: the same record gives the same bytes).
 std::string format_sweep_record(const SweepRecord& r);
-/// Parses and verifies a result file's content: format, checksum, fields.
+/// Parses and verifies a result file's content: format (the current one, or
+/// the first one, which earlier versions wrote), checksum, fields.
 /// Returns false (with the reason in `why`) for anything unexpected.
 bool parse_sweep_record(const std::string& content, SweepRecord& out, std::string* why = nullptr);
 /// Reads DIR/trials/KEY.json; false if missing, corrupted or not for `key`.
@@ -203,7 +205,16 @@ struct SweepGrid {
   int series_stride = 0;  ///< the series is not kept in result files
 };
 
-/// The grid's trials in grid order, each model variant compiled once and
+/// Where one trial of a grid stands on each of its axes: indices into the
+/// grid's models, variants, devices, angles_deg, forces_N, protocols and engines.
+struct GridPoint {
+  std::size_t model = 0, variant = 0, device = 0, angle = 0, force = 0, protocol = 0, engine = 0;
+};
+/// The grid's points in grid order (engines fastest): the i-th is where the
+/// i-th trial of expand_grid(g) stands. The one enumeration of a grid.
+std::vector<GridPoint> grid_points(const SweepGrid& g);
+
+/// The grid's trials in grid order (grid_points), each model variant compiled once and
 /// shared. Throws (ModelError, std::invalid_argument, std::runtime_error) for
 /// an unreadable model or device, an unknown group or parameter, or an empty axis.
 /// Tags: "parameters" (the variant's label).
