@@ -10,6 +10,7 @@
 
 #include <cmath>
 
+#include "fixtures/quick_discovery.hpp"
 #include "traction/analysis/discrepancy.hpp"
 #include "traction/analysis/effects.hpp"
 #include "traction/sim/backend.hpp"
@@ -25,20 +26,8 @@ const bool physiology_registered = [] {
   return true;
 }();
 
-bool have_ode() {
-  register_builtin_backends();
-  for (const auto& n : available_backends())
-    if (n == "ode") return true;
-  return false;
-}
-
-PredictOptions quick() {
-  PredictOptions p;
-  p.engine = "ode";
-  p.protocol = quick_protocol();
-  p.jobs = 2;
-  return p;
-}
+using test::have_ode;
+PredictOptions quick() { return test::quick_ode(); }
 
 const char* kBase = "model2-calibrated";
 
