@@ -35,6 +35,7 @@ double law_param(const DofSpec& d, const std::string& full, const std::string& p
   } else if (auto* c = dynamic_cast<const CurveLaw*>(d.law.get())) {
     if (p == "scale") return c->scale;
     if (p == "c") return c->c;
+    if (p == "q0") return c->q0;
   }
   unknown(full, "the '" + d.law->kind() + "' law has no parameter '" + p + "'");
 }

@@ -137,9 +137,10 @@ ForceLawPtr BilinearLaw::scaled(double k_scale, double c_scale) const {
 //   integral_0^q M = e_i + m_i (q - q_i) + s_i (q - q_i)^2 / 2
 // with e_i = integral_0^{q_i} M, exact (trapezoids are exact for linear M).
 
-CurveLaw::CurveLaw(std::vector<double> q, std::vector<double> moment, double c_, double scale_)
-    : c(c_), scale(scale_), q_(std::move(q)), m_(std::move(moment)) {
+CurveLaw::CurveLaw(std::vector<double> q, std::vector<double> moment, double c_, double scale_, double q0_)
+    : c(c_), scale(scale_), q0(q0_), q_(std::move(q)), m_(std::move(moment)) {
   const char* law = "curve law";
+  if (!std::isfinite(q0)) fail(law, "rest angle q0 must be finite, got " + num(q0));
   if (q_.size() != m_.size())
     fail(law,
          "table has " + std::to_string(q_.size()) + " angles but " + std::to_string(m_.size()) + " moments");
@@ -191,7 +192,8 @@ double CurveLaw::moment(double q) const {
   return m_[i] + s * (q - q_[i]);
 }
 
-LawEval CurveLaw::evaluate(double q, double qd) const {
+LawEval CurveLaw::evaluate(double q_abs, double qd) const {
+  const double q = q_abs - q0;
   const std::size_t i = segment(q);
   const double s = (m_[i + 1] - m_[i]) / (q_[i + 1] - q_[i]);
   LawEval e;
@@ -202,7 +204,8 @@ LawEval CurveLaw::evaluate(double q, double qd) const {
   return e;
 }
 
-double CurveLaw::energy(double q) const {
+double CurveLaw::energy(double q_abs) const {
+  const double q = q_abs - q0;
   const std::size_t i = segment(q);
   const double s = (m_[i + 1] - m_[i]) / (q_[i + 1] - q_[i]);
   const double d = q - q_[i];
@@ -218,12 +221,12 @@ std::string CurveLaw::describe(bool rotational) const {
          show(q_.back(), u.q, u.q_unit) + ", M " + show(m_.front(), u.f, u.f_unit) + " .. " +
          show(m_.back(), u.f, u.f_unit) + ", scale " + num(scale) + ", end stiffness " +
          show(s_lo, u.k, u.k_unit) + " / " + show(s_hi, u.k, u.k_unit) + " (scaled), c " +
-         show(c, u.c, u.c_unit);
+         show(c, u.c, u.c_unit) + (q0 != 0.0 ? ", rest " + show(q0, u.q, u.q_unit) : std::string());
 }
 
 ForceLawPtr CurveLaw::scaled(double k_scale, double c_scale) const {
   require_scales("curve law", k_scale, c_scale);
-  return std::make_shared<CurveLaw>(q_, m_, c * c_scale, scale * k_scale);
+  return std::make_shared<CurveLaw>(q_, m_, c * c_scale, scale * k_scale, q0);
 }
 
 // ============================== RangeLimit ==================================
@@ -387,7 +390,7 @@ LawBounds BilinearLaw::bounds(double q_lo, double q_hi) const {
 LawBounds CurveLaw::bounds(double q_lo, double q_hi) const {
   // The segments the interval touches (the end ones extend to infinity).
   double k = 0.0;
-  for (std::size_t i = segment(q_lo), last = segment(q_hi); i <= last; ++i)
+  for (std::size_t i = segment(q_lo - q0), last = segment(q_hi - q0); i <= last; ++i)
     k = std::max(k, scale * (m_[i + 1] - m_[i]) / (q_[i + 1] - q_[i]));
   return {k, std::max(0.0, c)};
 }

@@ -131,14 +131,16 @@ void set_law_param(DofSpec& d, const std::string& full, const std::string& p, do
       unknown(full, "a bilinear law has k_pos, k_neg, k, c, q0");
     d.law = std::make_shared<BilinearLaw>(l.k_pos, l.k_neg, l.c, l.q0);
   } else if (auto* cl = dynamic_cast<const CurveLaw*>(d.law.get())) {
-    double scale = cl->scale, c = cl->c;
+    double scale = cl->scale, c = cl->c, q0 = cl->q0;
     if (p == "scale")
       scale = v;
     else if (p == "c")
       c = v;
+    else if (p == "q0")
+      q0 = v;
     else
-      unknown(full, "a curve law has scale, c");
-    d.law = std::make_shared<CurveLaw>(cl->q_table(), cl->m_table(), c, scale);
+      unknown(full, "a curve law has scale, c, q0");
+    d.law = std::make_shared<CurveLaw>(cl->q_table(), cl->m_table(), c, scale, q0);
   } else {
     unknown(full, "a '" + d.law->kind() + "' law has no settable parameters");
   }

@@ -226,6 +226,10 @@ struct LawCheck {
     else
       plausible(Quantity::scale_factor, c.scale, "curve scale");
     for (std::size_t i = 0; i < qs.size(); ++i) plausible(Quantity::rot_offset, qs[i], "curve angle");
+    if (!std::isfinite(c.q0))
+      bad("rest position q0 must be finite");
+    else
+      plausible(Quantity::rot_offset, c.q0, "rest position q0");
     for (std::size_t i = 0; i < ms.size(); ++i)
       if (std::isfinite(c.scale)) plausible(Quantity::curve_moment, ms[i] * c.scale, "curve moment (scaled)");
     nonneg(c.c, "damping", c_dim);

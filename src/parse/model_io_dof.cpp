@@ -99,6 +99,7 @@ ForceLawPtr curve_law(Attrs& a, Dof d, const ReadState& st) {
   const auto name = a.text("curve", true);
   const auto scale = a.quantity("scale", Dimension::dimensionless, false);
   const auto c = damping(a, "damping", d, true);
+  const auto q0 = finite_q(a, "q0", d);
   if (d != Dof::theta) a.error("dof '" + std::string(dof_name(d)) + "': law 'curve' is for theta only");
   if (scale && !(std::isfinite(*scale) && *scale > 0.0))
     a.error("dof 'theta': curve scale must be > 0, got " + format_quantity(*scale, Dimension::dimensionless));
@@ -112,7 +113,7 @@ ForceLawPtr curve_law(Attrs& a, Dof d, const ReadState& st) {
     return nullptr;
   }
   if (!it->second.ok) return nullptr;  // its problems were reported at the <curve>
-  return std::make_shared<CurveLaw>(it->second.q, it->second.m, *c, scale.value_or(1.0));
+  return std::make_shared<CurveLaw>(it->second.q, it->second.m, *c, scale.value_or(1.0), q0.value_or(0.0));
 }
 
 /// 100 x the law's stiffness just outside the bound (docs/model-spec.md §4 [chosen]).

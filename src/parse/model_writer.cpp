@@ -52,6 +52,7 @@ std::shared_ptr<const CurveLaw> merged_curve(const SumLaw& s) {
   double c = 0.0;
   for (const auto& p : s.parts()) {
     if (auto* cu = dynamic_cast<const CurveLaw*>(p.get())) {
+      if (cu->q0 != 0.0) return nullptr;
       qs.insert(cu->q_table().begin(), cu->q_table().end());
       c += cu->c;
     } else if (auto* li = dynamic_cast<const LinearLaw*>(p.get())) {
@@ -98,6 +99,7 @@ std::string dof_xml(const std::string& joint, Dof dof, const DofSpec& d, const s
     } else if (auto* c = dynamic_cast<const CurveLaw*>(law.get())) {
       o << " law=\"curve\" curve=\"" << curve_name << "\" scale=\"" << g17(c->scale) << "\" damping=\""
         << q(c->c, u.c) << "\"";
+      if (c->q0 != 0.0) o << " q0=\"" << q(c->q0, u.q) << "\"";
       std::ostringstream cv;
       cv << "  <curve name=\"" << curve_name << "\">\n";
       for (std::size_t i = 0; i < c->q_table().size(); ++i)

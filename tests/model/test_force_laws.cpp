@@ -196,6 +196,30 @@ TEST(CurveLaw, EnergyHandValues) {
   EXPECT_NEAR(law.energy(-3.0), 2.0 * 10.5, 1e-13);  // extrapolated segment
 }
 
+TEST(CurveLaw, RestAngleShiftsTheTableHandValues) {
+  // f = -scale M(q - q0) - c qd, E = scale * integral_0^(q - q0) M: the hand
+  // curve's values, moved to q0 = 0.25 (a lordotic rest angle).
+  const CurveLaw base = hand_curve();
+  const CurveLaw law(base.q_table(), base.m_table(), base.c, base.scale, 0.25);
+  EXPECT_EQ(law.q0, 0.25);
+  EXPECT_DOUBLE_EQ(law.evaluate(0.25, 0.0).force, 0.0);  // at rest
+  EXPECT_DOUBLE_EQ(law.evaluate(0.75, 1.0).force, -2.0 * 1.0 - 0.5);
+  EXPECT_DOUBLE_EQ(law.evaluate(0.75, 0.0).stiffness, 2.0 * 2.0);
+  EXPECT_DOUBLE_EQ(law.evaluate(-2.75, 0.0).force, 18.0);  // extrapolated below
+  EXPECT_DOUBLE_EQ(law.energy(0.25), 0.0);
+  EXPECT_NEAR(law.energy(1.25), 2.0 * 1.0, 1e-14);
+  EXPECT_NEAR(law.energy(-0.75), 2.0 * 0.5, 1e-14);
+  // The stiffness bound of an interval is the base's over the shifted interval.
+  EXPECT_DOUBLE_EQ(law.bounds(3.25, 4.25).stiffness, base.bounds(3.0, 4.0).stiffness);
+  EXPECT_DOUBLE_EQ(law.bounds(-0.75, 0.25).stiffness, base.bounds(-1.0, 0.0).stiffness);
+  // Scaling keeps the rest angle.
+  const auto sc = std::dynamic_pointer_cast<const CurveLaw>(law.scaled(3.0, 1.0));
+  ASSERT_TRUE(sc);
+  EXPECT_EQ(sc->q0, 0.25);
+  EXPECT_DOUBLE_EQ(sc->evaluate(0.75, 0.0).force, -3.0 * 2.0 * 1.0);
+  EXPECT_THROW(CurveLaw(base.q_table(), base.m_table(), 0.0, 1.0, std::nan("")), std::invalid_argument);
+}
+
 // Composite trapezoid with n intervals of scale * M from 0 to q.
 double quadrature(const CurveLaw& law, double q, int n) {
   const double h = q / n;

@@ -97,29 +97,31 @@ class BilinearLaw final : public ForceLaw {
   double k_pos, k_neg, c, q0;
 };
 
-/// Piecewise-linear restoring-moment curve.
-///   f = -scale * M(q) - c qd
+/// Piecewise-linear restoring-moment curve about a rest angle q0.
+///   f = -scale * M(q - q0) - c qd
 /// M is the tabulated restoring moment (same sign as q: extension positive),
 /// interpolated linearly between points and extrapolated linearly beyond the
 /// ends with the end segments' slopes. The table must be strictly increasing in
-/// q and M must be non-decreasing in q (a restoring law), with M(0) = 0.
-///   E(q) = scale * integral_0^q M(s) ds  (exact for the piecewise-linear M)
+/// its angle and M must be non-decreasing (a restoring law), with M(0) = 0: the
+/// table is relative to the rest angle q0 (default 0; a lordotic rest posture
+/// is q0 > 0, extension).
+///   E(q) = scale * integral_0^(q - q0) M(s) ds  (exact for the piecewise-linear M)
 /// Source: docs/model-spec.md §4 "Nonlinear moment curves" (exponential curves after Voo 1998,
 /// standing in for de Jager 1996 as used by the seed §5.2.3).
 class CurveLaw final : public ForceLaw {
  public:
-  CurveLaw(std::vector<double> q, std::vector<double> moment, double c, double scale = 1.0);
+  CurveLaw(std::vector<double> q, std::vector<double> moment, double c, double scale = 1.0, double q0 = 0.0);
   LawEval evaluate(double q, double qd) const override;
   LawBounds bounds(double q_lo, double q_hi) const override;
   double energy(double q) const override;
   std::string kind() const override { return "curve"; }
   std::string describe(bool rotational) const override;
   ForceLawPtr scaled(double k_scale, double c_scale) const override;
-  /// Tabulated moment at q (without scale), with linear extrapolation.
+  /// Tabulated moment at table angle q (relative to q0, without scale), with linear extrapolation.
   double moment(double q) const;
-  const std::vector<double>& q_table() const { return q_; }
+  const std::vector<double>& q_table() const { return q_; }  ///< relative to q0
   const std::vector<double>& m_table() const { return m_; }
-  double c, scale;
+  double c, scale, q0;
 
  private:
   std::vector<double> q_, m_, e_;  // e_: cumulative energy at each table point (from q = 0)
