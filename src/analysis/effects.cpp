@@ -560,6 +560,52 @@ class ApCorShift final : public SimpleEffect {
     for (JointSpec* j : disc_joints(s)) j->anchor_ref[0] += v[0] / kMmPerM;
   }
 };
+
+/// A theta law centred on `a` (rad) instead of its own rest: linear and
+/// bilinear laws move q0, a curve moves its table; null for any other law.
+ForceLawPtr recentred(const ForceLawPtr& law, double a) {
+  if (auto* l = dynamic_cast<const LinearLaw*>(law.get()))
+    return std::make_shared<LinearLaw>(l->k, l->c, l->q0 + a);
+  if (auto* b = dynamic_cast<const BilinearLaw*>(law.get()))
+    return std::make_shared<BilinearLaw>(b->k_pos, b->k_neg, b->c, b->q0 + a);
+  if (auto* c = dynamic_cast<const CurveLaw*>(law.get())) {
+    return std::make_shared<CurveLaw>(c->q_table(), c->m_table(), c->c, c->scale, c->q0 + a);
+  }
+  return nullptr;
+}
+
+class Lordosis final : public SimpleEffect {
+ public:
+  Lordosis()
+      : SimpleEffect(
+            "lordosis",
+            "a lordotic rest posture: the flexion/extension law and range of motion of every C2-C7 disc "
+            "joint "
+            "are centred on an extension rest angle, so the column settles into a lordosis instead of the "
+            "model files' straight column (the pull then first straightens it)",
+            "Gore, Sepic & Gardner 1986, Spine 11:521-524 (C2-C7 lordosis of 200 asymptomatic adults on "
+            "lateral radiographs, group means of about 15-25 deg, i.e. 3-5 deg per segment); bound [chosen] "
+            "0-5 deg per segment",
+            {{"angle", "deg", "extension rest angle of each C2-C7 disc joint", 0.0, 5.0, 0.0, 0.5}}) {}
+  std::string applicable(const ModelSpec& s) const override {
+    const auto js = disc_joints(s);
+    if (js.empty()) return "the model has no disc joints with sensors";
+    for (const JointSpec* j : js) {
+      const DofSpec& d = j->dof(Dof::theta);
+      if (d.mode != DofMode::spring || !d.law || !recentred(d.law, 0.0))
+        return "joint '" + j->name + "' has no linear, bilinear or curve theta law";
+    }
+    return {};
+  }
+  void apply(ModelSpec& s, const std::vector<double>& v) const override {
+    const double a = v[0] * kDeg;  // + = extension (theta's k_pos side)
+    for (JointSpec* j : disc_joints(s)) {
+      DofSpec& d = j->dof(Dof::theta);
+      d.law = recentred(d.law, a);
+      if (d.rom) d.rom->q_min += a, d.rom->q_max += a;
+    }
+  }
+};
 }  // namespace
 
 std::vector<EffectPtr> builtin_effects() {
@@ -605,6 +651,7 @@ std::vector<EffectPtr> physiology_effects() {
       std::make_shared<LigamentSlack>(),
       std::make_shared<HipRange>(),
       std::make_shared<ApCorShift>(),
+      std::make_shared<Lordosis>(),
   };
 }
 

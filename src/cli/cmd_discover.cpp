@@ -23,8 +23,8 @@ struct DiscoverCli : DiscoveryCli {
   std::string out;
   std::uint64_t seed = 1;
   std::vector<std::string> effects;
-  int max_effects = 3, bootstrap = 200, refine = 4;
-  bool json = false, no_holdout_rule = false, known_noise = false;
+  int max_effects = 3, bootstrap = 200, refine = 4, refit = 0;
+  bool json = false, no_holdout_rule = false, known_noise = false, pairs = false, first_only = false;
   std::string write_model, model_name;
   std::string library = "builtin";
 };
@@ -87,6 +87,16 @@ void add_discover_command(CLI::App& app, const CommandContext& ctx) {
   c->add_flag("--known-noise", o->known_noise,
               "take the sigmas as known (dispersion 1) instead of scaling by the best fit's chi2/dof; "
               "needs --noise-from-data and --holdout (the held-out rule then guards against over-fitting)");
+  c->add_flag("--pairs", o->pairs,
+              "when a round names no single effect, try every pair of candidates jointly (effects that only "
+              "help together; docs/discovery.md \"Pairs\")");
+  c->add_flag("--no-next-candidate", o->first_only,
+              "with the held-out rule: stop when it rejects a round's winner instead of checking the next "
+              "candidate the in-sample rule names");
+  c->add_option("--refit", o->refit,
+                "after each name, refit every free parameter together with this many simulations (0: off)")
+      ->capture_default_str()
+      ->check(whole_number("--refit", 0, 1000));
   c->add_option("--max-effects", o->max_effects, "stop after naming this many")
       ->capture_default_str()
       ->check(whole_number("--max-effects", 1, 100));
@@ -113,6 +123,9 @@ void add_discover_command(CLI::App& app, const CommandContext& ctx) {
     d.bootstrap = o->bootstrap;
     d.refine_top = o->refine;
     d.holdout_rule = !o->no_holdout_rule;
+    d.pairs = o->pairs;
+    d.refit_evaluations = o->refit;
+    d.next_after_holdout_rejection = !o->first_only;
     if (o->known_noise && (!o->noise_from_data || o->holdout.empty() || o->no_holdout_rule))
       throw CLI::ValidationError(
           "--known-noise", "needs --noise-from-data (measured sigmas) and --holdout with the held-out rule");

@@ -139,6 +139,7 @@ nlohmann::ordered_json discovery_json(const DiscoveryResult& r, const DiscoveryR
       cs.push_back(y);
     }
     x["candidates"] = cs;
+    add_pairs_json(x, rd);
     rounds.push_back(x);
   }
   j["rounds"] = rounds;
@@ -333,6 +334,7 @@ std::string write_discovery_report(const DiscoveryResult& r, const DiscoveryRepo
         md << " " << p.a << "/" << p.b << " (" << f(p.cosine, 3) << ")";
       md << ".\n";
     }
+    pairs_section(md, rd);
   }
   md << "\n## Figures\n\n";
   for (const auto& fg : figs) md << "![" << fg << "](" << fg << ")\n\n";

@@ -36,6 +36,42 @@ std::string short_name(const std::string& n) {
 
 }  // namespace
 
+void pairs_section(std::ostream& md, const Round& rd) {
+  if (rd.pair_candidates.empty() && rd.pair_decision.empty()) return;
+  md << "\nPair step (effects that only help together; docs/discovery.md \"Pairs\"): " << rd.pair_decision
+     << ".\n\n| rank | pair | fitted | Δχ² | LRT/φ | p (Holm) | AICc | passes | fit |\n"
+        "|---|---|---|---|---|---|---|---|---|\n";
+  int k = 1;
+  for (const auto& c : rd.pair_candidates) {
+    std::string v;
+    for (std::size_t i = 0; i < c.values.size() && i < c.parameters.size(); ++i)
+      v += (v.empty() ? "" : ", ") + c.parameters[i] + " " + f(c.values[i], 4);
+    md << "| " << k++ << " | " << c.effect << " | " << v << (c.on_bound ? " (bound)" : "") << " | "
+       << f(c.gain, 1) << " | " << f(c.lrt, 1) << " | " << f(c.p_holm, 4) << " | " << f(c.aicc, 1) << " | "
+       << (c.passes ? "yes" : "no") << " | "
+       << (c.refined ? std::to_string(c.evaluations) + " evals" : "linearised") << " |\n";
+  }
+}
+
+void add_pairs_json(nlohmann::ordered_json& x, const Round& rd) {
+  if (rd.pair_candidates.empty() && rd.pair_decision.empty()) return;
+  x["pair_decision"] = rd.pair_decision;
+  auto ps = nlohmann::ordered_json::array();
+  for (const auto& c : rd.pair_candidates)
+    ps.push_back({{"pair", c.effect},
+                  {"parameters", c.parameters},
+                  {"values", c.values},
+                  {"chi2", c.chi2},
+                  {"gain", c.gain},
+                  {"lrt", c.lrt},
+                  {"p_holm", c.p_holm},
+                  {"aicc", c.aicc},
+                  {"passes", c.passes},
+                  {"refined", c.refined},
+                  {"on_bound", c.on_bound}});
+  x["pairs"] = ps;
+}
+
 void noise_section(std::ostream& md, const DiscoveryResult& r) {
   const ZStats b = zstats(r, r.predicted_before), a = zstats(r, r.predicted_after);
   const int q0 = int(r.recalibrated.size());

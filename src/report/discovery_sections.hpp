@@ -18,6 +18,12 @@ void bounds_section(std::ostream& md, const DiscoveryResult& r);
 /// Data − model per device, side and segment (rows) and angle (columns), before → after.
 void gap_section(std::ostream& md, const DiscoveryResult& r);
 
+/// A round's pair step (step 5b, `--pairs`): its verdict and the best pairs
+/// (nothing when the step did not run).
+void pairs_section(std::ostream& md, const Round& rd);
+/// The same for a round of summary.json: "pair_decision", "pairs".
+void add_pairs_json(nlohmann::ordered_json& x, const Round& rd);
+
 /// The same for summary.json: "noise", "holdout", "gap".
 void add_sections_json(nlohmann::ordered_json& j, const DiscoveryResult& r);
 

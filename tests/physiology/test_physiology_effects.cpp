@@ -8,6 +8,7 @@
 // run, one effect named, few bootstrap resamples.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "fixtures/quick_discovery.hpp"
@@ -67,7 +68,7 @@ struct Hidden {
 TEST(PhysiologyEffects, ShippedWithBoundsSourcesAndUnits) {
   for (const char* n :
        {"follower_preload", "co_contraction", "head_support", "halter_pretension", "occiput_position",
-        "ligament_slack", "hip_range", "ap_cor_shift", "rotational_scale"}) {
+        "ligament_slack", "hip_range", "ap_cor_shift", "rotational_scale", "lordosis"}) {
     const EffectPtr e = effect_registry().find(n);
     ASSERT_TRUE(e) << n;
     EXPECT_FALSE(e->source().empty()) << n;
@@ -83,6 +84,38 @@ TEST(PhysiologyEffects, ShippedWithBoundsSourcesAndUnits) {
   const auto hs = effect_registry().get("halter_split")->parameters().at(0);
   EXPECT_EQ(hs.lower, -1.0);
   EXPECT_EQ(hs.upper, 1.0);
+}
+
+TEST(PhysiologyEffects, LordosisRecentresEveryDiscJointOnItsRestAngle) {
+  // Each C2-C7 disc joint's theta law and range of motion, moved by the rest
+  // angle a: the law at a + d is the base's law at d (every d), and the range
+  // moves with it; the other joints are unchanged.
+  const ModelSpec b = load_model_spec("model2");
+  ModelSpec s = b;
+  apply_effect(s, *effect_registry().get("lordosis"), {3.0});
+  const double a = deg2rad(3.0);
+  int moved = 0;
+  for (std::size_t i = 0; i < s.joints.size(); ++i) {
+    const DofSpec& d0 = b.joints[i].dof(Dof::theta);
+    const DofSpec& d1 = s.joints[i].dof(Dof::theta);
+    bool disc = b.joints[i].group == "spine";
+    disc = disc && std::any_of(b.sensors.begin(), b.sensors.end(),
+                               [&](const auto& x) { return x.name == b.joints[i].name; });
+    if (!disc || !d0.law) {
+      EXPECT_EQ(d0.law, d1.law) << b.joints[i].name;
+      continue;
+    }
+    ++moved;
+    for (double dq : {-0.2, -0.05, 0.0, 0.01, 0.1}) {
+      const double f0 = d0.law->evaluate(dq, 0.0).force;
+      EXPECT_NEAR(d1.law->evaluate(a + dq, 0.0).force, f0, 1e-12 * (1 + std::abs(f0)))
+          << b.joints[i].name << " at " << dq;
+    }
+    ASSERT_TRUE(d1.rom && d0.rom);
+    EXPECT_NEAR(d1.rom->q_min, d0.rom->q_min + a, 1e-15);
+    EXPECT_NEAR(d1.rom->q_max, d0.rom->q_max + a, 1e-15);
+  }
+  EXPECT_EQ(moved, 5);  // C2-C3 ... C6-C7
 }
 
 TEST(PhysiologyEffects, FollowerRunsThroughEveryCentreOfRotation) {
@@ -117,7 +150,7 @@ TEST(PhysiologyEffects, NeutralIsTheBaseBitForBit) {
   const auto y0 = predict(base(), pts, quick());
   for (const char* name :
        {"follower_preload", "co_contraction", "head_support", "halter_pretension", "occiput_position",
-        "ligament_slack", "hip_range", "ap_cor_shift", "rotational_scale"}) {
+        "ligament_slack", "hip_range", "ap_cor_shift", "rotational_scale", "lordosis"}) {
     const EffectPtr e = effect_registry().get(name);
     ModelSpec s = base();
     apply_effect(s, *e, neutral_values(*e));
@@ -175,13 +208,14 @@ TEST_P(HiddenPhysiologyKnownFailure, DISABLED_IsNamedAndRecovered) {
 
 INSTANTIATE_TEST_SUITE_P(
     EveryPhysiologyEffect, HiddenPhysiology,
-    ::testing::Values(
-        Hidden{"co_contraction", {0.6}, 0.1, {"follower_preload", "disc_stiffness_scale"}},
-        Hidden{"occiput_position", {10.0, 0.0}, 4.0, {"halter_split", "ap_cor_shift"}},
-        Hidden{"ligament_slack", {1.0}, 0.3, {"posterior_ligaments", "rotational_scale"}},
-        Hidden{"hip_range", {0.4}, 0.1, {"hip_stiffness", "halter_split"}},
-        Hidden{"ap_cor_shift", {3.0}, 1.0, {"cor_shift", "halter_split"}},
-        Hidden{"rotational_scale", {1.6}, 0.25, {"disc_stiffness_scale", "compression_stiffness"}}),
+    ::testing::Values(Hidden{"co_contraction", {0.6}, 0.1, {"follower_preload", "disc_stiffness_scale"}},
+                      Hidden{"occiput_position", {10.0, 0.0}, 4.0, {"halter_split", "ap_cor_shift"}},
+                      Hidden{"ligament_slack", {1.0}, 0.3, {"posterior_ligaments", "rotational_scale"}},
+                      Hidden{"hip_range", {0.4}, 0.1, {"hip_stiffness", "halter_split"}},
+                      Hidden{"ap_cor_shift", {3.0}, 1.0, {"cor_shift", "halter_split"}},
+                      Hidden{
+                          "rotational_scale", {1.6}, 0.25, {"disc_stiffness_scale", "compression_stiffness"}},
+                      Hidden{"lordosis", {3.0}, 0.75, {"rotational_scale", "ap_cor_shift"}}),
     effect_name);
 
 INSTANTIATE_TEST_SUITE_P(

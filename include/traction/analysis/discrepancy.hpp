@@ -91,6 +91,22 @@ struct DiscoveryOptions {
   /// also lowers the pooled held-out χ² (the held-out rule).
   std::vector<std::string> holdout;
   bool holdout_rule = true;
+  /// When the held-out rule rejects a round's winner, the next candidate the
+  /// in-sample rule names among the rest (having passed the Holm-corrected
+  /// test in the full family) gets the held-out check, and so on.
+  bool next_after_holdout_rejection = true;
+  /// Step 5b (docs/discovery.md "Pairs"): when a round names no single effect,
+  /// every pair of its candidates is fitted jointly, and a pair is named when
+  /// the rule names it among the pairs, it leads every single fit by ΔAICc >=
+  /// min_delta_aicc and each member adds to the other by the LRT.
+  bool pairs = false;
+  /// Real fits of pairs per pair step (best linearised first, only those that
+  /// could still beat the best real one).
+  int pair_refits = 8;
+  /// Step 6's joint refit after each name: every free parameter (the base's
+  /// and the named effects') refitted together with this many real
+  /// evaluations (0: off, the default: the named fit's values are kept).
+  int refit_evaluations = 0;
   int holdout_evaluations = 6;  ///< real evaluations per fold's refit
   PredictOptions predict;       ///< engine, protocol, jobs (<= 2 on shared machines)
   /// Replaces traction::predict (tests use fakes; other engines/caches can plug in).
@@ -160,7 +176,9 @@ struct Round {
   std::vector<std::string> dropped;  ///< by the backward check
   std::string decision;              ///< in words
   std::string holdout;               ///< the held-out rule's verdict in words (empty: not run)
-  std::string heldout_rejected;      ///< named by the in-sample rule, rejected by the held-out rule
+  std::string heldout_rejected;      ///< named by the in-sample rule, rejected by the held-out rule (", ")
+  std::vector<CandidateFit> pair_candidates;  ///< step 5b's pairs (the 10 best by AICc; empty: not run)
+  std::string pair_decision;                  ///< step 5b's verdict in words
 };
 
 struct DiscoveryResult {

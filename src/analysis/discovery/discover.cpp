@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <deque>
 #include <map>
 #include <memory>
 #include <optional>
@@ -90,13 +91,14 @@ bool passes_holdout(const ModelSpec& base, const State& s, const Candidate& win,
          fmt(with.chi2_device, 1) + " (RMSE " + mm3(current->rmse_device) + " -> " + mm3(with.rmse_device) +
          " mm)";
   }
-  rd.holdout = w + (better ? ": kept" : ": no better held out, rejected");
-  if (o.log) o.log("  held-out rule on " + win.term->label + ": " + rd.holdout);
+  rd.holdout += (rd.holdout.empty() ? "" : "; ") + win.term->label + ": " + w +
+                (better ? ": kept" : ": no better held out, rejected");
+  if (o.log) o.log("  held-out rule on " + win.term->label + ": " + w + (better ? ": kept" : ": rejected"));
   if (better) {
     current = with;
     return true;
   }
-  rd.heldout_rejected = win.term->label;
+  rd.heldout_rejected += (rd.heldout_rejected.empty() ? "" : ", ") + win.term->label;
   rd.decision = "the in-sample rule names " + win.term->label + ", but it does not improve the held-out " +
                 "prediction (" + w + "): not named";
   R.stop_reason = "the held-out rule rejects " + win.term->label;
@@ -179,6 +181,151 @@ std::map<double, double> rmse_by_angle(const std::vector<FitPoint>& pts, const s
 
 std::vector<double> as_vector(const Vec& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
 
+/// The round's screen without the candidates the held-out rule rejected.
+Screen without(const Screen& sc, const std::vector<std::string>& rejected) {
+  Screen out;
+  out.Jc = sc.Jc, out.lo = sc.lo, out.hi = sc.hi, out.step = sc.step;
+  for (std::size_t i = 0; i < sc.cands.size(); ++i)
+    if (std::find(rejected.begin(), rejected.end(), sc.cands[i].term->label) == rejected.end()) {
+      out.cands.push_back(sc.cands[i]);
+      out.table.push_back(sc.table[i]);
+    }
+  return out;
+}
+
+/// The held-out rule on the round's winner; when it rejects it, the next
+/// candidate that the in-sample rule names among the rest (and that passed
+/// the Holm-corrected test in the full family: the family is not shrunk to
+/// make a rejected round's runner-up pass), until one is kept or none is left.
+/// On success `sc` and `dec` are the (reduced) screen and decision the name
+/// comes from.
+bool named_with_holdout(const ModelSpec& base, const State& s, Screen& sc, NamingDecision& dec,
+                        const std::vector<HoldoutFold>& folds, const DiscoveryOptions& o, Round& rd,
+                        DiscoveryResult& R, std::optional<HoldoutSummary>& current) {
+  std::vector<std::string> passed_full, rejected;
+  for (int c : dec.passing) passed_full.push_back(sc.cands[c].term->label);
+  for (;;) {
+    if (passes_holdout(base, s, sc.cands[dec.named], folds, o, rd, R, current)) return true;
+    if (!o.next_after_holdout_rejection) return false;
+    rejected.push_back(sc.cands[dec.named].term->label);
+    Screen rest = without(sc, rejected);
+    if (rest.cands.empty()) return false;
+    std::vector<double> chi2s;
+    std::vector<int> ks;
+    std::vector<bool> ob;
+    for (auto& c : rest.cands)
+      chi2s.push_back(c.fit.chi2), ks.push_back(c.term->size()), ob.push_back(c.term->on_bound_null);
+    const NamingDecision d2 =
+        naming_decision(s.r.squaredNorm(), int(s.x.size()), chi2s, ks, ob, int(s.r.size()), naming_rule(o));
+    if (d2.named < 0 || std::find(passed_full.begin(), passed_full.end(), rest.cands[d2.named].term->label) ==
+                            passed_full.end()) {
+      if (o.log) o.log("  no other candidate is named once " + rejected.back() + " is set aside");
+      return false;
+    }
+    if (o.log) o.log("  next: " + rest.cands[d2.named].term->label);
+    sc = std::move(rest);
+    dec = d2;
+  }
+}
+
+/// The named effects' values from the model's current parameters: a later
+/// round's fit (and the joint refit) moves the earlier effects' values too.
+void sync_named_values(const State& s, DiscoveryResult& R) {
+  int off = 0;
+  for (const Term* t : s.cur) {
+    for (auto& ne : R.named)
+      if (!ne.dropped && ne.effect == t->label)
+        ne.values.assign(s.x.data() + off, s.x.data() + off + t->size());
+    off += t->size();
+  }
+}
+
+/// Step 6's joint refit (DiscoveryOptions::refit_evaluations): every free
+/// parameter of the model (the base's and the named effects') refitted
+/// together from the current point, so that a value fitted before an effect
+/// was added can move once it is there (the stepwise refit of the full model).
+/// Updates the named effects' values to the refit's.
+void refit_all(Evaluator& ev, State& s, const DiscoveryOptions& o, DiscoveryResult& R) {
+  const Vec lo = concat_vec(s.cur, &Term::lo), hi = concat_vec(s.cur, &Term::hi);
+  const Vec step = concat_vec(s.cur, &Term::step);
+  Fit f;
+  f.x = s.x, f.r = s.r, f.chi2 = s.r.squaredNorm();
+  f.J = jacobian(ev, s.cur, s.x, s.r, step, lo, hi);
+  if (o.log) o.log("  refitting all " + std::to_string(s.x.size()) + " parameters together");
+  const Fit g = fit_terms(ev, s.cur, f, lo, hi, step.cwiseAbs(), o.refit_evaluations);
+  if (!(g.chi2 < f.chi2)) return;
+  s.x = g.x, s.r = g.r;
+  sync_named_values(s, R);
+  if (o.log) o.log("  χ² " + fmt(f.chi2, 1) + " -> " + fmt(g.chi2, 1));
+}
+
+/// The candidate with the lowest χ².
+int by_chi2_best(const Screen& sc) {
+  int b = 0;
+  for (int i = 1; i < int(sc.cands.size()); ++i)
+    if (sc.cands[i].fit.chi2 < sc.cands[b].fit.chi2) b = i;
+  return b;
+}
+
+/// Step 5b (pairs.cpp) on a round that named nothing alone: the pair that the
+/// rule names, whose members each earn their place and that the held-out rule
+/// keeps; -1 when none. `store` keeps the pair terms alive for the state.
+int named_pair(Evaluator& ev, const ModelSpec& base, const State& s, Screen& sc, Screen& ps,
+               NamingDecision& pd, std::vector<Term>& store, const std::vector<HoldoutFold>& folds,
+               const DiscoveryOptions& o, Round& rd, DiscoveryResult& R,
+               std::optional<HoldoutSummary>& current) {
+  if (o.log)
+    o.log("  pairs: " + std::to_string(sc.cands.size() * (sc.cands.size() - 1) / 2) + " tried jointly");
+  ps = pair_screen(s, sc, store);
+  // Real fits of the pairs that could lead, best linearised first, until the
+  // best linearised one no longer beats the best real one or the budget is spent.
+  for (int k = 0; k < o.pair_refits; ++k) {
+    int next = -1;
+    double best_real = 1e300;
+    for (const auto& c : ps.cands)
+      if (c.fit.refined) best_real = std::min(best_real, c.fit.chi2);
+    for (int i = 0; i < int(ps.cands.size()); ++i)
+      if (!ps.cands[i].fit.refined && ps.cands[i].fit.chi2 < best_real &&
+          (next < 0 || ps.cands[i].fit.chi2 < ps.cands[next].fit.chi2))
+        next = i;
+    if (next < 0) break;
+    refine_candidate(ev, s, ps, ps.cands[next], o);
+    ps.cands[next].fit.refined = true;  // also when the neutral value was the fit
+  }
+  pd = decide(ev, s, ps, o);
+  rd.pair_candidates = by_aicc(ps.table);
+  if (rd.pair_candidates.size() > 10) rd.pair_candidates.resize(10);
+  if (pd.named < 0) {
+    const Candidate& best = ps.cands[by_chi2_best(ps)];
+    rd.pair_decision =
+        (pd.passing.empty() ? "no pair passes the Holm-corrected test"
+                            : "no pair leads the others by ΔAICc >= " + fmt(o.min_delta_aicc, 0)) +
+        std::string(" (best: ") + best.term->label + ", Δχ² " + fmt(s.r.squaredNorm() - best.fit.chi2, 1) +
+        ", φ " + fmt(pd.phi, 2) + ")";
+    if (o.log) o.log("  " + rd.pair_decision);
+    return -1;
+  }
+  const Candidate& win = ps.cands[pd.named];
+  if (!win.fit.refined) {  // the budget ran out before the rule's winner was fitted for real
+    rd.pair_decision = win.term->label + " leads on a linearised fit only (pair budget " +
+                       std::to_string(o.pair_refits) + " real fits spent): not named";
+    if (o.log) o.log("  " + rd.pair_decision);
+    return -1;
+  }
+  for (const auto& m : pair_members(win.term->label))  // the member test compares real fits
+    for (auto& c : sc.cands)
+      if (c.term->label == m && !c.fit.refined) refine_candidate(ev, s, sc, c, o);
+  const PairVerdict v = members_earn_their_place(s, sc, ps, pd, o);
+  const auto mem = pair_members(win.term->label);
+  std::string w = win.term->label + ": leads the best single effect by ΔAICc " + fmt(v.lead_over_singles, 1);
+  for (std::size_t m = 0; m < v.p_adds.size(); ++m)
+    w += ", " + mem[m] + " adds to " + mem[1 - m] + " alone with p " + fmt(v.p_adds[m], 4);
+  rd.pair_decision = w + (v.named ? "" : ": a member does not earn its place, not named");
+  if (o.log) o.log("  " + rd.pair_decision);
+  if (!v.named) return -1;
+  if (o.holdout_rule && !folds.empty() && !passes_holdout(base, s, win, folds, o, rd, R, current)) return -1;
+  return pd.named;
+}
 }  // namespace
 
 DiscoveryResult discover(const ModelSpec& base_in, const std::vector<FitPoint>& points_in,
@@ -219,6 +366,7 @@ DiscoveryResult discover(const ModelSpec& base_in, const std::vector<FitPoint>& 
     R.disagreement_words.push_back(w.str());
   }
   std::vector<std::string> not_applicable;
+  std::deque<std::vector<Term>> pair_terms;  // the pair terms of every round (the state may point into them)
   for (int round = 1;; ++round) {
     const int q = int(s.x.size());
     const double chi2_cur = s.r.squaredNorm(), consistent = chi2_quantile(0.95, std::max(1, n - q));
@@ -244,23 +392,56 @@ DiscoveryResult discover(const ModelSpec& base_in, const std::vector<FitPoint>& 
       break;
     }
     const std::vector<int> order = refine(ev, s, sc, o);  // step 4
-    const NamingDecision dec = decide(ev, s, sc, o);      // step 5
+    NamingDecision dec = decide(ev, s, sc, o);            // step 5
     rd.dispersion = dec.phi;
-    bool named = dec.named >= 0;
-    if (named && o.holdout_rule && !folds.empty())
-      named = passes_holdout(base_in, s, sc.cands[dec.named], folds, o, rd, R, current);
-    if (named) {
-      add_named(ev, s, sc, dec, round, o, rd, R);  // steps 5–6
-      if (!rd.holdout.empty()) R.named.back().holdout_note = rd.holdout;
-      if (!rd.dropped.empty()) current.reset();
-    } else if (rd.heldout_rejected.empty()) {
-      no_name(sc, dec, order, o, rd, R);
-    }
     rd.candidates = by_aicc(sc.table);
+    bool named = dec.named >= 0;
+    // The pair step screens every candidate of the round, those the held-out
+    // rule rejected alone included (a pair can predict what neither does).
+    Screen all;
+    if (o.pairs) all = sc;
+    if (named && o.holdout_rule && !folds.empty())
+      named = named_with_holdout(base_in, s, sc, dec, folds, o, rd, R, current);
+    if (!named && rd.heldout_rejected.empty()) no_name(sc, dec, order, o, rd, R);
+    // Step 5b: effects that only help together.
+    Screen ps;
+    NamingDecision pd;
+    if (!named && o.pairs && all.cands.size() >= 2 && int(s.included.size()) + 2 <= o.max_effects) {
+      const int p =
+          named_pair(ev, base_in, s, all, ps, pd, pair_terms.emplace_back(), folds, o, rd, R, current);
+      if (p >= 0) {
+        named = true;
+        sc = std::move(ps);
+        dec = pd;
+        R.ambiguous.clear();
+      }
+    }
+    if (named) {
+      const std::string alone = rd.decision;       // why no single effect was named (pairs only)
+      add_named(ev, s, sc, dec, round, o, rd, R);  // steps 5–6
+      if (!rd.pair_decision.empty())
+        rd.decision = alone + "; the pair step " + rd.decision + " (" + rd.pair_decision + ")";
+      for (const auto& m : pair_members(R.named.back().effect)) s.included.insert(m);
+      if (R.named.back().effect.find('+') != std::string::npos) s.included.erase(R.named.back().effect);
+      if (!rd.holdout.empty()) R.named.back().holdout_note = rd.holdout;
+      for (const auto& d : rd.dropped)
+        for (const auto& m : pair_members(d)) s.included.erase(m);
+      if (!rd.dropped.empty()) current.reset();
+      if (o.refit_evaluations > 0) {
+        const double before = s.r.squaredNorm();
+        refit_all(ev, s, o, R);
+        if (s.r.squaredNorm() < before) {
+          rd.decision +=
+              "; joint refit of all parameters: χ² " + fmt(before, 1) + " -> " + fmt(s.r.squaredNorm(), 1);
+          current.reset();  // the held-out check of the refitted model
+        }
+      }
+    }
     R.rounds.push_back(rd);
     if (!named) break;
   }
   for (auto& w : not_applicable) R.disagreement_words.push_back("not screened: " + w);
+  sync_named_values(s, R);  // the final model's values
   std::stable_partition(R.named.begin(), R.named.end(), [](const NamedEffect& e) { return !e.dropped; });
   R.predicted_after = as_vector(ev.to_mu(s.r));
   R.chi2_after = s.r.squaredNorm();

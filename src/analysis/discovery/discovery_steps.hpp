@@ -57,6 +57,11 @@ Screen screen(Evaluator& ev, const State& s, std::vector<Term>& eff_terms, int r
 /// by the current estimate are all real. Returns the candidates ordered by χ².
 std::vector<int> refine(Evaluator& ev, const State& s, Screen& sc, const DiscoveryOptions& o);
 
+/// Step 4's fit of one candidate with real evaluations (from the current
+/// point; exact when the linearised fit gains nothing).
+void refine_candidate(Evaluator& ev, const State& s, const Screen& sc, Candidate& c,
+                      const DiscoveryOptions& o);
+
 /// Step 5: the naming rule on the round's fits; fills the candidate table
 /// (χ², gain, LRT, p, AICc, BIC, Akaike weights, bounds, predictions).
 NamingDecision decide(const Evaluator& ev, const State& s, Screen& sc, const DiscoveryOptions& o);
@@ -75,6 +80,25 @@ std::vector<Interval> profile_intervals(Evaluator& ev, const Candidate& win, dou
 /// whose removal no longer fails the LRT; returns its label (empty: none).
 std::string backward_check(Evaluator& ev, State& s, const Candidate& win, const std::string& added,
                            double phi, const DiscoveryOptions& o);
+
+/// Step 5b (pairs.cpp): a term applying two effects' terms one after the other
+/// ("a+b", the parameters of both, round 1's adapted steps).
+Term pair_term(const Term& a, const Term& b);
+/// "a+b" -> {"a", "b"}; a single effect's label -> {label}.
+std::vector<std::string> pair_members(const std::string& label);
+/// Every pair of the round's candidates, fitted jointly and linearly on their
+/// signatures (no simulation). `storage` holds the pair terms the candidates
+/// point into (kept alive by the caller).
+Screen pair_screen(const State& s, const Screen& singles, std::vector<Term>& storage);
+/// Whether the named pair's members each earn their place.
+struct PairVerdict {
+  bool named = false;
+  double lead_over_singles = 0.0;   ///< best single's AICc - the pair's (φ of the pair round)
+  std::vector<double> p_adds;       ///< per member: p of the LRT pair vs the other member alone
+  std::vector<bool> other_refined;  ///< that single fit was a real one
+};
+PairVerdict members_earn_their_place(const State& s, const Screen& singles, const Screen& pairs,
+                                     const NamingDecision& pair_dec, const DiscoveryOptions& o);
 
 /// The result with its points, their sigmas (options.noise_mm, or their own
 /// with options.point_sigmas) and what is known before any evaluation.

@@ -9,9 +9,29 @@
 
 namespace traction::discovery {
 
-std::vector<int> refine(Evaluator& ev, const State& s, Screen& sc, const DiscoveryOptions& o) {
+void refine_candidate(Evaluator& ev, const State& s, const Screen& sc, Candidate& c,
+                      const DiscoveryOptions& o) {
   const int n = int(s.r.size()), q = int(s.x.size());
   const double chi2_cur = s.r.squaredNorm();
+  const double d_lin = c.fit.x[q] - c.term->neutral[0];  // the linearised fit's move of the first parameter
+  Fit f;
+  f.x = Vec(q + c.term->size());
+  f.x << s.x, Eigen::Map<const Vec>(c.term->neutral.data(), c.term->size());
+  f.r = s.r;
+  f.chi2 = chi2_cur;
+  f.J = Mat(n, q + c.term->size());
+  f.J << sc.Jc, c.S;
+  if (!(c.fit.chi2 < chi2_cur - 1e-9)) {  // no linearised gain: the neutral value is the fit (exact)
+    c.fit = f;
+    return;
+  }
+  if (o.log) o.log("  fitting " + c.term->label);
+  c.fit = c.term->size() == 1 ? fit_one_parameter(ev, c.terms, f, c.lo, c.hi, c.scale, d_lin,
+                                                  o.fit_evaluations, c.term->step[0])
+                              : fit_terms(ev, c.terms, f, c.lo, c.hi, c.scale, o.fit_evaluations);
+}
+
+std::vector<int> refine(Evaluator& ev, const State& s, Screen& sc, const DiscoveryOptions& o) {
   auto& cands = sc.cands;
   std::vector<int> order(cands.size());
   std::iota(order.begin(), order.end(), 0);
@@ -29,23 +49,7 @@ std::vector<int> refine(Evaluator& ev, const State& s, Screen& sc, const Discove
       }
     if (next < 0) break;
     tried[next] = true;
-    auto& c = cands[next];
-    const double d_lin = c.fit.x[q] - c.term->neutral[0];  // the linearised fit's move of the first parameter
-    Fit f;
-    f.x = Vec(q + c.term->size());
-    f.x << s.x, Eigen::Map<const Vec>(c.term->neutral.data(), c.term->size());
-    f.r = s.r;
-    f.chi2 = chi2_cur;
-    f.J = Mat(n, q + c.term->size());
-    f.J << sc.Jc, c.S;
-    if (!(c.fit.chi2 < chi2_cur - 1e-9)) {  // no linearised gain: the neutral value is the fit (exact)
-      c.fit = f;
-      continue;
-    }
-    if (o.log) o.log("  fitting " + c.term->label);
-    c.fit = c.term->size() == 1 ? fit_one_parameter(ev, c.terms, f, c.lo, c.hi, c.scale, d_lin,
-                                                    o.fit_evaluations, c.term->step[0])
-                                : fit_terms(ev, c.terms, f, c.lo, c.hi, c.scale, o.fit_evaluations);
+    refine_candidate(ev, s, sc, cands[next], o);
   }
   return order;
 }

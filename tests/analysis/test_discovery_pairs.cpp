@@ -1,0 +1,228 @@
+// The discrepancy workflow's step 5b (effects that only help together) and
+// the next candidate after a held-out rejection, on fake (instant, linear)
+// predictors whose answers are known in closed form.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "traction/analysis/discrepancy.hpp"
+#include "traction/parse/model_io.hpp"
+
+using namespace traction;
+
+namespace {
+
+/// The fake's three effect features of a spec, each 0 at model1-ch5:
+/// posterior ligament strength, chin share shift, C4–C5 shear compliance (mm/N).
+struct Features {
+  double lig = 0, chin = 0, shear = 0;
+};
+Features features(const ModelSpec& s) {
+  static const double base_chin = load_model_spec("model1-ch5").halter.chin_fraction;
+  Features f;
+  for (const auto& l : s.ligaments) f.lig += l.stiffness / 91.74e3 / 5;
+  f.chin = s.halter.chin_fraction - base_chin;
+  for (const auto& j : s.joints)
+    if (j.name == "C45" && j.dof(Dof::shear).mode == DofMode::spring)
+      if (auto* l = dynamic_cast<const LinearLaw*>(j.dof(Dof::shear).law.get())) f.shear = 1.0 / l->k * 1e3;
+  return f;
+}
+
+struct Coords {
+  double side, a, seg;  // ±1 (posterior +), angle / 40°, segment index - 4 (-2 ... 2)
+};
+Coords coords(const FitPoint& p) {
+  return {p.side == "posterior" ? 1.0 : -1.0, p.angle_deg / 40.0, double(p.segment[1] - '0') - 4.0};
+}
+
+// Over the seed's grid (2 devices x 4 angles x 2 sides x 5 segments) the
+// patterns side, side*seg, (a - 0.625) and seg*(a - 0.625) are mutually
+// orthogonal. Ligaments and chin share each move every value a lot along
+// `side` and a little along a pattern of their own; at strength 0.6 and the chin shift that matches it
+// their large parts cancel, so the change is the two small patterns: neither
+// effect alone can fit it (each would bring its large part), the two together
+// fit it exactly. Shear is a decoy along seg*(a - 0.625). (The ligament
+// feature is the mean ligament stiffness over T12's C2-C3 value, so the chin
+// shift that cancels strength 0.6 is computed, not assumed.)
+std::vector<double> cancelling_pair(const ModelSpec& s, const std::vector<FitPoint>& pts) {
+  const Features f = features(s);
+  std::vector<double> y;
+  for (const auto& p : pts) {
+    const Coords c = coords(p);
+    y.push_back(1e-3 * (0.2 * c.side + f.lig * (100 * c.side + c.side * c.seg) +
+                        f.chin * (-200 * c.side + 2 * (c.a - 0.625)) + f.shear * 40 * c.seg * (c.a - 0.625)));
+  }
+  return y;
+}
+
+std::vector<FitPoint> grid(const ModelSpec& truth, double noise_mm, std::uint64_t seed,
+                           const DiscoveryOptions& o) {
+  SynthOptions so;
+  so.noise_mm = noise_mm;
+  so.seed = seed;
+  so.predictor = o.predictor;
+  return fit_points(synthesize(truth, so));
+}
+
+DiscoveryOptions opts(decltype(DiscoveryOptions::predictor) predictor) {
+  DiscoveryOptions o;
+  o.effects = {"posterior_ligaments", "halter_split", "shear_freedom"};
+  o.predictor = std::move(predictor);
+  o.noise_mm = 0.1;
+  o.bootstrap = 50;
+  return o;
+}
+
+ModelSpec with(const ModelSpec& base, std::vector<std::pair<std::string, double>> effects) {
+  ModelSpec s = base;
+  for (const auto& [name, v] : effects) apply_effect(s, *effect_registry().get(name), {v});
+  return s;
+}
+
+}  // namespace
+
+TEST(PairStep, NamesTwoEffectsThatOnlyHelpTogether) {
+  const ModelSpec base = load_model_spec("model1-ch5");
+  DiscoveryOptions o = opts(cancelling_pair);
+  const double chin = 0.5 * features(with(base, {{"posterior_ligaments", 0.6}})).lig;  // cancels 100 x lig
+  ASSERT_GT(chin, 0.2);
+  const auto pts = grid(with(base, {{"posterior_ligaments", 0.6}, {"halter_split", chin}}), 0.1, 7, o);
+  // One at a time, nothing passes: each effect alone brings its large part.
+  const auto alone = discover(base, pts, o);
+  EXPECT_TRUE(alone.named.empty()) << alone.named[0].effect;
+  EXPECT_NE(alone.stop_reason.find("no candidate passes"), std::string::npos) << alone.stop_reason;
+  o.pairs = true;
+  const auto r = discover(base, pts, o);
+  ASSERT_EQ(r.named.size(), 1u) << r.stop_reason;
+  EXPECT_EQ(r.named[0].effect, "posterior_ligaments+halter_split");
+  ASSERT_EQ(r.named[0].values.size(), 2u);
+  EXPECT_NEAR(r.named[0].values[0], 0.6, 0.01);
+  EXPECT_NEAR(r.named[0].values[1], chin, 0.005);
+  ASSERT_EQ(r.rounds.size(), 1u);  // the fit is then consistent with the noise
+  EXPECT_EQ(r.rounds[0].named, "posterior_ligaments+halter_split");
+  EXPECT_FALSE(r.rounds[0].pair_candidates.empty());
+  EXPECT_NE(r.rounds[0].pair_decision.find("adds to"), std::string::npos) << r.rounds[0].pair_decision;
+  EXPECT_NE(r.stop_reason.find("consistent with the noise"), std::string::npos) << r.stop_reason;
+  EXPECT_LT(r.rmse_after.overall, 0.15e-3);  // the noise: 0.1 mm per value
+  // The named model is the truth's spec: both effects applied.
+  EXPECT_NEAR(r.final_spec.halter.chin_fraction, base.halter.chin_fraction + chin, 0.005);
+  EXPECT_EQ(r.final_spec.ligaments.size(), 5u);
+}
+
+TEST(PairStep, NoHiddenEffectNamesNoPair) {
+  const ModelSpec base = load_model_spec("model1-ch5");
+  DiscoveryOptions o = opts(cancelling_pair);
+  o.pairs = true;
+  o.bootstrap = 0;
+  int named = 0;
+  for (std::uint64_t seed = 1; seed <= 20; ++seed)
+    named += !discover(base, grid(base, 0.1, seed, o), o).named.empty();
+  EXPECT_LE(named, 2);  // nominal 5% family-wise per step
+}
+
+namespace {
+// Ligaments and shear change the values along nearly the same pattern: the
+// data cannot tell them apart, and both together fit no better than either.
+std::vector<double> aliased(const ModelSpec& s, const std::vector<FitPoint>& pts) {
+  const Features f = features(s);
+  std::vector<double> y;
+  for (const auto& p : pts) {
+    const Coords c = coords(p);
+    y.push_back(1e-3 *
+                (0.2 * c.side + f.lig * 2 * c.side * c.a + f.shear * 40 * c.side * c.a * (1 + 0.01 * c.seg)));
+  }
+  return y;
+}
+}  // namespace
+
+TEST(PairStep, AmbiguousEffectsAreNotMergedIntoAPair) {
+  const ModelSpec base = load_model_spec("model1-ch5");
+  DiscoveryOptions o = opts(aliased);
+  o.effects = {"posterior_ligaments", "shear_freedom"};
+  o.pairs = true;
+  const auto r = discover(base, grid(with(base, {{"posterior_ligaments", 0.3}}), 0.0, 1, o), o);
+  EXPECT_TRUE(r.named.empty()) << r.named[0].effect;
+  ASSERT_EQ(r.rounds.size(), 1u);
+  EXPECT_EQ(r.rounds[0].ambiguous.size(), 2u);
+  EXPECT_NE(r.rounds[0].pair_decision.find("does not earn its place"), std::string::npos)
+      << r.rounds[0].pair_decision;
+  EXPECT_EQ(r.ambiguous.size(), 2u);  // still reported as the round's answer
+}
+
+namespace {
+// The base misses 0.3 mm (posterior +, anterior -) at 40° only. Ligaments
+// (growing with the angle at every angle) fit that best in-sample but predict
+// a change where there is none; shear here acts at 40° only, with a segment
+// pattern that fits the gap less well in-sample but predicts every held-out
+// fold.
+std::vector<double> gap_at_40(const ModelSpec& s, const std::vector<FitPoint>& pts) {
+  const Features f = features(s);
+  std::vector<double> y;
+  for (const auto& p : pts) {
+    const Coords c = coords(p);
+    y.push_back(1e-3 * (0.2 * c.side + f.lig * c.side * c.a +
+                        f.shear * 10 * c.side * (p.angle_deg == 40 ? 1 + c.seg : 0)));
+  }
+  return y;
+}
+}  // namespace
+
+TEST(HoldoutRule, ChecksTheNextCandidateWhenItRejectsTheWinner) {
+  const ModelSpec base = load_model_spec("model1-ch5");
+  DiscoveryOptions o = opts(gap_at_40);
+  o.effects = {"posterior_ligaments", "shear_freedom"};
+  o.noise_mm = 0.02;
+  o.max_effects = 1;
+  o.holdout = {"angle", "device"};
+  auto pts = grid(base, 0.0, 1, o);
+  for (auto& p : pts)
+    if (p.angle_deg == 40) p.measured += 0.3e-3 * (p.side == "posterior" ? 1 : -1);
+  const auto r = discover(base, pts, o);
+  ASSERT_EQ(r.rounds.size(), 1u);
+  ASSERT_FALSE(r.rounds[0].candidates.empty());
+  EXPECT_EQ(r.rounds[0].candidates[0].effect, "posterior_ligaments");  // the in-sample winner
+  EXPECT_EQ(r.rounds[0].heldout_rejected, "posterior_ligaments");
+  ASSERT_EQ(r.named.size(), 1u) << r.stop_reason;
+  EXPECT_EQ(r.named[0].effect, "shear_freedom");
+  EXPECT_NE(r.named[0].holdout_note.find("shear_freedom: "), std::string::npos) << r.named[0].holdout_note;
+  // Off: the round stops at the rejection, as before.
+  o.next_after_holdout_rejection = false;
+  const auto first_only = discover(base, pts, o);
+  EXPECT_TRUE(first_only.named.empty());
+  EXPECT_EQ(first_only.rounds[0].heldout_rejected, "posterior_ligaments");
+}
+
+namespace {
+// Two effects along overlapping patterns, found one per round: the second
+// round's fit moves the first effect's value too (the polish of the joint fit).
+std::vector<double> overlapping(const ModelSpec& s, const std::vector<FitPoint>& pts) {
+  const Features f = features(s);
+  std::vector<double> y;
+  for (const auto& p : pts) {
+    const Coords c = coords(p);
+    y.push_back(1e-3 * (0.2 * c.side + f.lig * 2 * c.side * c.a + f.chin * 3 * c.side * c.a * c.a +
+                        f.shear * 40 * c.seg * (c.a - 0.625)));
+  }
+  return y;
+}
+}  // namespace
+
+TEST(DiscoveryLogic, NamedValuesAreTheFinalModels) {
+  // Regression: the values reported for an effect named in an earlier round
+  // were those at its naming, not the final model's.
+  const ModelSpec base = load_model_spec("model1-ch5");
+  DiscoveryOptions o = opts(overlapping);
+  o.noise_mm = 0.02;
+  const auto pts = grid(with(base, {{"posterior_ligaments", 0.6}, {"halter_split", 0.3}}), 0.0, 1, o);
+  for (int refit : {0, 10}) {
+    o.refit_evaluations = refit;
+    const auto r = discover(base, pts, o);
+    ASSERT_EQ(r.named.size(), 2u) << r.stop_reason;
+    ModelSpec again = base;
+    for (const auto& ne : r.named) apply_effect(again, *effect_registry().get(ne.effect), ne.values);
+    EXPECT_EQ(again.halter.chin_fraction, r.final_spec.halter.chin_fraction) << "refit " << refit;
+    ASSERT_EQ(again.ligaments.size(), r.final_spec.ligaments.size());
+    for (std::size_t i = 0; i < again.ligaments.size(); ++i)
+      EXPECT_EQ(again.ligaments[i].stiffness, r.final_spec.ligaments[i].stiffness) << "refit " << refit;
+  }
+}
