@@ -148,86 +148,91 @@ nlohmann::ordered_json discovery_json(const DiscoveryResult& r, const DiscoveryR
   return j;
 }
 
-std::string write_discovery_report(const DiscoveryResult& r, const DiscoveryReportInfo& info,
-                                   const std::string& out) {
+namespace {
+
+/// residuals.csv: one row per data point, the model before, recalibrated and after.
+void write_residuals_csv(const DiscoveryResult& r, const std::string& out) {
   const auto& pts = r.points;
-  const auto ds = device_sides(pts);
-  // ---- CSV ---------------------------------------------------------------------
-  {
-    std::ostringstream c;
-    c << "device,side,segment,angle_deg,measured_mm,before_mm,recalibrated_mm,after_mm,z_before,z_after\n";
-    for (std::size_t i = 0; i < pts.size(); ++i)
-      c << pts[i].device << "," << pts[i].side << "," << pts[i].segment << "," << pts[i].angle_deg << ","
-        << pts[i].measured * kMmPerM << "," << r.predicted_before[i] * kMmPerM << ","
-        << r.predicted_recalibrated[i] * kMmPerM << "," << r.predicted_after[i] * kMmPerM << ","
-        << (pts[i].measured - r.predicted_before[i]) / pts[i].sigma << ","
-        << (pts[i].measured - r.predicted_after[i]) / pts[i].sigma << "\n";
-    write_file_atomic(out + "/residuals.csv", c.str());
-    std::ostringstream k;
-    k << "round,effect,values,score,chi2,gain,lrt,p,p_holm,aicc,bic,weight,passes,refined,evaluations\n";
-    for (const auto& rd : r.rounds)
-      for (const auto& cd : rd.candidates) {
-        k << rd.index << "," << cd.effect << ",";
-        for (std::size_t i = 0; i < cd.values.size(); ++i) k << (i ? ";" : "") << cd.values[i];
-        k << "," << cd.score << "," << cd.chi2 << "," << cd.gain << "," << cd.lrt << "," << cd.p << ","
-          << cd.p_holm << "," << cd.aicc << "," << cd.bic << "," << cd.weight << "," << cd.passes << ","
-          << cd.refined << "," << cd.evaluations << "\n";
-      }
-    write_file_atomic(out + "/candidates.csv", k.str());
-  }
-  auto js = discovery_json(r, info);
-  js["provenance"] =
-      provenance_json(Model::compile(r.final_spec).get());  // the fingerprint of the final model
-  write_file_atomic(out + "/summary.json", js.dump(2) + "\n");
+  std::ostringstream c;
+  c << "device,side,segment,angle_deg,measured_mm,before_mm,recalibrated_mm,after_mm,z_before,z_after\n";
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    c << pts[i].device << "," << pts[i].side << "," << pts[i].segment << "," << pts[i].angle_deg << ","
+      << pts[i].measured * kMmPerM << "," << r.predicted_before[i] * kMmPerM << ","
+      << r.predicted_recalibrated[i] * kMmPerM << "," << r.predicted_after[i] * kMmPerM << ","
+      << (pts[i].measured - r.predicted_before[i]) / pts[i].sigma << ","
+      << (pts[i].measured - r.predicted_after[i]) / pts[i].sigma << "\n";
+  write_file_atomic(out + "/residuals.csv", c.str());
+}
 
-  // ---- figures -------------------------------------------------------------------
-  std::vector<std::string> figs;
-  for (const auto& [dev, side] : ds) {
-    LinePlot p;
-    p.title = "C2-C7 " + side + ", " + dev + ": data vs model before / after";
-    p.xlabel = "traction angle (deg)";
-    p.ylabel = "change of disc space, sum C23..C67 (mm)";
-    std::map<double, double> m, b, a;
-    for (std::size_t i = 0; i < pts.size(); ++i)
-      if (pts[i].device == dev && pts[i].side == side) {
-        m[pts[i].angle_deg] += pts[i].measured * kMmPerM;
-        b[pts[i].angle_deg] += r.predicted_before[i] * kMmPerM;
-        a[pts[i].angle_deg] += r.predicted_after[i] * kMmPerM;
-      }
-    auto series = [](const std::string& l, const std::map<double, double>& v, const std::string& col,
-                     bool dash) {
-      Series s{l, {}, {}, col, dash, true};
-      for (auto& [x, y] : v) s.x.push_back(x), s.y.push_back(y);
-      return s;
-    };
-    p.series.push_back(series("measured", m, "#000000", false));
-    p.series.push_back(series("model before (" + info.base + ")", b, palette(3), true));
-    p.series.push_back(series("model after", a, palette(0), false));
-    const std::string file = "c2c7_" + dev + "_" + side + ".svg";
-    write_file_atomic(out + "/" + file, p.svg());
-    figs.push_back(file);
-    // Per segment, all angles pooled: bars before/after with the data as markers.
-    BarChart bc;
-    bc.title = side + ", " + dev + ": per segment and angle (bars: model, black: measured)";
-    bc.ylabel = "change of disc space (mm)";
-    BarSeries sb{"before", {}, palette(3), {}}, sa{"after", {}, palette(0), {}};
-    for (std::size_t i = 0; i < pts.size(); ++i)
-      if (pts[i].device == dev && pts[i].side == side) {
-        bc.categories.push_back(pts[i].segment + "@" + f(pts[i].angle_deg, 0));
-        sb.values.push_back(r.predicted_before[i] * kMmPerM);
-        sa.values.push_back(r.predicted_after[i] * kMmPerM);
-        sb.reference.push_back(pts[i].measured * kMmPerM);
-        sa.reference.push_back(pts[i].measured * kMmPerM);
-      }
-    bc.series = {sb, sa};
-    bc.width = 900;
-    const std::string file2 = "segments_" + dev + "_" + side + ".svg";
-    write_file_atomic(out + "/" + file2, bc.svg());
-    figs.push_back(file2);
-  }
+/// candidates.csv: every candidate of every round.
+void write_candidates_csv(const DiscoveryResult& r, const std::string& out) {
+  std::ostringstream k;
+  k << "round,effect,values,score,chi2,gain,lrt,p,p_holm,aicc,bic,weight,passes,refined,evaluations\n";
+  for (const auto& rd : r.rounds)
+    for (const auto& cd : rd.candidates) {
+      k << rd.index << "," << cd.effect << ",";
+      for (std::size_t i = 0; i < cd.values.size(); ++i) k << (i ? ";" : "") << cd.values[i];
+      k << "," << cd.score << "," << cd.chi2 << "," << cd.gain << "," << cd.lrt << "," << cd.p << ","
+        << cd.p_holm << "," << cd.aicc << "," << cd.bic << "," << cd.weight << "," << cd.passes << ","
+        << cd.refined << "," << cd.evaluations << "\n";
+    }
+  write_file_atomic(out + "/candidates.csv", k.str());
+}
 
-  // ---- report ----------------------------------------------------------------------
-  std::ostringstream md;
+/// C2–C7 of one device and side against angle: the data and the model before / after.
+std::string write_c2c7_figure(const DiscoveryResult& r, const DiscoveryReportInfo& info,
+                              const std::string& dev, const std::string& side, const std::string& out) {
+  const auto& pts = r.points;
+  LinePlot p;
+  p.title = "C2-C7 " + side + ", " + dev + ": data vs model before / after";
+  p.xlabel = "traction angle (deg)";
+  p.ylabel = "change of disc space, sum C23..C67 (mm)";
+  std::map<double, double> m, b, a;
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    if (pts[i].device == dev && pts[i].side == side) {
+      m[pts[i].angle_deg] += pts[i].measured * kMmPerM;
+      b[pts[i].angle_deg] += r.predicted_before[i] * kMmPerM;
+      a[pts[i].angle_deg] += r.predicted_after[i] * kMmPerM;
+    }
+  auto series = [](const std::string& l, const std::map<double, double>& v, const std::string& col,
+                   bool dash) {
+    Series s{l, {}, {}, col, dash, true};
+    for (auto& [x, y] : v) s.x.push_back(x), s.y.push_back(y);
+    return s;
+  };
+  p.series.push_back(series("measured", m, "#000000", false));
+  p.series.push_back(series("model before (" + info.base + ")", b, palette(3), true));
+  p.series.push_back(series("model after", a, palette(0), false));
+  const std::string file = "c2c7_" + dev + "_" + side + ".svg";
+  write_file_atomic(out + "/" + file, p.svg());
+  return file;
+}
+
+/// Per segment, all angles pooled: bars before/after with the data as markers.
+std::string write_segments_figure(const DiscoveryResult& r, const std::string& dev, const std::string& side,
+                                  const std::string& out) {
+  const auto& pts = r.points;
+  BarChart bc;
+  bc.title = side + ", " + dev + ": per segment and angle (bars: model, black: measured)";
+  bc.ylabel = "change of disc space (mm)";
+  BarSeries sb{"before", {}, palette(3), {}}, sa{"after", {}, palette(0), {}};
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    if (pts[i].device == dev && pts[i].side == side) {
+      bc.categories.push_back(pts[i].segment + "@" + f(pts[i].angle_deg, 0));
+      sb.values.push_back(r.predicted_before[i] * kMmPerM);
+      sa.values.push_back(r.predicted_after[i] * kMmPerM);
+      sb.reference.push_back(pts[i].measured * kMmPerM);
+      sa.reference.push_back(pts[i].measured * kMmPerM);
+    }
+  bc.series = {sb, sa};
+  bc.width = 900;
+  const std::string file = "segments_" + dev + "_" + side + ".svg";
+  write_file_atomic(out + "/" + file, bc.svg());
+  return file;
+}
+
+/// The title and what was run: base, data, engine, protocol, noise, seed, cost.
+void header_section(std::ostream& md, const DiscoveryResult& r, const DiscoveryReportInfo& info) {
   md << "# Discrepancy discovery: what is `" << info.base << "` missing?\n\n"
      << "Base model `" << info.base << "`, data `" << info.data << "` (" << r.n
      << " per-segment values; C2–C7 totals "
@@ -240,6 +245,10 @@ std::string write_discovery_report(const DiscoveryResult& r, const DiscoveryRepo
      << ". Random seed " << r.seed << ". " << r.evaluations << " simulations of the data grid, "
      << f(r.wall_time_s, 0) << " s.\n\n";
   if (!info.command_line.empty()) md << "Command: `" << info.command_line << "`\n\n";
+}
+
+/// What was named (values, intervals, bootstrap), dropped and ambiguous; the RMSE and χ².
+void result_section(std::ostream& md, const DiscoveryResult& r) {
   md << "## Result\n\n";
   bool any = false;
   for (const auto& e : r.named) {
@@ -274,25 +283,34 @@ std::string write_discovery_report(const DiscoveryResult& r, const DiscoveryRepo
       md << " " << r.recalibrated[i] << " = " << f(r.recalibrated_values[i], 4);
     md << ".\n\n";
   }
-  bounds_section(md, r);
+}
+
+/// One table row per device and side: mean residual, slopes, worst segments, χ².
+void disagreement_rows(std::ostream& md, const std::vector<DisagreementRow>& rs) {
+  for (const auto& x : rs) {
+    md << "| " << x.device << " | " << x.side << " | " << fs(x.mean_residual_mm) << " | "
+       << fs(x.slope_model, 4) << " | " << fs(x.slope_data, 4) << " | ";
+    for (std::size_t i = 0; i < x.worst_segments.size(); ++i) md << (i ? ", " : "") << x.worst_segments[i];
+    md << " | " << f(x.chi2, 1) << " | " << x.n << " |\n";
+  }
+}
+
+/// Where the model disagrees with the data, in words and per device and side, before and after.
+void disagreement_section(std::ostream& md, const DiscoveryResult& r) {
   md << "## Where the model disagrees (before)\n\n";
   for (const auto& w : r.disagreement_words) md << "- " << w << "\n";
   md << "\n| device | side | mean data − model (mm) | model slope (mm/deg) | data slope (mm/deg) | worst | "
         "χ² | n |\n"
         "|---|---|---|---|---|---|---|---|\n";
-  auto rows = [&](const std::vector<DisagreementRow>& rs) {
-    for (const auto& x : rs) {
-      md << "| " << x.device << " | " << x.side << " | " << fs(x.mean_residual_mm) << " | "
-         << fs(x.slope_model, 4) << " | " << fs(x.slope_data, 4) << " | ";
-      for (std::size_t i = 0; i < x.worst_segments.size(); ++i) md << (i ? ", " : "") << x.worst_segments[i];
-      md << " | " << f(x.chi2, 1) << " | " << x.n << " |\n";
-    }
-  };
-  rows(r.disagreement_before);
+  disagreement_rows(md, r.disagreement_before);
   md << "\nAfter:\n\n| device | side | mean data − model (mm) | model slope (mm/deg) | data slope (mm/deg) | "
         "worst | χ² | n |\n"
         "|---|---|---|---|---|---|---|---|\n";
-  rows(r.disagreement_after);
+  disagreement_rows(md, r.disagreement_after);
+}
+
+/// RMSE before / after: overall, per group and per angle.
+void rmse_section(std::ostream& md, const DiscoveryResult& r) {
   md << "\n## RMSE before / after (mm)\n\n| group | before | after |\n|---|---|---|\n| all | "
      << f(r.rmse_before.overall * kMmPerM) << " | " << f(r.rmse_after.overall * kMmPerM) << " |\n";
   for (const auto& [k, v] : r.rmse_before.by_group)
@@ -302,38 +320,42 @@ std::string write_discovery_report(const DiscoveryResult& r, const DiscoveryRepo
     md << "| " << f(a, 0) << "° | " << f(v * kMmPerM) << " | " << f(r.rmse_angle_after.at(a) * kMmPerM)
        << " |\n";
   md << "\n";
-  noise_section(md, r);
-  holdout_section(md, r);
-  gap_section(md, r);
-  for (const auto& rd : r.rounds) {
-    md << "\n## Round " << rd.index << "\n\nModel under test: base";
-    for (const auto& e : rd.included) md << " + " << e;
-    md << " (χ² " << f(rd.chi2, 1) << ", " << rd.parameters
-       << " free parameters, dispersion φ = " << f(rd.dispersion, 2) << "). Decision: " << rd.decision
-       << ".\n\n";
-    if (!rd.dropped.empty()) {
-      md << "Backward check dropped:";
-      for (const auto& d : rd.dropped) md << " " << d;
-      md << ".\n\n";
-    }
-    md << "| rank | effect | fitted | score | Δχ² | LRT/φ | p | p (Holm) | AICc | BIC | weight | passes | "
-          "fit |\n"
-          "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-    int k = 1;
-    for (const auto& c : rd.candidates)
-      md << "| " << k++ << " | " << c.effect << " | " << values_text(c.parameters, c.values)
-         << (c.on_bound ? " (bound)" : "") << " | " << f(c.score, 1) << " | " << f(c.gain, 1) << " | "
-         << f(c.lrt, 1) << " | " << pval(c.p) << " | " << pval(c.p_holm) << " | " << f(c.aicc, 1) << " | "
-         << f(c.bic, 1) << " | " << f(c.weight, 3) << " | " << (c.passes ? "yes" : "no") << " | "
-         << (c.refined ? std::to_string(c.evaluations) + " evals" : "linearised") << " |\n";
-    if (!rd.indistinguishable.empty()) {
-      md << "\nSignature pairs these data cannot tell apart (|cosine| > 0.95 after projecting off the free "
-            "parameters):";
-      for (const auto& p : rd.indistinguishable)
-        md << " " << p.a << "/" << p.b << " (" << f(p.cosine, 3) << ")";
-      md << ".\n";
-    }
+}
+
+/// One round: the model under test, its decision, the ranked candidates and the indistinguishable pairs.
+void round_section(std::ostream& md, const Round& rd) {
+  md << "\n## Round " << rd.index << "\n\nModel under test: base";
+  for (const auto& e : rd.included) md << " + " << e;
+  md << " (χ² " << f(rd.chi2, 1) << ", " << rd.parameters
+     << " free parameters, dispersion φ = " << f(rd.dispersion, 2) << "). Decision: " << rd.decision
+     << ".\n\n";
+  if (!rd.dropped.empty()) {
+    md << "Backward check dropped:";
+    for (const auto& d : rd.dropped) md << " " << d;
+    md << ".\n\n";
   }
+  md << "| rank | effect | fitted | score | Δχ² | LRT/φ | p | p (Holm) | AICc | BIC | weight | passes | "
+        "fit |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  int k = 1;
+  for (const auto& c : rd.candidates)
+    md << "| " << k++ << " | " << c.effect << " | " << values_text(c.parameters, c.values)
+       << (c.on_bound ? " (bound)" : "") << " | " << f(c.score, 1) << " | " << f(c.gain, 1) << " | "
+       << f(c.lrt, 1) << " | " << pval(c.p) << " | " << pval(c.p_holm) << " | " << f(c.aicc, 1) << " | "
+       << f(c.bic, 1) << " | " << f(c.weight, 3) << " | " << (c.passes ? "yes" : "no") << " | "
+       << (c.refined ? std::to_string(c.evaluations) + " evals" : "linearised") << " |\n";
+  if (!rd.indistinguishable.empty()) {
+    md << "\nSignature pairs these data cannot tell apart (|cosine| > 0.95 after projecting off the free "
+          "parameters):";
+    for (const auto& p : rd.indistinguishable)
+      md << " " << p.a << "/" << p.b << " (" << f(p.cosine, 3) << ")";
+    md << ".\n";
+  }
+}
+
+/// The figures, the other files and the method in one paragraph.
+void figures_and_method_section(std::ostream& md, const DiscoveryResult& r,
+                                const std::vector<std::string>& figs) {
   md << "\n## Figures\n\n";
   for (const auto& fg : figs) md << "![" << fg << "](" << fg << ")\n\n";
   md << "Files: `summary.json`, `candidates.csv`, `residuals.csv`.\n\n"
@@ -349,6 +371,36 @@ std::string write_discovery_report(const DiscoveryResult& r, const DiscoveryRepo
                                 : "with the sigmas taken as known (φ = 1, `--known-noise`; the held-out rule "
                                   "guards against over-fitting)")
      << "; linearised parametric bootstrap; profile-likelihood intervals from real simulations.\n";
+}
+
+}  // namespace
+
+std::string write_discovery_report(const DiscoveryResult& r, const DiscoveryReportInfo& info,
+                                   const std::string& out) {
+  write_residuals_csv(r, out);
+  write_candidates_csv(r, out);
+  auto js = discovery_json(r, info);
+  js["provenance"] =
+      provenance_json(Model::compile(r.final_spec).get());  // the fingerprint of the final model
+  write_file_atomic(out + "/summary.json", js.dump(2) + "\n");
+
+  std::vector<std::string> figs;
+  for (const auto& [dev, side] : device_sides(r.points)) {
+    figs.push_back(write_c2c7_figure(r, info, dev, side, out));
+    figs.push_back(write_segments_figure(r, dev, side, out));
+  }
+
+  std::ostringstream md;
+  header_section(md, r, info);
+  result_section(md, r);
+  bounds_section(md, r);
+  disagreement_section(md, r);
+  rmse_section(md, r);
+  noise_section(md, r);
+  holdout_section(md, r);
+  gap_section(md, r);
+  for (const auto& rd : r.rounds) round_section(md, rd);
+  figures_and_method_section(md, r, figs);
   const std::string path = out + "/report.md";
   write_file_atomic(path, md.str());
   return path;
