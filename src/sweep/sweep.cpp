@@ -169,79 +169,79 @@ SweepRunner& sweep_runner() {
   return r;
 }
 
-}  // namespace
-
-SweepTrialOutcome run_sweep_trial(const SweepTrial& t, const std::string& out_dir,
-                                  const std::atomic<bool>* cancel) {
-  return run_one(t, sweep_key(t), sweep_inputs(t), out_dir + "/trials",
-                 [cancel] { return cancel && cancel->load(); });
-}
-
-void set_sweep_runner(SweepRunner runner) { sweep_runner() = std::move(runner); }
-
-SweepSummary run_sweep(const std::vector<SweepTrial>& trials, const SweepOptions& opt) {
-  if (sweep_runner()) return sweep_runner()(trials, opt);
-  return run_sweep(trials, opt, local_executor);
-}
-
-SweepSummary run_sweep(const std::vector<SweepTrial>& trials, const SweepOptions& opt,
-                       const SweepExecutor& executor) {
-  if (opt.out_dir.empty()) throw std::invalid_argument("run_sweep: no output directory");
-  const double t0 = now_s();
-  const std::string dir = opt.out_dir, tdir = opt.out_dir + "/trials";
-  fs::create_directories(tdir);
-  // A finished sweep on read-only media can still be read: no lock, no
-  // clean-up, and an error only if something would have to be run or written.
-  const bool writable = ::access(dir.c_str(), W_OK) == 0 && ::access(tdir.c_str(), W_OK) == 0;
+/// The sweep's directory, made and locked: a finished sweep on read-only
+/// media can still be read (no lock, no clean-up, and an error only if
+/// something would have to be run or written).
+struct SweepDir {
+  explicit SweepDir(const std::string& out_dir) : dir(out_dir), tdir(out_dir + "/trials") {
+    fs::create_directories(tdir);
+    writable = ::access(dir.c_str(), W_OK) == 0 && ::access(tdir.c_str(), W_OK) == 0;
+    if (writable) {
+      lock.emplace(dir);
+      remove_stale_temporaries(tdir);
+      remove_stale_temporaries(dir);
+    }
+  }
+  std::string dir, tdir;
+  bool writable = false;
   std::optional<DirLock> lock;
-  if (writable) {
-    lock.emplace(dir);
-    remove_stale_temporaries(tdir);
-    remove_stale_temporaries(dir);
-  }
-  auto log = [&](const std::string& m) {
-    if (opt.log) opt.log(m);
-  };
+};
 
-  // Distinct keys, in the order of first appearance.
-  std::vector<std::string> keys(trials.size());
-  std::vector<std::vector<std::pair<std::string, std::string>>> inputs(trials.size());
-  std::map<std::string, int> first;
-  std::vector<int> unique;
-  for (std::size_t i = 0; i < trials.size(); ++i) {
-    inputs[i] = sweep_inputs(trials[i]);
-    keys[i] = sweep_key(trials[i]);
-    if (first.emplace(keys[i], static_cast<int>(i)).second) unique.push_back(static_cast<int>(i));
+/// Each trial's key and inputs, and the distinct keys in the order of first appearance.
+struct TrialKeys {
+  explicit TrialKeys(const std::vector<SweepTrial>& trials) : keys(trials.size()), inputs(trials.size()) {
+    for (std::size_t i = 0; i < trials.size(); ++i) {
+      inputs[i] = sweep_inputs(trials[i]);
+      keys[i] = sweep_key(trials[i]);
+      if (first.emplace(keys[i], static_cast<int>(i)).second) unique.push_back(static_cast<int>(i));
+    }
   }
+  std::vector<std::string> keys;
+  std::vector<std::vector<std::pair<std::string, std::string>>> inputs;
+  std::map<std::string, int> first;  ///< key -> index of its first trial
+  std::vector<int> unique;           ///< the first trial of each key
+};
 
-  SweepSummary sum;
-  sum.total = static_cast<int>(unique.size());
+using Log = std::function<void(const std::string&)>;
+
+/// The distinct trials without a valid result on disk, longest first; counts
+/// the others in `sum` (skipped, failed) and the invalid files (corrupted).
+std::vector<int> pending_trials(const std::vector<SweepTrial>& trials, const TrialKeys& k, const SweepDir& d,
+                                SweepSummary& sum, const Log& log) {
   std::vector<int> pending;
-  for (const int i : unique) {
+  for (const int i : k.unique) {
     SweepRecord r;
     std::string why;
-    const bool exists = fs::exists(tdir + "/" + keys[i] + ".json");
-    if (read_sweep_record(dir, keys[i], r, &why) && r.inputs == inputs[i]) {
+    const bool exists = fs::exists(d.tdir + "/" + k.keys[i] + ".json");
+    if (read_sweep_record(d.dir, k.keys[i], r, &why) && r.inputs == k.inputs[i]) {
       ++sum.skipped;
       if (!r.ok) ++sum.failed;
       continue;
     }
     if (exists) {
       ++sum.corrupted;
-      log("recomputing " + keys[i] + " (" + label(trials[i].spec) +
+      log("recomputing " + k.keys[i] + " (" + label(trials[i].spec) +
           "): its result file is invalid: " + (why.empty() ? std::string("inputs differ") : why));
     }
     pending.push_back(i);
   }
-  if (!pending.empty() && !writable)
-    throw std::runtime_error("sweep directory '" + dir + "' is read-only and " +
+  if (!pending.empty() && !d.writable)
+    throw std::runtime_error("sweep directory '" + d.dir + "' is read-only and " +
                              std::to_string(pending.size()) + " trial(s) of the grid have no result in it");
   // Longest first: the last trials to finish are short, so workers end together.
   std::stable_sort(pending.begin(), pending.end(),
                    [&](int a, int b) { return cost(trials[a].spec) > cost(trials[b].spec); });
+  return pending;
+}
+
+/// Runs the pending trials through `executor`, reporting progress and
+/// appending each written result's wall time to timing.csv; throws the first
+/// fatal error (a result or timing file that cannot be written).
+void run_pending(const std::vector<SweepTrial>& trials, const TrialKeys& k, const std::vector<int>& pending,
+                 const SweepDir& d, const SweepOptions& opt, const SweepExecutor& executor, double t0,
+                 SweepSummary& sum, const Log& log) {
   double cost_total = 0, cost_done = 0;
   for (const int i : pending) cost_total += cost(trials[i].spec);
-
   std::mutex mu;
   SweepProgress prog;
   prog.total = sum.total;
@@ -262,7 +262,7 @@ SweepSummary run_sweep(const std::vector<SweepTrial>& trials, const SweepOptions
   std::string fatal;
   auto cancelled = [&] { return stop.load() || (opt.cancel && opt.cancel->load()); };
   const std::function<bool()> is_cancelled = cancelled;
-  auto run_i = [&](int i) { return run_one(trials[i], keys[i], inputs[i], tdir, is_cancelled); };
+  auto run_i = [&](int i) { return run_one(trials[i], k.keys[i], k.inputs[i], d.tdir, is_cancelled); };
   auto done = [&](int i, const SweepTrialOutcome& o) {
     std::lock_guard<std::mutex> g(mu);
     if (o.end == SweepTrialEnd::cancelled) return;
@@ -275,10 +275,10 @@ SweepSummary run_sweep(const std::vector<SweepTrial>& trials, const SweepOptions
     const bool written = o.end == SweepTrialEnd::ok || o.end == SweepTrialEnd::failed;
     if (written) {
       char line[512];
-      std::snprintf(line, sizeof line, "%s,%s,%.6f,%d\n", keys[i].c_str(), label(spec).c_str(), o.wall_s,
+      std::snprintf(line, sizeof line, "%s,%s,%.6f,%d\n", k.keys[i].c_str(), label(spec).c_str(), o.wall_s,
                     jobs);
       try {
-        append_line(dir + "/timing.csv", "key,trial,wall_time_s,jobs\n", line);
+        append_line(d.dir + "/timing.csv", "key,trial,wall_time_s,jobs\n", line);
       } catch (const std::exception& e) {
         if (fatal.empty()) fatal = e.what();
         stop = true;
@@ -297,26 +297,33 @@ SweepSummary run_sweep(const std::vector<SweepTrial>& trials, const SweepOptions
     prog.last = label(spec);
     report();
   };
-  executor(pending, keys, jobs, run_i, done, is_cancelled);
+  executor(pending, k.keys, jobs, run_i, done, is_cancelled);
   if (!fatal.empty()) throw std::runtime_error(fatal);
-  sum.cancelled = opt.cancel && opt.cancel->load();
+}
 
-  // The records as they are on disk, in the input order.
-  sum.records.resize(trials.size());
+/// The records as they are on disk, in the input order; a distinct trial
+/// without one counts as not run (unless the sweep was cancelled).
+void collect_records(const TrialKeys& k, const SweepDir& d, SweepSummary& sum) {
+  sum.records.resize(k.keys.size());
   int missing = 0;
-  for (std::size_t i = 0; i < trials.size(); ++i) {
+  for (std::size_t i = 0; i < k.keys.size(); ++i) {
     SweepRecord r;
-    if (read_sweep_record(dir, keys[i], r) && r.inputs == inputs[i])
+    if (read_sweep_record(d.dir, k.keys[i], r) && r.inputs == k.inputs[i])
       sum.records[i] = std::move(r);
-    else if (first[keys[i]] == static_cast<int>(i))
+    else if (k.first.at(k.keys[i]) == static_cast<int>(i))
       ++missing;
   }
   if (!sum.cancelled && missing > sum.not_run) sum.not_run = missing;
-  const std::string csv = dir + "/results.csv";
+}
+
+/// results.csv of a complete sweep (checked, not written, on read-only media);
+/// an incomplete run removes an earlier one, which would be taken for its own.
+void update_results_csv(const SweepDir& d, const SweepOptions& opt, SweepSummary& sum, const Log& log) {
+  const std::string csv = d.dir + "/results.csv";
   if (sum.complete() && opt.write_csv) {
     const std::string text = sweep_results_csv(sum.records);
-    if (writable) {
-      write_durable(dir, "results.csv", text);
+    if (d.writable) {
+      write_durable(d.dir, "results.csv", text);
       sum.csv_path = csv;
     } else {
       std::ifstream in(csv, std::ios::binary);
@@ -324,16 +331,47 @@ SweepSummary run_sweep(const std::vector<SweepTrial>& trials, const SweepOptions
       if (old == text)
         sum.csv_path = csv;
       else
-        log("results.csv is missing or out of date and '" + dir + "' is read-only: not written");
+        log("results.csv is missing or out of date and '" + d.dir + "' is read-only: not written");
     }
-  } else if (writable && fs::exists(csv)) {
-    // An incomplete run: a results.csv of an earlier, different run would be
-    // taken for this one's.
+  } else if (d.writable && fs::exists(csv)) {
     fs::remove(csv);
-    fsync_directory(dir);
+    fsync_directory(d.dir);
     log("removed the previous results.csv: this run is incomplete (it is written when every trial has a "
         "result)");
   }
+}
+
+}  // namespace
+
+SweepTrialOutcome run_sweep_trial(const SweepTrial& t, const std::string& out_dir,
+                                  const std::atomic<bool>* cancel) {
+  return run_one(t, sweep_key(t), sweep_inputs(t), out_dir + "/trials",
+                 [cancel] { return cancel && cancel->load(); });
+}
+
+void set_sweep_runner(SweepRunner runner) { sweep_runner() = std::move(runner); }
+
+SweepSummary run_sweep(const std::vector<SweepTrial>& trials, const SweepOptions& opt) {
+  if (sweep_runner()) return sweep_runner()(trials, opt);
+  return run_sweep(trials, opt, local_executor);
+}
+
+SweepSummary run_sweep(const std::vector<SweepTrial>& trials, const SweepOptions& opt,
+                       const SweepExecutor& executor) {
+  if (opt.out_dir.empty()) throw std::invalid_argument("run_sweep: no output directory");
+  const double t0 = now_s();
+  const SweepDir d(opt.out_dir);
+  const Log log = [&](const std::string& m) {
+    if (opt.log) opt.log(m);
+  };
+  const TrialKeys k(trials);
+  SweepSummary sum;
+  sum.total = static_cast<int>(k.unique.size());
+  const std::vector<int> pending = pending_trials(trials, k, d, sum, log);
+  run_pending(trials, k, pending, d, opt, executor, t0, sum, log);
+  sum.cancelled = opt.cancel && opt.cancel->load();
+  collect_records(k, d, sum);
+  update_results_csv(d, opt, sum, log);
   sum.elapsed_s = now_s() - t0;
   return sum;
 }
