@@ -2,11 +2,7 @@
 // directory. Each study registers itself (see registry.hpp); this file adds
 // the `study` command and the `positions` study, the main job.
 #include <algorithm>
-#include <cstdio>
-#include <fstream>
-#include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
 
 #include "cli/model_options.hpp"
 #include "cli/registry.hpp"
@@ -25,24 +21,7 @@ void add_positions_study(CLI::App& study, const CommandContext& ctx) {
   pos->add_option("--devices", o->devices, "devices compared (the answer compares the first two; add supine)")
       ->delimiter(',')
       ->capture_default_str();
-  auto json = std::make_shared<bool>(false);
-  pos->add_flag("--json", *json, "print {\"report\", \"results\"} as JSON on stdout");
-  int* rc = ctx.rc;
-  pos->callback([o, rc, json] {
-    ProgressLine line("study positions");
-    const std::string report =
-        report::run_positions_study(*o, [&](double f, const std::string&) { line(f, -1.0); });
-    if (*json) {
-      std::ifstream in(o->out + "/results.json");
-      nlohmann::ordered_json j;
-      j["report"] = report;
-      j["results"] = nlohmann::ordered_json::parse(in);
-      std::cout << j.dump(2) << "\n";
-    } else {
-      std::printf("wrote %s\n", report.c_str());
-    }
-    *rc = 0;
-  });
+  set_study_run(pos, ctx, [o](const auto& progress) { return report::run_positions_study(*o, progress); });
 }
 
 StudyRegistrar positions_registrar("positions", &add_positions_study);

@@ -1,6 +1,5 @@
 // traction study ch3-sweep: Model 1 over traction angle × force in both
 // devices with the Chapter 3 protocol (seed §3.3.3, Figs. 27/28; docs/model-spec.md §9 check 1).
-#include <cstdio>
 #include <memory>
 
 #include "cli/model_options.hpp"
@@ -24,14 +23,9 @@ void add_ch3_sweep_study(CLI::App& study, const CommandContext& ctx) {
       ->check(force_n_number("--forces"));
   auto no_trials = std::make_shared<bool>(false);
   s->add_flag("--no-trial-outputs", *no_trials, "do not write each trial's outputs under OUT/trials/");
-  int* rc = ctx.rc;
-  s->callback([o, rc, no_trials] {
+  set_study_run(s, ctx, [o, no_trials](const auto& progress) {
     o->write_trials = !*no_trials;
-    ProgressLine line("study ch3-sweep");
-    const std::string report =
-        report::run_ch3_sweep_study(*o, [&](double f, const std::string&) { line(f, -1.0); });
-    std::printf("wrote %s\n", report.c_str());
-    *rc = 0;
+    return report::run_ch3_sweep_study(*o, progress);
   });
 }
 

@@ -1,6 +1,5 @@
 // traction study experiment: Model 1, Model 1 modified and Model 2 against
 // Tables 7/8 (seed Figs. 67–69).
-#include <cstdio>
 #include <memory>
 
 #include "cli/model_options.hpp"
@@ -19,14 +18,7 @@ void add_experiment_study(CLI::App& study, const CommandContext& ctx) {
       "experiment", "Model 1, Model 1 modified and Model 2 against Tables 7/8 (Figs. 67-69)");
   c->add_option("--models", o->models, "models to compare")->capture_default_str();
   add_study_options(c, *o);
-  int* rc = ctx.rc;
-  c->callback([o, rc] {
-    ProgressLine line("study experiment");
-    const std::string report =
-        report::run_experiment_study(*o, [&](double f, const std::string&) { line(f, -1.0); });
-    std::printf("wrote %s\n", report.c_str());
-    *rc = 0;
-  });
+  set_study_run(c, ctx, [o](const auto& progress) { return report::run_experiment_study(*o, progress); });
 }
 
 StudyRegistrar experiment_registrar("experiment", &add_experiment_study);

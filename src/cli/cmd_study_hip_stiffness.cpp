@@ -1,6 +1,5 @@
 // traction study hip-stiffness: Model 2 with the hip stiffness at 30/50/100%
 // in both devices, 10–40° at 148 N (seed §5.4.1, Figs. 70/71; docs/model-spec.md §9 check 7).
-#include <cstdio>
 #include <memory>
 
 #include "cli/model_options.hpp"
@@ -25,14 +24,9 @@ void add_hip_stiffness_study(CLI::App& study, const CommandContext& ctx) {
                              100 * plausible_range(Quantity::scale_factor).max, "%"));
   auto no_trials = std::make_shared<bool>(false);
   s->add_flag("--no-trial-outputs", *no_trials, "do not write each trial's outputs under OUT/trials/");
-  int* rc = ctx.rc;
-  s->callback([o, rc, no_trials] {
+  set_study_run(s, ctx, [o, no_trials](const auto& progress) {
     o->write_trials = !*no_trials;
-    ProgressLine line("study hip-stiffness");
-    const std::string report =
-        report::run_hip_stiffness_study(*o, [&](double f, const std::string&) { line(f, -1.0); });
-    std::printf("wrote %s\n", report.c_str());
-    *rc = 0;
+    return report::run_hip_stiffness_study(*o, progress);
   });
 }
 

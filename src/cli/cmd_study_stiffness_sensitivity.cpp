@@ -1,6 +1,5 @@
 // traction study stiffness-sensitivity: Model 2 with one disc stiffness group
 // at ±30%, both devices, 148 N (seed §5.4.2, Tables 16/17; docs/model-spec.md §9 check 8).
-#include <cstdio>
 #include <memory>
 
 #include "cli/model_options.hpp"
@@ -25,14 +24,9 @@ void add_stiffness_sensitivity_study(CLI::App& study, const CommandContext& ctx)
       ->check(plausible_number("--factors", Quantity::scale_factor));
   auto no_trials = std::make_shared<bool>(false);
   s->add_flag("--no-trial-outputs", *no_trials, "do not write each trial's outputs under OUT/trials/");
-  int* rc = ctx.rc;
-  s->callback([o, rc, no_trials] {
+  set_study_run(s, ctx, [o, no_trials](const auto& progress) {
     o->write_trials = !*no_trials;
-    ProgressLine line("study stiffness-sensitivity");
-    const std::string report =
-        report::run_stiffness_sensitivity_study(*o, [&](double f, const std::string&) { line(f, -1.0); });
-    std::printf("wrote %s\n", report.c_str());
-    *rc = 0;
+    return report::run_stiffness_sensitivity_study(*o, progress);
   });
 }
 

@@ -2,8 +2,11 @@
 // their options struct has (each study's own options follow them).
 #pragma once
 #include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
 
 #include "cli/model_options.hpp"
+#include "cli/registry.hpp"
 
 namespace traction::cli {
 
@@ -33,5 +36,16 @@ void add_study_options(CLI::App* s, O& o) {
         ->capture_default_str()
         ->check(jobs_number());
 }
+
+/// A study's run: takes the progress callback (fraction done, label) and
+/// returns the path of the report it wrote.
+using StudyRun = std::function<std::string(const std::function<void(double, const std::string&)>& progress)>;
+
+/// Makes `s` run a study whose report directory holds report.md and
+/// results.json: `run` works with a progress line on stderr; then the command
+/// prints "wrote REPORT" or, with --json (added here), one JSON object on
+/// stdout, {"report": REPORT, "results": the results.json next to REPORT},
+/// and exits 0.
+void set_study_run(CLI::App* s, const CommandContext& ctx, StudyRun run);
 
 }  // namespace traction::cli
