@@ -42,9 +42,6 @@ set(BUILD_SHARED_LIBS ${TRACTION_SHARED_LIBS})
 # The ABI changes with the minor version while the major is 0 (the CMake
 # package is SameMinorVersion-compatible too).
 set(TRACTION_SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
-# An installed tree is relocatable: the programs find their libraries and
-# models relative to their own location.
-set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 if(TRACTION_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
@@ -62,6 +59,10 @@ if(TRACTION_FUZZ)
 endif()
 
 include(GNUInstallDirs)
+# An installed tree is relocatable: the programs find their libraries and
+# models relative to their own location. (After GNUInstallDirs: before it,
+# CMAKE_INSTALL_LIBDIR is empty on a first configure and the RPATH misses lib/.)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(urdfdom REQUIRED)
 find_package(tinyxml2 REQUIRED)

@@ -11,7 +11,8 @@
 # (include/traction/<dir>/) may include: an #include "traction/<layer>/..." or
 # "<layer>/..." of any other layer stops the configure step with the file and
 # line, so the dependency direction is checked on every build (docs/architecture.md).
-# INTERNAL layers (reports, studies) are not installed; the others are exported
+# INTERNAL layers (reports, studies) are not exported (with shared libraries
+# their .so is installed for the `traction` command); the others are exported
 # in the traction CMake package.
 set(TRACTION_LAYER_NAMES "" CACHE INTERNAL "")
 
@@ -51,6 +52,9 @@ function(traction_add_layer name)
     install(TARGETS traction_${name} EXPORT tractionTargets
             ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
             LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  elseif(BUILD_SHARED_LIBS)
+    # Not part of the package, but the installed `traction` loads it.
+    install(TARGETS traction_${name} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
   endif()
   set(TRACTION_LAYER_NAMES ${TRACTION_LAYER_NAMES} ${name} CACHE INTERNAL "")
 endfunction()
