@@ -326,6 +326,72 @@ int named_pair(Evaluator& ev, const ModelSpec& base, const State& s, Screen& sc,
   if (o.holdout_rule && !folds.empty() && !passes_holdout(base, s, win, folds, o, rd, R, current)) return -1;
   return pd.named;
 }
+/// What one round's search needs besides the state: the evaluator, the base,
+/// the held-out folds and the current model's check, and where pair terms live.
+struct RoundContext {
+  Evaluator& ev;
+  const ModelSpec& base;
+  const std::vector<HoldoutFold>& folds;
+  std::optional<HoldoutSummary>& current;
+  std::deque<std::vector<Term>>& pair_terms;  // every round's pair terms (the state may point into them)
+  const DiscoveryOptions& o;
+  DiscoveryResult& R;
+};
+
+/// Steps 5 (the naming rule, with the held-out rule and the next candidate),
+/// 5b (pairs, when asked and nothing was named alone) and 6 (add, backward
+/// check, joint refit) on a screened and refined round. True when an effect
+/// (or a pair) was named.
+bool name_in_round(RoundContext& c, State& s, Screen& sc, NamingDecision& dec, const std::vector<int>& order,
+                   int round, Round& rd) {
+  const DiscoveryOptions& o = c.o;
+  DiscoveryResult& R = c.R;
+  std::optional<HoldoutSummary>& current = c.current;
+  bool named = dec.named >= 0;
+  // The pair step screens every candidate of the round, those the held-out
+  // rule rejected alone included (a pair can predict what neither does).
+  Screen all;
+  if (o.pairs) all = sc;
+  if (named && o.holdout_rule && !c.folds.empty())
+    named = named_with_holdout(c.base, s, sc, dec, c.folds, o, rd, R, current);
+  if (!named && rd.heldout_rejected.empty()) no_name(sc, dec, order, o, rd, R);
+  // Step 5b: effects that only help together.
+  Screen ps;
+  NamingDecision pd;
+  if (!named && o.pairs && all.cands.size() >= 2 && int(s.included.size()) + 2 <= o.max_effects) {
+    const int p =
+        named_pair(c.ev, c.base, s, all, ps, pd, c.pair_terms.emplace_back(), c.folds, o, rd, R, current);
+    if (p >= 0) {
+      named = true;
+      sc = std::move(ps);
+      dec = pd;
+      R.ambiguous.clear();
+    }
+  }
+  if (named) {
+    const std::string alone = rd.decision;         // why no single effect was named (pairs only)
+    add_named(c.ev, s, sc, dec, round, o, rd, R);  // steps 5–6
+    if (!rd.pair_decision.empty())
+      rd.decision = alone + "; the pair step " + rd.decision + " (" + rd.pair_decision + ")";
+    for (const auto& m : pair_members(R.named.back().effect)) s.included.insert(m);
+    if (R.named.back().effect.find('+') != std::string::npos) s.included.erase(R.named.back().effect);
+    if (!rd.holdout.empty()) R.named.back().holdout_note = rd.holdout;
+    for (const auto& d : rd.dropped)
+      for (const auto& m : pair_members(d)) s.included.erase(m);
+    if (!rd.dropped.empty()) current.reset();
+    if (o.refit_evaluations > 0) {
+      const double before = s.r.squaredNorm();
+      refit_all(c.ev, s, o, R);
+      if (s.r.squaredNorm() < before) {
+        rd.decision +=
+            "; joint refit of all parameters: χ² " + fmt(before, 1) + " -> " + fmt(s.r.squaredNorm(), 1);
+        current.reset();  // the held-out check of the refitted model
+      }
+    }
+  }
+  return named;
+}
+
 }  // namespace
 
 DiscoveryResult discover(const ModelSpec& base_in, const std::vector<FitPoint>& points_in,
@@ -366,7 +432,8 @@ DiscoveryResult discover(const ModelSpec& base_in, const std::vector<FitPoint>& 
     R.disagreement_words.push_back(w.str());
   }
   std::vector<std::string> not_applicable;
-  std::deque<std::vector<Term>> pair_terms;  // the pair terms of every round (the state may point into them)
+  std::deque<std::vector<Term>> pair_terms;
+  RoundContext ctx{ev, base_in, folds, current, pair_terms, o, R};
   for (int round = 1;; ++round) {
     const int q = int(s.x.size());
     const double chi2_cur = s.r.squaredNorm(), consistent = chi2_quantile(0.95, std::max(1, n - q));
@@ -395,48 +462,7 @@ DiscoveryResult discover(const ModelSpec& base_in, const std::vector<FitPoint>& 
     NamingDecision dec = decide(ev, s, sc, o);            // step 5
     rd.dispersion = dec.phi;
     rd.candidates = by_aicc(sc.table);
-    bool named = dec.named >= 0;
-    // The pair step screens every candidate of the round, those the held-out
-    // rule rejected alone included (a pair can predict what neither does).
-    Screen all;
-    if (o.pairs) all = sc;
-    if (named && o.holdout_rule && !folds.empty())
-      named = named_with_holdout(base_in, s, sc, dec, folds, o, rd, R, current);
-    if (!named && rd.heldout_rejected.empty()) no_name(sc, dec, order, o, rd, R);
-    // Step 5b: effects that only help together.
-    Screen ps;
-    NamingDecision pd;
-    if (!named && o.pairs && all.cands.size() >= 2 && int(s.included.size()) + 2 <= o.max_effects) {
-      const int p =
-          named_pair(ev, base_in, s, all, ps, pd, pair_terms.emplace_back(), folds, o, rd, R, current);
-      if (p >= 0) {
-        named = true;
-        sc = std::move(ps);
-        dec = pd;
-        R.ambiguous.clear();
-      }
-    }
-    if (named) {
-      const std::string alone = rd.decision;       // why no single effect was named (pairs only)
-      add_named(ev, s, sc, dec, round, o, rd, R);  // steps 5–6
-      if (!rd.pair_decision.empty())
-        rd.decision = alone + "; the pair step " + rd.decision + " (" + rd.pair_decision + ")";
-      for (const auto& m : pair_members(R.named.back().effect)) s.included.insert(m);
-      if (R.named.back().effect.find('+') != std::string::npos) s.included.erase(R.named.back().effect);
-      if (!rd.holdout.empty()) R.named.back().holdout_note = rd.holdout;
-      for (const auto& d : rd.dropped)
-        for (const auto& m : pair_members(d)) s.included.erase(m);
-      if (!rd.dropped.empty()) current.reset();
-      if (o.refit_evaluations > 0) {
-        const double before = s.r.squaredNorm();
-        refit_all(ev, s, o, R);
-        if (s.r.squaredNorm() < before) {
-          rd.decision +=
-              "; joint refit of all parameters: χ² " + fmt(before, 1) + " -> " + fmt(s.r.squaredNorm(), 1);
-          current.reset();  // the held-out check of the refitted model
-        }
-      }
-    }
+    const bool named = name_in_round(ctx, s, sc, dec, order, round, rd);  // steps 5, 5b, 6
     R.rounds.push_back(rd);
     if (!named) break;
   }
