@@ -184,7 +184,12 @@ TEST(HoldoutRule, ChecksTheNextCandidateWhenItRejectsTheWinner) {
   EXPECT_EQ(r.rounds[0].heldout_rejected, "posterior_ligaments");
   ASSERT_EQ(r.named.size(), 1u) << r.stop_reason;
   EXPECT_EQ(r.named[0].effect, "shear_freedom");
-  EXPECT_NE(r.named[0].holdout_note.find("shear_freedom: "), std::string::npos) << r.named[0].holdout_note;
+  EXPECT_EQ(r.named[0].holdout_note.rfind("shear_freedom: ", 0), 0u)
+      << r.named[0].holdout_note;  // its own verdict
+  EXPECT_NE(r.named[0].holdout_note.find(": kept"), std::string::npos) << r.named[0].holdout_note;
+  EXPECT_EQ(r.named[0].holdout_note.find("posterior_ligaments"), std::string::npos)
+      << r.named[0].holdout_note;
+  EXPECT_NE(r.rounds[0].holdout.find("posterior_ligaments: "), std::string::npos);  // the round lists both
   // Off: the round stops at the rejection, as before.
   o.next_after_holdout_rejection = false;
   const auto first_only = discover(base, pts, o);

@@ -375,7 +375,14 @@ bool name_in_round(RoundContext& c, State& s, Screen& sc, NamingDecision& dec, c
       rd.decision = alone + "; the pair step " + rd.decision + " (" + rd.pair_decision + ")";
     for (const auto& m : pair_members(R.named.back().effect)) s.included.insert(m);
     if (R.named.back().effect.find('+') != std::string::npos) s.included.erase(R.named.back().effect);
-    if (!rd.holdout.empty()) R.named.back().holdout_note = rd.holdout;
+    // The named effect's own held-out verdict (rd.holdout lists every candidate checked this round).
+    const std::string own = R.named.back().effect + ": ";
+    for (std::size_t at = 0; at < rd.holdout.size();) {
+      const std::size_t end = std::min(rd.holdout.find("; ", at), rd.holdout.size());
+      if (rd.holdout.compare(at, own.size(), own) == 0)
+        R.named.back().holdout_note = rd.holdout.substr(at, end - at);
+      at = end + 2;
+    }
     for (const auto& d : rd.dropped)
       for (const auto& m : pair_members(d)) s.included.erase(m);
     if (!rd.dropped.empty()) current.reset();
