@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace traction {
 
@@ -44,6 +45,13 @@ ForceModel::ForceModel(ModelPtr model, Scene scene) : model_(std::move(model)), 
     contact_plane_.push_back(plane);
     const Vec2 p_W = scene_.initial_poses[c.body].to_world(c.point);
     anchor_.push_back(tangent_of(scene_.planes[plane].normal_W).dot(p_W));
+  }
+  if (!scene_.initial_anchors.empty()) {
+    if (scene_.initial_anchors.size() != anchor_.size())
+      throw std::invalid_argument("the scene has " + std::to_string(scene_.initial_anchors.size()) +
+                                  " initial friction anchors for a model of " +
+                                  std::to_string(anchor_.size()) + " contacts");
+    anchor_ = scene_.initial_anchors;
   }
   contact_state_.resize(anchor_.size());
 }

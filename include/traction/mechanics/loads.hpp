@@ -84,6 +84,10 @@ class ForceModel {
   const Model& model() const { return *model_; }
   const Scene& scene() const { return scene_; }
   const std::vector<ContactState>& contact_states() const { return contact_state_; }
+  /// Friction anchor per contact (tangent coordinate, m): where its friction
+  /// spring is relaxed. Starts at the scene's initial_anchors (or, if it has
+  /// none, at each contact point's initial position); commit() moves it.
+  const std::vector<double>& friction_anchors() const { return anchor_; }
   /// The halter's apex (split) or the sling apex, world.
   Vec2 apex_W(const SimState& s) const;
   Vec2 pull_direction_W(const SimState& s) const;

@@ -60,6 +60,11 @@ struct Scene {
   };
   std::vector<Plane> planes;
   std::vector<Pose2> initial_poses;  ///< per body, the reference pose moved by the chair transform
+  /// Per contact, the friction anchor's tangent coordinate at the start (m,
+  /// along the plane's normal turned by +90°); empty: each anchor at its
+  /// contact point's initial position (no tangential force). A start at rest
+  /// (solve_equilibrium) sets both the poses and these.
+  std::vector<double> initial_anchors;
   /// Chair transform: reference coordinates -> world.
   Vec2 chair_to_world(const Vec2& p_ref) const;
   double chair_to_world_angle(double th) const { return th + recline; }
