@@ -43,6 +43,32 @@ OdeSimulation::OdeSimulation(ModelPtr model, const Scene& scene, const ForceMode
   choose_realisations(forces);
   wrenches_.resize(m.body_count());
   dof_set_.resize(m.joint_count());
+  seed_pr_feedback(forces);
+}
+
+// The couple that moves a PR limit's force to the anchor uses the force of
+// the step before (pr_limit_couple); before the first step there is none.
+// Seed it with what the limit carries at rest at the initial state, the axial
+// law's elastic force (when the stops realise it, as apply_dof decides), so
+// that a start at the static equilibrium (solve_equilibrium) is at rest from
+// the first step. At the reference pose there is no deflection and the seed is 0.
+void OdeSimulation::seed_pr_feedback(const ForceModel& forces) {
+  const Model& m = *model_;
+  forces.evaluate(state_, loads_);
+  for (const DofLoad& d : loads_.dofs) {
+    const JointChain& chain = mb_->chains()[d.joint];
+    if (d.dof != Dof::axial || !chain.pr) continue;
+    if (dof_how_[d.joint][static_cast<int>(Dof::axial)] != Realisation::implicit) continue;
+    const double k = d.eval.stiffness > 0.0 ? d.eval.stiffness : 0.0;
+    if (!(k > 0.0 && std::abs(d.eval.elastic / k) <= kMaxOffsetM)) continue;
+    // The limit pushes the child along the parent's z by the elastic force
+    // and body1 (the parent side) back.
+    const Vec2 z = rotate(state_.bodies[m.joint_parent(d.joint)].pose.theta, Vec2(0, 1));
+    dJointFeedback& fb = *chain.pr_feedback;
+    fb.f1[0] = 0.0;
+    fb.f1[1] = -d.eval.elastic * z.x();
+    fb.f1[2] = -d.eval.elastic * z.y();
+  }
 }
 
 void OdeSimulation::choose_realisations(const ForceModel& forces) {

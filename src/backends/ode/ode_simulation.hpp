@@ -42,6 +42,7 @@ class OdeSimulation final : public Simulation {
   std::vector<std::array<bool, 3>> dof_set_;  ///< scratch: stops set this step
 
   void choose_realisations(const ForceModel& forces);
+  void seed_pr_feedback(const ForceModel& forces);
   void internal_step(ForceModel& forces, double h);
   void apply_dof(const DofLoad& d, double h);
   void apply_line(const LineLoad& l, double h);
