@@ -42,3 +42,9 @@ endif()
 add_executable(traction_trial_digits trial_digits.cpp)
 target_link_libraries(traction_trial_digits PRIVATE traction::core traction::backends)
 set_target_properties(traction_trial_digits PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/benchmarks)
+
+# Start at rest against settling from the reference pose, every shipped model x
+# device x angle x engine (docs/performance.md, "Start at rest").
+add_executable(traction_start_at_rest start_at_rest.cpp)
+target_link_libraries(traction_start_at_rest PRIVATE traction::core traction::backends)
+set_target_properties(traction_start_at_rest PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/benchmarks)

@@ -1,5 +1,6 @@
 // Prints one trial (ch45 protocol, 148 N) at full precision, for before/after checks:
-//   traction_trial_digits ENGINE MODEL DEVICE ANGLE_DEG [REPS [DT_INVERSE]]
+//   traction_trial_digits ENGINE MODEL DEVICE ANGLE_DEG [REPS [DT_INVERSE [START_AT_REST]]]
+// (START_AT_REST: off, frictionless (the default) or on; DT_INVERSE 0 keeps 360)
 // (wall and thread-CPU time per run, settle time and steps on stderr)
 #include <time.h>
 
@@ -12,7 +13,8 @@
 using namespace traction;
 int main(int argc, char** argv) {
   if (argc < 5) {
-    std::fprintf(stderr, "usage: %s ENGINE MODEL DEVICE ANGLE_DEG [REPS [DT_INVERSE]]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s ENGINE MODEL DEVICE ANGLE_DEG [REPS [DT_INVERSE [START_AT_REST]]]\n",
+                 argv[0]);
     return 2;
   }
   register_builtin_backends();
@@ -24,7 +26,8 @@ int main(int argc, char** argv) {
   t.force = 148;
   t.protocol = protocol_by_name("ch45");
   const int reps = argc > 5 ? std::stoi(argv[5]) : 1;
-  if (argc > 6) t.protocol.dt = 1.0 / std::stod(argv[6]);
+  if (argc > 6 && std::stod(argv[6]) > 0) t.protocol.dt = 1.0 / std::stod(argv[6]);
+  if (argc > 7) t.protocol.start_at_rest = start_at_rest_from_name(argv[7]);
   TrialResult r;
   for (int i = 0; i < reps; ++i) {
     timespec c0, c1;

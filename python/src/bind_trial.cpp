@@ -109,6 +109,10 @@ void bind_trial(py::module_& m) {
       .def_readwrite("baseline_window_s", &Protocol::baseline_window_s)
       .def_readwrite("measure_window_s", &Protocol::measure_window_s)
       .def_property(
+          "start_at_rest", [](const Protocol& p) { return std::string(start_at_rest_name(p.start_at_rest)); },
+          [](Protocol& p, const std::string& v) { p.start_at_rest = start_at_rest_from_name(v); })
+      .def_readwrite("settle_at_rest_s", &Protocol::settle_at_rest_s)
+      .def_property(
           "ramp_s", [](const Protocol& p) { return p.profile.ramp_s; },
           [](Protocol& p, double v) { p.profile.ramp_s = v; })
       .def_property(

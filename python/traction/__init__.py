@@ -66,7 +66,8 @@ def protocol(name: str = "ch45") -> Protocol:
     """A protocol to run or edit: "ch45" (10 s ramp, 5 s hold), "ch3" (60 s ramp),
     "intermittent", or "quick" (short, for tests). Fields in s (and m/s):
     dt_s, settle_s, settle_max_s, rest_speed_m_s, baseline_window_s,
-    measure_window_s, ramp_s, hold_s."""
+    measure_window_s, ramp_s, hold_s, settle_at_rest_s; start_at_rest is
+    "frictionless" (the default), "on" or "off"."""
     return Protocol(name)
 
 

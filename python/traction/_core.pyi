@@ -46,6 +46,8 @@ class Protocol:
     rest_speed_m_s: float
     baseline_window_s: float
     measure_window_s: float
+    start_at_rest: str
+    settle_at_rest_s: float
     ramp_s: float
     hold_s: float
     def __init__(self, name: str = "ch45") -> None: ...

@@ -22,7 +22,7 @@ constexpr double kMinAccuracy = 1e-12, kMaxAccuracy = 0.1;
 struct CompareOptions {
   std::vector<std::string> models{"model1", "model2"}, devices{"sitting", "inclined"}, engines;
   std::vector<double> angles{10, 20, 30, 40}, forces{148};
-  std::string protocol = "ch45";
+  std::string protocol = "ch45", start_at_rest = "frictionless";
   double abs_um = 5, rel = 0.01, rest_mm_s = 1.0;
   bool json = false;
   double accuracy = 0.0;  ///< error-controlled engines (simbody); 0 = the engine's default
@@ -43,6 +43,7 @@ void for_each_configuration(const CompareOptions& o, F&& fn) {
   g.angles_deg = o.angles;
   g.forces_N = o.forces;
   g.protocols = {protocol_by_name(o.protocol)};
+  g.protocols[0].start_at_rest = start_at_rest_from_name(o.start_at_rest);
   g.engines = {""};                             // each configuration runs on every compared engine
   g.series_stride = TrialSpec{}.series_stride;  // the series agreement needs the series
   for (auto& t : expand_grid(g)) fn(t.spec);
@@ -212,6 +213,9 @@ void add_compare_engines_command(CLI::App& app, int& rc) {
        "engines, comma- or space-separated (default: every built fixed-step engine, i.e. not simbody)")
       ->delimiter(',');
   c->add_option("--protocol", o->protocol, "protocol")->capture_default_str();
+  c->add_option("--start-at-rest", o->start_at_rest, "start at the static equilibrium: frictionless, on, off")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"off", "frictionless", "on"}));
   c->add_option("--tol-um", o->abs_um, "absolute tolerance, um")
       ->capture_default_str()
       ->check(decimal_number("--tol-um", 0, 1e6, "um"));

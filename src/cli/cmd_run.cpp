@@ -17,6 +17,7 @@ namespace {
 struct RunOptions {
   ModelOptions model;
   std::string device = "inclined", engine = "bullet", protocol = "ch45", out;
+  std::string start_at_rest = "frictionless";
   double angle_deg = 30, force = 148, dt = 0, rate_hz = 10;
   int substeps = 0;
   bool json = false, allow_out_of_range = false, view = false;
@@ -32,6 +33,7 @@ int run(const RunOptions& o) {
   t.angle = deg2rad(o.angle_deg);
   t.force = o.force;
   t.protocol = protocol_by_name(o.protocol);
+  t.protocol.start_at_rest = start_at_rest_from_name(o.start_at_rest);
   if (o.dt > 0) t.protocol.dt = o.dt;
   t.engine = o.engine;
   t.substeps = o.substeps;
@@ -72,7 +74,8 @@ int run(const RunOptions& o) {
           c["peak_c2c7"]["posterior_mm"].get<double>(), h.is_object() ? h["anterior_mm"].get<double>() : NAN,
           h.is_object() ? h["posterior_mm"].get<double>() : NAN);
     }
-    std::printf("settled %.2f s (%s, fastest %.3g mm/s in the baseline window)\n", r.settle_time_s,
+    std::printf("settled %.2f s from %s (%s, fastest %.3g mm/s in the baseline window)\n", r.settle_time_s,
+                r.rest_solve.used ? "the static equilibrium" : "the reference pose",
                 r.settled ? "at rest" : "NOT at rest", r.max_body_speed_settle * 1e3);
     std::printf(
         "trunk lean %.2f deg, head moved %.2f mm, left backrest: %s, end speed %.3g mm/s, wall %.2f s\n",
@@ -103,6 +106,12 @@ void add_run_command(CLI::App& app, int& rc) {
       ->capture_default_str();
   c->add_option("--protocol", o->protocol, "ch45 (10 s ramp, 5 s hold), ch3 (60 s ramp), intermittent")
       ->capture_default_str();
+  c->add_option("--start-at-rest", o->start_at_rest,
+                "start at the static equilibrium: frictionless (where no contact's plane has friction: the "
+                "settle's rest exactly), on (always; with friction a rest pose, not the settle's), off (the "
+                "reference pose)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"off", "frictionless", "on"}));
   c->add_option("--dt", o->dt, "time step, s (default: the protocol's, 1/360)")
       ->check(plausible_number("--dt", Quantity::time_step));
   c->add_option("--substeps", o->substeps, "internal steps per time step (default: the engine's choice)")

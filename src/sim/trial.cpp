@@ -1,6 +1,7 @@
 // The trial runner (docs/model-spec.md §6–§7).
 #include "traction/sim/trial.hpp"
 
+#include "traction/mechanics/equilibrium.hpp"
 #include "traction/model/plausibility.hpp"
 
 #include <chrono>
@@ -43,6 +44,24 @@ Protocol protocol_by_name(const std::string& name) {
 }
 
 std::vector<std::string> protocol_names() { return {"ch45", "ch3", "intermittent"}; }
+
+const char* start_at_rest_name(StartAtRest s) {
+  switch (s) {
+    case StartAtRest::off:
+      return "off";
+    case StartAtRest::frictionless:
+      return "frictionless";
+    case StartAtRest::on:
+      return "on";
+  }
+  return "?";
+}
+
+StartAtRest start_at_rest_from_name(const std::string& name) {
+  for (StartAtRest s : {StartAtRest::off, StartAtRest::frictionless, StartAtRest::on})
+    if (name == start_at_rest_name(s)) return s;
+  throw std::invalid_argument("unknown start_at_rest '" + name + "' (known: off, frictionless, on)");
+}
 
 Protocol fixed_settle_protocol(const std::string& name, double settle_s, double baseline_window_s,
                                double measure_window_s, double ramp_s, double hold_s) {
@@ -135,6 +154,44 @@ std::vector<Pose2> poses_of(const SimState& s) {
   return p;
 }
 
+/// Whether Protocol::start_at_rest asks for a start at rest in scene `sc`.
+bool wants_start_at_rest(const Model& m, const Protocol& p, const Scene& sc) {
+  switch (p.start_at_rest) {
+    case StartAtRest::off:
+      return false;
+    case StartAtRest::on:
+      return true;
+    case StartAtRest::frictionless:
+      break;
+  }
+  if (p.settle_max_s <= p.settle_s) return false;  // a fixed settle, as asked
+  for (const auto& c : m.contacts())
+    for (const auto& pl : sc.planes)
+      if (pl.name == c.plane && pl.friction > 0) return false;
+  return true;
+}
+
+/// Protocol::start_at_rest: moves the scene's start to the static
+/// equilibrium with no traction (the halter's pre-tension acts, as in the
+/// settle), friction anchors included; on failure leaves the scene as placed.
+void start_at_rest(const ModelPtr& model, TrialResult& r) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ForceModel f(model, r.scene);
+  f.set_traction_force(0.0);
+  const Equilibrium eq = solve_equilibrium(f, r.scene.initial_poses);
+  r.rest_solve.iterations = eq.iterations;
+  r.rest_solve.residual = eq.residual;
+  r.rest_solve.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!eq.converged) {
+    r.warnings.push_back("start at rest: the static solve did not converge (" + eq.message +
+                         "); the trial settles from the reference pose");
+    return;
+  }
+  r.rest_solve.used = true;
+  r.scene.initial_poses = eq.poses;
+  r.scene.initial_anchors = eq.anchors;
+}
+
 }  // namespace
 
 void validate_protocol(const Protocol& p) {
@@ -146,6 +203,7 @@ void validate_protocol(const Protocol& p) {
   need(Quantity::time_step, p.dt, "dt");
   need(Quantity::protocol_time, p.settle_s, "settle_s");
   need(Quantity::protocol_time, p.settle_max_s, "settle_max_s");
+  need(Quantity::protocol_time, p.settle_at_rest_s, "settle_at_rest_s");
   need(Quantity::protocol_time, p.baseline_window_s, "baseline_window_s");
   need(Quantity::protocol_time, p.measure_window_s, "measure_window_s");
   need(Quantity::rest_speed, p.rest_speed, "rest_speed");
@@ -183,6 +241,7 @@ TrialResult run_trial(const TrialSpec& spec, const ProgressFn& progress) {
   r.force = spec.force;
   r.dt = spec.protocol.dt;
   r.scene = place(m, spec.device, spec.angle);
+  if (wants_start_at_rest(m, spec.protocol, r.scene)) start_at_rest(spec.model, r);
 
   ForceModel forces(spec.model, r.scene);
   BackendOptions opt;
@@ -193,7 +252,12 @@ TrialResult run_trial(const TrialSpec& spec, const ProgressFn& progress) {
   r.substeps = sim->substeps();
 
   const double dt = spec.protocol.dt;
-  const int n_settle_min = static_cast<int>(std::lround(spec.protocol.settle_s / dt));
+  // After a start at rest the settle only confirms rest (settle_at_rest_s);
+  // a fixed settle stays as long as asked.
+  const bool fixed_settle = spec.protocol.settle_max_s <= spec.protocol.settle_s;
+  const double settle_min_s =
+      r.rest_solve.used && !fixed_settle ? spec.protocol.settle_at_rest_s : spec.protocol.settle_s;
+  const int n_settle_min = static_cast<int>(std::lround(settle_min_s / dt));
   const int n_settle_max =
       std::max(n_settle_min, static_cast<int>(std::lround(spec.protocol.settle_max_s / dt)));
   const int n_base = std::max(1, static_cast<int>(std::lround(spec.protocol.baseline_window_s / dt)));

@@ -57,6 +57,15 @@ Protocol protocol_from(const json& v) {
   p.name = v.value("name", p.name);
   for (const auto& [k, x] : v.items()) {
     if (k == "base" || k == "name") continue;
+    if (k == "start_at_rest") {
+      if (!x.is_string()) bad("protocol field 'start_at_rest' must be a string (off, frictionless, on)");
+      try {
+        p.start_at_rest = start_at_rest_from_name(x.get<std::string>());
+      } catch (const std::invalid_argument& e) {
+        bad(std::string("protocol '") + p.name + "': " + e.what());
+      }
+      continue;
+    }
     if (!x.is_number()) bad("protocol field '" + k + "' must be a number");
     const double d = x.get<double>();
     if (k == "dt_s")
@@ -67,6 +76,8 @@ Protocol protocol_from(const json& v) {
       p.settle_max_s = d;
     else if (k == "rest_speed_m_s")
       p.rest_speed = d;
+    else if (k == "settle_at_rest_s")
+      p.settle_at_rest_s = d;
     else if (k == "baseline_window_s")
       p.baseline_window_s = d;
     else if (k == "measure_window_s")
@@ -86,8 +97,8 @@ Protocol protocol_from(const json& v) {
       p.profile.cycles = static_cast<int>(d);
     } else
       bad("unknown protocol field '" + k +
-          "' (known: base, name, dt_s, settle_s, settle_max_s, rest_speed_m_s, "
-          "baseline_window_s, "
+          "' (known: base, name, dt_s, settle_s, settle_max_s, rest_speed_m_s, start_at_rest, "
+          "settle_at_rest_s, baseline_window_s, "
           "measure_window_s, ramp_s, hold_s, on_s, period_s, cycles)");
   }
   try {

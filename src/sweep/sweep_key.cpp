@@ -168,6 +168,8 @@ std::vector<std::pair<std::string, std::string>> sweep_inputs(const SweepTrial& 
       {"settle_s", exact(p.settle_s)},
       {"settle_max_s", exact(p.settle_max_s)},
       {"rest_speed_m_s", exact(p.rest_speed)},
+      {"start_at_rest", start_at_rest_name(p.start_at_rest)},
+      {"settle_at_rest_s", exact(p.settle_at_rest_s)},
       {"baseline_window_s", exact(p.baseline_window_s)},
       {"measure_window_s", exact(p.measure_window_s)},
       {"profile", f.kind == LoadProfile::Kind::ramp_hold ? "ramp_hold" : "intermittent"},

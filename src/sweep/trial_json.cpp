@@ -113,7 +113,8 @@ ordered_json trial_result_json(const TrialResult& r) {
   j["settle"] = {{"time_s", r.settle_time_s},
                  {"max_body_speed_mm_s", r.max_body_speed_settle * kMmPerM},
                  {"fastest_body", r.fastest_body_settle},
-                 {"at_rest", r.settled}};
+                 {"at_rest", r.settled},
+                 {"started_at_rest", r.rest_solve.used}};
   j["warnings"] = r.warnings;
   return j;
 }
@@ -165,6 +166,9 @@ bool trial_result_from_json(const ordered_json& j, TrialResult& out, std::string
   x.max_body_speed_settle = settle.num("max_body_speed_mm_s") / kMmPerM;
   x.fastest_body_settle = settle.str("fastest_body");
   x.settled = settle.boolean("at_rest");
+  // Absent in records written before the start at rest: they started at the reference pose.
+  if (const auto& so = f.object("settle"); so.contains("started_at_rest"))
+    x.rest_solve.used = settle.boolean("started_at_rest");
   x.warnings = f.strings("warnings");
   for (const JsonFields* g : {&f, &mv, &end, &settle})
     if (problem.empty()) problem = g->problem();

@@ -62,6 +62,26 @@ TEST(SweepGridInput, AbsurdProtocolsAreRefusedAtLoad) {
   EXPECT_NE(grid_error("{\"angles_deg\": [10,]}").find("not valid JSON"), std::string::npos);
 }
 
+TEST(SweepGridInput, StartAtRestIsANamedChoice) {
+  const SweepGrid g =
+      parse_sweep_grid(with_protocol(R"("start_at_rest": "on", "settle_at_rest_s": 0.75)"), "g.json");
+  ASSERT_EQ(g.protocols.size(), 1u);
+  EXPECT_EQ(g.protocols[0].start_at_rest, StartAtRest::on);
+  EXPECT_EQ(g.protocols[0].settle_at_rest_s, 0.75);
+  EXPECT_NE(grid_error(with_protocol(R"("start_at_rest": "yes")")).find("known: off, frictionless, on"),
+            std::string::npos);
+  EXPECT_NE(grid_error(with_protocol(R"("start_at_rest": 1)")).find("must be a string"), std::string::npos);
+  // Where a trial starts is one of the inputs its cached result is found by.
+  SweepGrid h;
+  h.protocols = {protocol_by_name("ch45")};
+  h.engines = {"bullet"};
+  auto a = expand_grid(h);
+  ASSERT_FALSE(a.empty());
+  SweepTrial b = a[0];
+  b.spec.protocol.start_at_rest = StartAtRest::off;
+  EXPECT_NE(sweep_key(a[0]), sweep_key(b));
+}
+
 TEST(SweepDirectory, TornTimingLineAndStaleResultsCsv) {
   register_builtin_backends();
   SweepGrid g;

@@ -29,6 +29,19 @@ struct LoadProfile {
   double duration() const;
 };
 
+/// Where a trial's engine starts (Protocol::start_at_rest; docs/chosen-values.md).
+enum class StartAtRest {
+  off,           ///< the reference pose placed in the chair; the settle brings it to rest
+  frictionless,  ///< the static equilibrium (solve_equilibrium) when no contact's plane has
+                 ///< friction and the settle runs until rest (settle_max_s > settle_s); else off
+  on,            ///< the static equilibrium always. With friction it is *a* rest pose, not the
+                 ///< one the settle reaches (the rest pose is path dependent; docs/performance.md)
+};
+/// "off", "frictionless", "on".
+const char* start_at_rest_name(StartAtRest s);
+/// The inverse of start_at_rest_name; throws std::invalid_argument naming the known values.
+StartAtRest start_at_rest_from_name(const std::string& name);
+
 struct Protocol {
   std::string name = "ch45";
   double dt = 1.0 / 360.0;  ///< s [seed §2.2.2]
@@ -41,6 +54,18 @@ struct Protocol {
   double rest_speed = 1e-5;    ///< m/s (0.01 mm/s) [chosen]
   double baseline_window_s = 0.5;
   double measure_window_s = 1.0;  ///< averaged over the last window of the trial
+  /// Start the engine at the core's static equilibrium under gravity
+  /// (solve_equilibrium, docs/theory.md "Start at rest") instead of the
+  /// reference pose, so that settling only has to confirm rest. If the solve
+  /// does not converge the trial starts from the reference pose (with a
+  /// warning) and settles as before. [chosen: frictionless, where it gives the
+  /// settle's rest pose within 1 µm and its results within 1e-4 mm]
+  StartAtRest start_at_rest = StartAtRest::frictionless;
+  /// The minimum settle after a start at rest (settle_s is the minimum from
+  /// the reference pose): the settle then only confirms rest, which takes
+  /// one baseline window at least. A fixed settle (settle_max_s <= settle_s)
+  /// stays settle_s long.
+  double settle_at_rest_s = 0.5;  ///< s [chosen]
   LoadProfile profile;
 };
 /// "ch45" (Chapters 4–5: 10 s ramp, 5 s hold) or "ch3" (Chapter 3: 60 s ramp,
@@ -103,6 +128,13 @@ struct TrialResult {
   double max_body_speed_settle = 0.0;  ///< largest body speed over the baseline window, m/s
   std::string fastest_body_settle;     ///< the body that had it
   bool settled = false;                ///< settling ended at rest (max_body_speed_settle <= rest_speed)
+  /// The static solve of Protocol::start_at_rest (all zero/false without it).
+  struct RestSolve {
+    bool used = false;      ///< the engine started at the solved pose (else at the reference pose)
+    int iterations = 0;     ///< solver iterations
+    double residual = 0.0;  ///< largest generalised force left (moments / 0.1 m), N
+    double wall_s = 0.0;    ///< the solve's wall time, s
+  } rest_solve;
   double wall_time_s = 0.0;
   std::vector<SeriesRow> series;
   std::vector<Pose2> poses_baseline, poses_traction;  ///< for drawing the spine
