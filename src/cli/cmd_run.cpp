@@ -106,10 +106,11 @@ void add_run_command(CLI::App& app, int& rc) {
       ->capture_default_str();
   c->add_option("--protocol", o->protocol, "ch45 (10 s ramp, 5 s hold), ch3 (60 s ramp), intermittent")
       ->capture_default_str();
-  c->add_option("--start-at-rest", o->start_at_rest,
-                "start at the static equilibrium: frictionless (where no contact's plane has friction: the "
-                "settle's rest exactly), on (always; with friction a rest pose, not the settle's), off (the "
-                "reference pose)")
+  c->add_option(
+       "--start-at-rest", o->start_at_rest,
+       "start at the static equilibrium: frictionless (where no contact's plane has friction; the "
+       "settle's rest within 1 um), on (always; with friction a rest pose, not the settle's), off (the "
+       "reference pose)")
       ->capture_default_str()
       ->check(CLI::IsMember({"off", "frictionless", "on"}));
   c->add_option("--dt", o->dt, "time step, s (default: the protocol's, 1/360)")
