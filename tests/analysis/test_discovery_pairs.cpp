@@ -198,6 +198,48 @@ TEST(HoldoutRule, ChecksTheNextCandidateWhenItRejectsTheWinner) {
 }
 
 namespace {
+// gap_at_40 with a shear effect that grows faster than its compliance: its
+// linearised fit is not its real one.
+std::vector<double> gap_at_40_curved(const ModelSpec& s, const std::vector<FitPoint>& pts) {
+  const Features f = features(s);
+  std::vector<double> y;
+  for (const auto& p : pts) {
+    const Coords c = coords(p);
+    y.push_back(1e-3 *
+                (0.2 * c.side + f.lig * c.side * c.a +
+                 (f.shear + 30 * f.shear * f.shear) * 10 * c.side * (p.angle_deg == 40 ? 1 + c.seg : 0)));
+  }
+  return y;
+}
+}  // namespace
+
+TEST(HoldoutRule, TheNextCandidateIsNamedOnARealFit) {
+  // Regression: with refine_top 1 only the round's winner had a real fit; the
+  // next candidate after its held-out rejection was named on its linearised
+  // fit, and the model's residuals (predicted_after, chi2_after) were that
+  // linearisation's, not a simulation's.
+  const ModelSpec base = load_model_spec("model1-ch5");
+  DiscoveryOptions o = opts(gap_at_40_curved);
+  o.effects = {"posterior_ligaments", "shear_freedom"};
+  o.noise_mm = 0.02;
+  o.max_effects = 1;
+  o.refine_top = 1;
+  o.holdout = {"angle", "device"};
+  auto pts = grid(base, 0.0, 1, o);
+  for (auto& p : pts)
+    if (p.angle_deg == 40) p.measured += 0.3e-3 * (p.side == "posterior" ? 1 : -1);
+  const auto r = discover(base, pts, o);
+  ASSERT_EQ(r.rounds.size(), 1u);
+  EXPECT_EQ(r.rounds[0].heldout_rejected, "posterior_ligaments");
+  ASSERT_EQ(r.named.size(), 1u) << r.stop_reason;
+  EXPECT_EQ(r.named[0].effect, "shear_freedom");
+  // The final model's prediction is the predictor's at the final spec.
+  const auto y = gap_at_40_curved(r.final_spec, r.points);
+  ASSERT_EQ(y.size(), r.predicted_after.size());
+  for (std::size_t i = 0; i < y.size(); ++i) EXPECT_NEAR(r.predicted_after[i], y[i], 1e-12) << i;
+}
+
+namespace {
 // Two effects along overlapping patterns, found one per round: the second
 // round's fit moves the first effect's value too (the polish of the joint fit).
 std::vector<double> overlapping(const ModelSpec& s, const std::vector<FitPoint>& pts) {

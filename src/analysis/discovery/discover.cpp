@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -198,11 +199,14 @@ Screen without(const Screen& sc, const std::vector<std::string>& rejected) {
 /// the Holm-corrected test in the full family: the family is not shrunk to
 /// make a rejected round's runner-up pass), until one is kept or none is left.
 /// On success `sc` and `dec` are the (reduced) screen and decision the name
-/// comes from.
-bool named_with_holdout(const ModelSpec& base, const State& s, Screen& sc, NamingDecision& dec,
+/// comes from. The next candidate is named on a real fit: step 4 made only the
+/// refine_top best real, so one still linearised is refitted (and the rule
+/// applied again) before its held-out check.
+bool named_with_holdout(Evaluator& ev, const ModelSpec& base, const State& s, Screen& sc, NamingDecision& dec,
                         const std::vector<HoldoutFold>& folds, const DiscoveryOptions& o, Round& rd,
                         DiscoveryResult& R, std::optional<HoldoutSummary>& current) {
   std::vector<std::string> passed_full, rejected;
+  std::set<std::string> refitted;  // refined here (a refit that gains nothing stays "linearised")
   for (int c : dec.passing) passed_full.push_back(sc.cands[c].term->label);
   for (;;) {
     if (passes_holdout(base, s, sc.cands[dec.named], folds, o, rd, R, current)) return true;
@@ -210,13 +214,21 @@ bool named_with_holdout(const ModelSpec& base, const State& s, Screen& sc, Namin
     rejected.push_back(sc.cands[dec.named].term->label);
     Screen rest = without(sc, rejected);
     if (rest.cands.empty()) return false;
-    std::vector<double> chi2s;
-    std::vector<int> ks;
-    std::vector<bool> ob;
-    for (auto& c : rest.cands)
-      chi2s.push_back(c.fit.chi2), ks.push_back(c.term->size()), ob.push_back(c.term->on_bound_null);
-    const NamingDecision d2 =
-        naming_decision(s.r.squaredNorm(), int(s.x.size()), chi2s, ks, ob, int(s.r.size()), naming_rule(o));
+    auto rule_on_rest = [&] {
+      std::vector<double> chi2s;
+      std::vector<int> ks;
+      std::vector<bool> ob;
+      for (auto& c : rest.cands)
+        chi2s.push_back(c.fit.chi2), ks.push_back(c.term->size()), ob.push_back(c.term->on_bound_null);
+      return naming_decision(s.r.squaredNorm(), int(s.x.size()), chi2s, ks, ob, int(s.r.size()),
+                             naming_rule(o));
+    };
+    NamingDecision d2 = rule_on_rest();
+    while (d2.named >= 0 && !rest.cands[d2.named].fit.refined &&
+           refitted.insert(rest.cands[d2.named].term->label).second) {
+      refine_candidate(ev, s, rest, rest.cands[d2.named], o);
+      d2 = rule_on_rest();
+    }
     if (d2.named < 0 || std::find(passed_full.begin(), passed_full.end(), rest.cands[d2.named].term->label) ==
                             passed_full.end()) {
       if (o.log) o.log("  no other candidate is named once " + rejected.back() + " is set aside");
@@ -353,7 +365,7 @@ bool name_in_round(RoundContext& c, State& s, Screen& sc, NamingDecision& dec, c
   Screen all;
   if (o.pairs) all = sc;
   if (named && o.holdout_rule && !c.folds.empty())
-    named = named_with_holdout(c.base, s, sc, dec, c.folds, o, rd, R, current);
+    named = named_with_holdout(c.ev, c.base, s, sc, dec, c.folds, o, rd, R, current);
   if (!named && rd.heldout_rejected.empty()) no_name(sc, dec, order, o, rd, R);
   // Step 5b: effects that only help together.
   Screen ps;
