@@ -273,3 +273,34 @@ TEST(DiscoveryLogic, NamedValuesAreTheFinalModels) {
       EXPECT_EQ(again.ligaments[i].stiffness, r.final_spec.ligaments[i].stiffness) << "refit " << refit;
   }
 }
+
+TEST(DiscoveryLogic, BoundFlagsAreTheFinalValues) {
+  // Regression: the named values are the final model's, but their on-bound
+  // flags were those at naming. Ligaments alone ask for more than their upper
+  // bound (1.5) in round 1; once the chin share is added in round 2 they move
+  // inside it.
+  const ModelSpec base = load_model_spec("model1-ch5");
+  DiscoveryOptions o = opts(overlapping);
+  o.effects = {"posterior_ligaments", "halter_split"};
+  o.noise_mm = 0.02;
+  const auto pts = grid(with(base, {{"posterior_ligaments", 1.2}, {"halter_split", 0.3}}), 0.0, 1, o);
+  const auto r = discover(base, pts, o);
+  ASSERT_EQ(r.named.size(), 2u) << r.stop_reason;
+  ASSERT_EQ(r.rounds.size(), 2u);
+  ASSERT_EQ(r.rounds[0].named, "posterior_ligaments");
+  EXPECT_TRUE(r.rounds[0].candidates[0].on_bound);  // at naming: on its upper bound
+  for (const auto& ne : r.named) {
+    const auto ps = effect_registry().get(ne.effect)->parameters();
+    ASSERT_EQ(ne.on_bound.size(), ps.size());
+    ASSERT_EQ(ne.bound_side.size(), ps.size());
+    for (std::size_t j = 0; j < ps.size(); ++j) {
+      const double span = ps[j].upper - ps[j].lower;
+      const int side = ne.values[j] <= ps[j].lower + 1e-3 * span   ? -1
+                       : ne.values[j] >= ps[j].upper - 1e-3 * span ? 1
+                                                                   : 0;
+      EXPECT_EQ(ne.bound_side[j], side) << ne.effect << " = " << ne.values[j];
+      EXPECT_EQ(ne.on_bound[j], side != 0) << ne.effect << " = " << ne.values[j];
+    }
+  }
+  EXPECT_NEAR(r.named[0].values[0], 1.2, 0.01);  // inside its bounds
+}

@@ -106,6 +106,17 @@ bool passes_holdout(const ModelSpec& base, const State& s, const Candidate& win,
   return false;
 }
 
+/// Which of the named values sit on a bound of their term (within 1e-3 of its range).
+void set_bound_flags(NamedEffect& ne, const Term& t) {
+  ne.on_bound.clear(), ne.bound_side.clear();
+  for (int j = 0; j < t.size(); ++j) {
+    const double v = ne.values[j], lo = t.lo[j], hi = t.hi[j], span = hi - lo;
+    const int side = v <= lo + 1e-3 * span ? -1 : v >= hi - 1e-3 * span ? 1 : 0;
+    ne.on_bound.push_back(side != 0);
+    ne.bound_side.push_back(side);
+  }
+}
+
 /// Step 5 and 6 for a named candidate: its record (values, bounds, bootstrap,
 /// interval), the round's decision in words, the state moved to it and the
 /// backward check.
@@ -118,12 +129,7 @@ void add_named(Evaluator& ev, State& s, Screen& sc, const NamingDecision& dec, i
   ne.parameters = win.term->names;
   ne.values.assign(win.fit.x.data() + q, win.fit.x.data() + win.fit.x.size());
   ne.round = round;
-  for (int j = 0; j < win.term->size(); ++j) {
-    const double v = ne.values[j], lo = win.term->lo[j], hi = win.term->hi[j], span = hi - lo;
-    const int side = v <= lo + 1e-3 * span ? -1 : v >= hi - 1e-3 * span ? 1 : 0;
-    ne.on_bound.push_back(side != 0);
-    ne.bound_side.push_back(side);
-  }
+  set_bound_flags(ne, *win.term);
   ne.bootstrap_frequency = bootstrap_frequency(ev, s, sc, dec, round, o);
   ne.intervals = profile_intervals(ev, win, dec.phi, q, o);
   double runner_up = 1e300;
@@ -240,14 +246,17 @@ bool named_with_holdout(Evaluator& ev, const ModelSpec& base, const State& s, Sc
   }
 }
 
-/// The named effects' values from the model's current parameters: a later
-/// round's fit (and the joint refit) moves the earlier effects' values too.
+/// The named effects' values (and their on-bound flags) from the model's
+/// current parameters: a later round's fit (and the joint refit) moves the
+/// earlier effects' values too.
 void sync_named_values(const State& s, DiscoveryResult& R) {
   int off = 0;
   for (const Term* t : s.cur) {
     for (auto& ne : R.named)
-      if (!ne.dropped && ne.effect == t->label)
+      if (!ne.dropped && ne.effect == t->label) {
         ne.values.assign(s.x.data() + off, s.x.data() + off + t->size());
+        set_bound_flags(ne, *t);
+      }
     off += t->size();
   }
 }
