@@ -3,7 +3,9 @@
 // the report writer.
 #include <chrono>
 #include <cstdio>
+#include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "cli/model_options.hpp"
@@ -25,7 +27,7 @@ struct CalibrateOptions {
   std::vector<double> angles;
   double force = 148;
   int jobs = 2, max_evals = 60;
-  bool include_totals = false;
+  bool include_totals = false, json = false;
 };
 
 std::vector<std::string> split_list(const std::string& s) {
@@ -56,6 +58,46 @@ Bounds parse_bounds(const std::string& text) {
     throw OptionValueError("--bounds " + b.name + ": the lower bound " + lo +
                            " is not below the upper bound " + hi);
   return b;
+}
+
+nlohmann::ordered_json rmse_json(const RmseTable& t) {
+  nlohmann::ordered_json j;
+  j["overall"] = t.overall * 1e3;
+  for (const auto& [g, v] : t.by_group) j[g] = v * 1e3;
+  return j;
+}
+
+/// --json: the fit (every parameter's value, standard error, start, bounds),
+/// the RMSE before and after (mm) and the files written.
+nlohmann::ordered_json result_json(const CalibrateOptions& o, const CalibrationProblem& pb,
+                                   const CalibrationResult& r, const std::string& data,
+                                   const std::string& report, const std::string& model_file) {
+  nlohmann::ordered_json j;
+  j["model"] = o.model;
+  j["engine"] = o.engine;
+  j["data"] = data;
+  j["values_fitted"] = pb.points.size();
+  j["algorithm"] = r.algorithm;
+  j["evaluations"] = r.evaluations;
+  j["stop_reason"] = r.stop_reason;
+  auto ps = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < r.names.size(); ++i)
+    ps.push_back({{"name", r.names[i]},
+                  {"value", r.values[i]},
+                  {"std_error", r.std_errors[i]},
+                  {"initial", r.initial[i]},
+                  {"lower", r.lower[i]},
+                  {"upper", r.upper[i]},
+                  {"at_bound", bool(r.at_bound[i])}});
+  j["parameters"] = ps;
+  j["rmse_before_mm"] = rmse_json(r.rmse_before);
+  j["rmse_after_mm"] = rmse_json(r.rmse_after);
+  j["report"] = report;
+  j["calibration_json"] = o.out + "/calibration.json";
+  j["model_file"] = model_file;
+  j["write_model"] =
+      o.write_model.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(o.write_model);
+  return j;
 }
 
 int run(const CalibrateOptions& o, const std::string& command_line) {
@@ -111,6 +153,12 @@ int run(const CalibrateOptions& o, const std::string& command_line) {
   const std::string xml = report::calibrated_model_xml(name, pb, r, info);
   report::write_file_atomic(o.out + "/" + name + ".xml", xml);
   if (!o.write_model.empty()) report::write_file_atomic(o.write_model, xml);
+  if (o.json) {
+    std::cout << result_json(o, pb, r, data.file, report, o.out + "/" + name + ".xml")
+                     .dump(2, ' ', false, nlohmann::json::error_handler_t::replace)
+              << "\n";
+    return 0;
+  }
 
   std::printf("calibrated %s on %s against %s (%zu values), NLopt %s: %d evaluations, %s\n", o.model.c_str(),
               o.engine.c_str(), data.file.c_str(), pb.points.size(), r.algorithm.c_str(), r.evaluations,
@@ -163,6 +211,9 @@ void add_calibrate_command(CLI::App& app, const CommandContext& ctx) {
   c->add_option("--name", o->model_name, "name of the fitted model (default: MODEL-calibrated)");
   c->add_option("--write-model", o->write_model,
                 "also write the fitted model file here (e.g. models/NAME.xml)");
+  c->add_flag("--json", o->json,
+              "print the fit (values, standard errors, bounds), the RMSE before and after and the files "
+              "written as JSON on stdout");
   int* rc = ctx.rc;
   const std::string cmd = ctx.command_line;
   c->callback([o, rc, cmd] { *rc = run(*o, cmd); });

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <set>
 #include <stdexcept>
 
@@ -76,11 +77,51 @@ class ProgressBar {
 struct SweepCliOptions {
   std::string grid, out = "results/sweep";
   int jobs = 1;
-  bool list = false, quiet = false;
+  bool list = false, quiet = false, json = false;
 };
+
+/// --json of --list: one object per trial.
+nlohmann::ordered_json list_json(const std::vector<SweepTrial>& trials) {
+  auto a = nlohmann::ordered_json::array();
+  for (const auto& t : trials) {
+    nlohmann::ordered_json x;
+    x["key"] = sweep_key(t);
+    x["model"] = t.spec.model->name();
+    x["device"] = t.spec.device.name;
+    x["angle_deg"] = rad2deg(t.spec.angle);
+    x["force_N"] = t.spec.force;
+    x["protocol"] = t.spec.protocol.name;
+    x["engine"] = t.spec.engine;
+    for (const auto& [k, v] : t.tags) x["tags"][k] = v;
+    a.push_back(x);
+  }
+  return a;
+}
+
+/// --json of a sweep: its counts and the results file (null when not written).
+nlohmann::ordered_json summary_json(const SweepSummary& s, const std::string& out) {
+  nlohmann::ordered_json j;
+  j["out"] = out;
+  j["trials"] = s.total;
+  j["computed"] = s.computed;
+  j["from_earlier_runs"] = s.skipped;
+  j["failed"] = s.failed;
+  j["recomputed_invalid"] = s.corrupted;
+  j["not_run"] = s.not_run;
+  j["cancelled"] = s.cancelled;
+  j["complete"] = s.complete();
+  j["elapsed_s"] = s.elapsed_s;
+  j["results_csv"] =
+      s.csv_path.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(s.csv_path);
+  return j;
+}
 
 int run(const SweepCliOptions& o) {
   const auto trials = expand_grid(read_sweep_grid(o.grid));
+  if (o.list && o.json) {
+    std::cout << list_json(trials).dump(2) << "\n";
+    return 0;
+  }
   if (o.list) {
     for (const auto& t : trials)
       std::printf("%s  %s %s %g deg %g N %s %s %s\n", sweep_key(t).c_str(), t.spec.model->name().c_str(),
@@ -101,20 +142,22 @@ int run(const SweepCliOptions& o) {
   const SweepSummary s = run_sweep(trials, opt);
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
+  if (o.json) std::cout << summary_json(s, o.out).dump(2) << "\n" << std::flush;  // the messages: stderr
   if (s.cancelled) {
     bar.message("interrupted: " + std::to_string(s.skipped + s.computed) + " of " + std::to_string(s.total) +
                 " trials done; run the same command again to finish");
     return 130;
   }
-  std::printf("%d trials: %d computed, %d from earlier runs%s%s; %.1f s\n", s.total, s.computed, s.skipped,
-              s.corrupted ? (", " + std::to_string(s.corrupted) + " invalid files recomputed").c_str() : "",
-              s.failed ? (", " + std::to_string(s.failed) + " failed (see results.csv)").c_str() : "",
-              s.elapsed_s);
+  if (!o.json)
+    std::printf("%d trials: %d computed, %d from earlier runs%s%s; %.1f s\n", s.total, s.computed, s.skipped,
+                s.corrupted ? (", " + std::to_string(s.corrupted) + " invalid files recomputed").c_str() : "",
+                s.failed ? (", " + std::to_string(s.failed) + " failed (see results.csv)").c_str() : "",
+                s.elapsed_s);
   if (!s.complete()) {
     std::fprintf(stderr, "traction: error: %d trials could not be run; results.csv not written\n", s.not_run);
     return 1;
   }
-  std::printf("wrote %s\n", s.csv_path.c_str());
+  if (!o.json) std::printf("wrote %s\n", s.csv_path.c_str());
   return s.failed ? 3 : 0;  // exit codes: cli/usage_errors.hpp
 }
 
@@ -130,6 +173,10 @@ void add_sweep_command(CLI::App& app, const CommandContext& ctx) {
       ->capture_default_str();
   c->add_flag("--list", o->list, "print the grid's trials and their keys, run nothing");
   c->add_flag("--quiet,-q", o->quiet, "no progress bar");
+  c->add_flag(
+      "--json", o->json,
+      "print the counts (trials, computed, from earlier runs, failed) and the results file as JSON on "
+      "stdout (with --list: the trials)");
   int* rc = ctx.rc;
   c->callback([o, rc] { *rc = run(*o); });
 }

@@ -1,5 +1,7 @@
 // traction synth: "measured" data from a model with effects, in the experiment CSV layout.
 #include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "cli/discovery_options.hpp"
 #include "cli/model_options.hpp"
@@ -17,6 +19,7 @@ struct SynthCli {
   double noise = 0.0;
   std::uint64_t seed = 1;
   int jobs = 2;
+  bool json = false;
 };
 
 void add_synth_command(CLI::App& app, const CommandContext& ctx) {
@@ -40,6 +43,7 @@ void add_synth_command(CLI::App& app, const CommandContext& ctx) {
   c->add_option("--jobs", o->jobs, "worker threads (0: one per core)")
       ->capture_default_str()
       ->check(jobs_number());
+  c->add_flag("--json", o->json, "print the file written and its number of values as JSON on stdout");
   int* rc = ctx.rc;
   c->callback([o, rc] {
     SynthOptions s;
@@ -53,7 +57,20 @@ void add_synth_command(CLI::App& app, const CommandContext& ctx) {
     for (const auto& e : o->effects) s.effects.push_back(parse_effect_values(e));
     const MeasuredData d = synthesize(s);
     report::write_file_atomic(o->out, measured_csv(d));
-    std::printf("wrote %s (%zu values)\n", o->out.c_str(), d.values.size());
+    if (o->json) {
+      nlohmann::ordered_json j;
+      j["data"] = o->out;
+      j["values"] = d.values.size();
+      j["model"] = o->model;
+      auto es = nlohmann::ordered_json::array();  // in the order applied
+      for (const auto& [name, v] : s.effects) es.push_back({{"effect", name}, {"values", v}});
+      j["effects"] = es;
+      j["noise_mm"] = o->noise;
+      j["seed"] = o->seed;
+      std::cout << j.dump(2) << "\n";
+    } else {
+      std::printf("wrote %s (%zu values)\n", o->out.c_str(), d.values.size());
+    }
     *rc = 0;
   });
 }
