@@ -245,8 +245,6 @@ class NonlinearRotation final : public SimpleEffect {
     for (const JointSpec* j : disc_joints(s)) {
       const DofSpec& d = j->dof(Dof::theta);
       if (d.mode != DofMode::spring || !d.law) return "joint " + j->name + " has no theta spring";
-      if (auto* l = dynamic_cast<const LinearLaw*>(d.law.get()); l && l->q0 != 0.0)
-        return "joint " + j->name + " has a theta rest angle q0 != 0";
       if (!dynamic_cast<const LinearLaw*>(d.law.get()) && !dynamic_cast<const BilinearLaw*>(d.law.get()))
         return "the theta laws are already nonlinear ('" + d.law->kind() + "')";
     }
@@ -263,8 +261,9 @@ class NonlinearRotation final : public SimpleEffect {
         auto* bl = dynamic_cast<const BilinearLaw*>(d.law.get());
         k = 0.5 * (bl->k_pos + bl->k_neg), c = bl->c, q0 = bl->q0;
       }
-      const double fl = d.rom ? std::max(-d.rom->q_min, 1 * kDeg) : 10 * kDeg;
-      const double ex = d.rom ? std::max(d.rom->q_max, 1 * kDeg) : 10 * kDeg;
+      // The flexion and extension ranges from the rest angle q0.
+      const double fl = d.rom ? std::max(q0 - d.rom->q_min, 1 * kDeg) : 10 * kDeg;
+      const double ex = d.rom ? std::max(d.rom->q_max - q0, 1 * kDeg) : 10 * kDeg;
       const double beta = 2.0, mr = 6.0;  // M_R = 6 Nm [docs/model-spec.md §4]
       auto m_of = [&](double q) {
         const double r = q < 0 ? fl : ex;
@@ -273,19 +272,23 @@ class NonlinearRotation final : public SimpleEffect {
       };
       std::vector<double> qs, ms;
       const double step = 0.5 * kDeg;
+      // Every step inside the range, then its end; a step that the sum's
+      // rounding puts within 1e-9 step of the end is the end (two points an
+      // ulp apart would give the extrapolation beyond it a meaningless slope).
+      const double tol = 1e-9 * step;
       std::vector<double> neg;
-      for (double q = -step; q > -fl; q -= step) neg.push_back(q);
+      for (double q = -step; q > -fl + tol; q -= step) neg.push_back(q);
       neg.push_back(-fl);
-      for (auto it = neg.rbegin(); it != neg.rend(); ++it) qs.push_back(q0 + *it);
-      qs.push_back(q0);
-      for (double q = step; q < ex; q += step) qs.push_back(q0 + q);
-      qs.push_back(q0 + ex);
-      // The law's table is in q (absolute); the curve is centred on q0.
-      for (double q : qs) ms.push_back(m_of(q - q0));
+      for (auto it = neg.rbegin(); it != neg.rend(); ++it) qs.push_back(*it);
+      qs.push_back(0.0);
+      for (double q = step; q < ex - tol; q += step) qs.push_back(q);
+      qs.push_back(ex);
+      // The table is relative to the rest angle: the curve is centred on q0, as the linear part.
+      for (double q : qs) ms.push_back(m_of(q));
       const double scale = k * 0.5 * (fl + ex) / mr;
       std::vector<ForceLawPtr> parts;
       parts.push_back(std::make_shared<LinearLaw>(k * (1.0 - b), c, q0));
-      parts.push_back(std::make_shared<CurveLaw>(qs, ms, 0.0, b * scale));
+      parts.push_back(std::make_shared<CurveLaw>(qs, ms, 0.0, b * scale, q0));
       d.law = std::make_shared<SumLaw>(parts);
     }
   }

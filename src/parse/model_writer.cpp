@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -44,19 +45,25 @@ Units units_of(Dof d) {
   return d == Dof::theta ? Units{"Nm/rad", "Nm.s/rad", "rad"} : Units{"N/m", "N.s/m", "m"};
 }
 
-/// A sum of linear laws (rest point 0) and curves as one curve with the union
-/// of the breakpoints: exact, since each part is piecewise linear with linear
-/// extrapolation. Null when a part has another form.
+/// A sum of linear laws and curves about one rest angle q0 as one curve about
+/// it with the union of the breakpoints: exact, since each part is piecewise
+/// linear with linear extrapolation. Null when a part has another form or
+/// another rest angle.
 std::shared_ptr<const CurveLaw> merged_curve(const SumLaw& s) {
   std::set<double> qs;
   double c = 0.0;
+  std::optional<double> q0;
+  auto same_rest = [&](double r) {
+    if (!q0) q0 = r;
+    return *q0 == r;
+  };
   for (const auto& p : s.parts()) {
     if (auto* cu = dynamic_cast<const CurveLaw*>(p.get())) {
-      if (cu->q0 != 0.0) return nullptr;
+      if (!same_rest(cu->q0)) return nullptr;
       qs.insert(cu->q_table().begin(), cu->q_table().end());
       c += cu->c;
     } else if (auto* li = dynamic_cast<const LinearLaw*>(p.get())) {
-      if (li->q0 != 0.0) return nullptr;
+      if (!same_rest(li->q0)) return nullptr;
       c += li->c;
     } else {
       return nullptr;
@@ -70,11 +77,11 @@ std::shared_ptr<const CurveLaw> merged_curve(const SumLaw& s) {
       if (auto* cu = dynamic_cast<const CurveLaw*>(p.get()))
         m += cu->scale * cu->moment(x);
       else
-        m += static_cast<const LinearLaw*>(p.get())->k * x;
+        m += static_cast<const LinearLaw*>(p.get())->k * x;  // x: from the rest angle, as the tables
     }
     mv.push_back(m);
   }
-  return std::make_shared<CurveLaw>(qv, mv, c, 1.0);
+  return std::make_shared<CurveLaw>(qv, mv, c, 1.0, q0.value_or(0.0));
 }
 
 /// The <dof> element of `d` (and, for a curve, the <curve> it names, appended

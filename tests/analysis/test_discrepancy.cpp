@@ -215,3 +215,48 @@ TEST(Synth, DeterministicGivenTheSeed) {
   o.seed = 42;
   EXPECT_NE(measured_csv(a), measured_csv(synthesize(base, o)));
 }
+
+TEST(Effects, NonlinearRotationIsCentredOnTheRestAngle) {
+  // Regression: on a theta law with a rest angle q0 != 0 (a lordosis) the
+  // blend was refused (linear law) or its curve table, built in absolute
+  // angles, failed the curve law's M(0) = 0 check (bilinear law). It is the
+  // base's blend moved to q0: the law at q0 + d is the one at d without the
+  // rest angle, for every d.
+  EffectPtr lordosis;
+  for (const auto& e : physiology_effects())
+    if (e->name() == "lordosis") lordosis = e;
+  ASSERT_TRUE(lordosis);
+  const EffectPtr nr = effect_registry().get("nonlinear_rotation");
+  for (const bool bilinear : {true, false}) {
+    ModelSpec base = load_model_spec("model1-ch5");
+    if (bilinear)
+      for (auto& j : base.joints)
+        if (auto* l = dynamic_cast<const LinearLaw*>(j.dof(Dof::theta).law.get()); l && j.group == "spine")
+          j.dof(Dof::theta).law = std::make_shared<BilinearLaw>(l->k, l->k, l->c, 0.0);
+    ModelSpec plain = base, moved = base;
+    apply_effect(plain, *nr, {0.5});
+    apply_effect(moved, *lordosis, {3.0});
+    ASSERT_TRUE(nr->applicable(moved).empty()) << nr->applicable(moved);
+    apply_effect(moved, *nr, {0.5});
+    int n = 0;
+    for (std::size_t i = 0; i < base.joints.size(); ++i) {
+      const auto& l0 = plain.joints[i].dof(Dof::theta).law;
+      const auto& l1 = moved.joints[i].dof(Dof::theta).law;
+      if (l0 == base.joints[i].dof(Dof::theta).law) continue;  // not a disc joint
+      ++n;
+      const auto* sum = dynamic_cast<const SumLaw*>(l1.get());
+      ASSERT_TRUE(sum) << l1->describe(true);
+      const auto* lin = dynamic_cast<const LinearLaw*>(sum->parts().at(0).get());
+      ASSERT_TRUE(lin);
+      const double a = lin->q0;  // the effect's 3 deg
+      EXPECT_NEAR(a, 3.0 * M_PI / 180, 1e-15);
+      for (double d : {-0.3, -0.1, -0.01, 0.0, 0.02, 0.1, 0.25}) {
+        const LawEval e0 = l0->evaluate(d, 0.1), e1 = l1->evaluate(a + d, 0.1);
+        EXPECT_NEAR(e1.force, e0.force, 1e-9 * (1 + std::abs(e0.force))) << bilinear << " " << d;
+        EXPECT_NEAR(e1.stiffness, e0.stiffness, 1e-9 * (1 + std::abs(e0.stiffness))) << bilinear << " " << d;
+        EXPECT_NEAR(l1->energy(a + d), l0->energy(d), 1e-9 * (1 + std::abs(l0->energy(d)))) << d;
+      }
+    }
+    EXPECT_EQ(n, 5) << bilinear;
+  }
+}

@@ -106,3 +106,20 @@ TEST(ModelWriter, RefusesWhatADerivedFileCannotSay) {
     EXPECT_NE(m.find("ligament " + base.ligaments.back().name + " is removed"), std::string::npos) << m;
   }
 }
+
+TEST(ModelWriter, ABlendCentredOnARestAngleRoundTrips) {
+  // Regression: a theta law that is a sum of a linear law and a curve about
+  // the same rest angle q0 != 0 (nonlinear_rotation after lordosis) had no
+  // model-file form; it is written as one curve with that q0.
+  const ModelSpec base = load_model_spec("model1-ch5");
+  ModelSpec changed = base;
+  for (const auto& e : physiology_effects())
+    if (e->name() == "lordosis") apply_effect(changed, *e, {3.0});
+  apply_effect(changed, *effect_registry().get("nonlinear_rotation"), {0.5});
+  std::string xml;
+  const ModelSpec back = write_and_read(base, changed, "model1-ch5", "lordotic_blend", &xml);
+  EXPECT_TRUE(model_differences(changed, back).empty()) << model_differences(changed, back).front() << "\n"
+                                                        << xml;
+  EXPECT_NE(xml.find("law=\"curve\""), std::string::npos) << xml;
+  EXPECT_NE(xml.find("q0=\""), std::string::npos) << xml;
+}
