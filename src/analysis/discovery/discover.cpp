@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -105,6 +106,17 @@ bool passes_holdout(const ModelSpec& base, const State& s, const Candidate& win,
   return false;
 }
 
+/// Which of the named values sit on a bound of their term (within 1e-3 of its range).
+void set_bound_flags(NamedEffect& ne, const Term& t) {
+  ne.on_bound.clear(), ne.bound_side.clear();
+  for (int j = 0; j < t.size(); ++j) {
+    const double v = ne.values[j], lo = t.lo[j], hi = t.hi[j], span = hi - lo;
+    const int side = v <= lo + 1e-3 * span ? -1 : v >= hi - 1e-3 * span ? 1 : 0;
+    ne.on_bound.push_back(side != 0);
+    ne.bound_side.push_back(side);
+  }
+}
+
 /// Step 5 and 6 for a named candidate: its record (values, bounds, bootstrap,
 /// interval), the round's decision in words, the state moved to it and the
 /// backward check.
@@ -117,12 +129,7 @@ void add_named(Evaluator& ev, State& s, Screen& sc, const NamingDecision& dec, i
   ne.parameters = win.term->names;
   ne.values.assign(win.fit.x.data() + q, win.fit.x.data() + win.fit.x.size());
   ne.round = round;
-  for (int j = 0; j < win.term->size(); ++j) {
-    const double v = ne.values[j], lo = win.term->lo[j], hi = win.term->hi[j], span = hi - lo;
-    const int side = v <= lo + 1e-3 * span ? -1 : v >= hi - 1e-3 * span ? 1 : 0;
-    ne.on_bound.push_back(side != 0);
-    ne.bound_side.push_back(side);
-  }
+  set_bound_flags(ne, *win.term);
   ne.bootstrap_frequency = bootstrap_frequency(ev, s, sc, dec, round, o);
   ne.intervals = profile_intervals(ev, win, dec.phi, q, o);
   double runner_up = 1e300;
@@ -198,11 +205,14 @@ Screen without(const Screen& sc, const std::vector<std::string>& rejected) {
 /// the Holm-corrected test in the full family: the family is not shrunk to
 /// make a rejected round's runner-up pass), until one is kept or none is left.
 /// On success `sc` and `dec` are the (reduced) screen and decision the name
-/// comes from.
-bool named_with_holdout(const ModelSpec& base, const State& s, Screen& sc, NamingDecision& dec,
+/// comes from. The next candidate is named on a real fit: step 4 made only the
+/// refine_top best real, so one still linearised is refitted (and the rule
+/// applied again) before its held-out check.
+bool named_with_holdout(Evaluator& ev, const ModelSpec& base, const State& s, Screen& sc, NamingDecision& dec,
                         const std::vector<HoldoutFold>& folds, const DiscoveryOptions& o, Round& rd,
                         DiscoveryResult& R, std::optional<HoldoutSummary>& current) {
   std::vector<std::string> passed_full, rejected;
+  std::set<std::string> refitted;  // refined here (a refit that gains nothing stays "linearised")
   for (int c : dec.passing) passed_full.push_back(sc.cands[c].term->label);
   for (;;) {
     if (passes_holdout(base, s, sc.cands[dec.named], folds, o, rd, R, current)) return true;
@@ -210,13 +220,21 @@ bool named_with_holdout(const ModelSpec& base, const State& s, Screen& sc, Namin
     rejected.push_back(sc.cands[dec.named].term->label);
     Screen rest = without(sc, rejected);
     if (rest.cands.empty()) return false;
-    std::vector<double> chi2s;
-    std::vector<int> ks;
-    std::vector<bool> ob;
-    for (auto& c : rest.cands)
-      chi2s.push_back(c.fit.chi2), ks.push_back(c.term->size()), ob.push_back(c.term->on_bound_null);
-    const NamingDecision d2 =
-        naming_decision(s.r.squaredNorm(), int(s.x.size()), chi2s, ks, ob, int(s.r.size()), naming_rule(o));
+    auto rule_on_rest = [&] {
+      std::vector<double> chi2s;
+      std::vector<int> ks;
+      std::vector<bool> ob;
+      for (auto& c : rest.cands)
+        chi2s.push_back(c.fit.chi2), ks.push_back(c.term->size()), ob.push_back(c.term->on_bound_null);
+      return naming_decision(s.r.squaredNorm(), int(s.x.size()), chi2s, ks, ob, int(s.r.size()),
+                             naming_rule(o));
+    };
+    NamingDecision d2 = rule_on_rest();
+    while (d2.named >= 0 && !rest.cands[d2.named].fit.refined &&
+           refitted.insert(rest.cands[d2.named].term->label).second) {
+      refine_candidate(ev, s, rest, rest.cands[d2.named], o);
+      d2 = rule_on_rest();
+    }
     if (d2.named < 0 || std::find(passed_full.begin(), passed_full.end(), rest.cands[d2.named].term->label) ==
                             passed_full.end()) {
       if (o.log) o.log("  no other candidate is named once " + rejected.back() + " is set aside");
@@ -228,14 +246,17 @@ bool named_with_holdout(const ModelSpec& base, const State& s, Screen& sc, Namin
   }
 }
 
-/// The named effects' values from the model's current parameters: a later
-/// round's fit (and the joint refit) moves the earlier effects' values too.
+/// The named effects' values (and their on-bound flags) from the model's
+/// current parameters: a later round's fit (and the joint refit) moves the
+/// earlier effects' values too.
 void sync_named_values(const State& s, DiscoveryResult& R) {
   int off = 0;
   for (const Term* t : s.cur) {
     for (auto& ne : R.named)
-      if (!ne.dropped && ne.effect == t->label)
+      if (!ne.dropped && ne.effect == t->label) {
         ne.values.assign(s.x.data() + off, s.x.data() + off + t->size());
+        set_bound_flags(ne, *t);
+      }
     off += t->size();
   }
 }
@@ -353,7 +374,7 @@ bool name_in_round(RoundContext& c, State& s, Screen& sc, NamingDecision& dec, c
   Screen all;
   if (o.pairs) all = sc;
   if (named && o.holdout_rule && !c.folds.empty())
-    named = named_with_holdout(c.base, s, sc, dec, c.folds, o, rd, R, current);
+    named = named_with_holdout(c.ev, c.base, s, sc, dec, c.folds, o, rd, R, current);
   if (!named && rd.heldout_rejected.empty()) no_name(sc, dec, order, o, rd, R);
   // Step 5b: effects that only help together.
   Screen ps;
