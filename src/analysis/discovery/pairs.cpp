@@ -12,9 +12,12 @@
 //
 // The pair step (DiscoveryOptions::pairs): every pair of the round's
 // candidates is fitted jointly on the signatures already computed (a bounded
-// linear fit, no simulation); the refine_top best pairs are refitted with real
-// evaluations; the naming rule is applied to the pairs (Holm over the pairs
-// tried, ΔAICc lead over the runner-up pair); and the winning pair is named
+// linear fit, no simulation); the pairs that could lead are refitted with
+// real evaluations, best linearised first (at most DiscoveryOptions::
+// pair_refits; discover.cpp); the naming rule is applied to the pairs (Holm
+// over the pairs tried — a second family beside the round's singles, so the
+// round's family-wise error can reach about 2 alpha —, ΔAICc lead over the
+// runner-up pair); and the winning pair is named
 // only when each member earns its place: the pair must beat each member's
 // single fit by the likelihood-ratio test at alpha (on the same dispersion)
 // and the best single fit by ΔAICc >= min_delta_aicc. The held-out rule
