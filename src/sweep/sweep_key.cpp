@@ -112,7 +112,19 @@ std::string model_fingerprint(const Model& m) {
   put(o, h.chin_ref);
   put(o, h.occiput_ref);
   put(o, h.apex_ref);
-  o << (h.mode == HalterMode::split ? "split" : "sling") << ' ' << exact(h.chin_fraction) << '\n';
+  o << (h.mode == HalterMode::split ? "split" : "sling") << ' ' << exact(h.chin_fraction) << ' '
+    << exact(h.pretension) << '\n';
+  for (const auto& mu : s.muscles) {
+    o << "muscle " << mu.name << ' ' << exact(mu.preload) << ' ' << exact(mu.gain);
+    for (const auto& v : mu.via) {
+      o << ' ' << v.body << ' ';
+      put(o, v.point_ref);
+    }
+    o << '\n';
+  }
+  for (const auto& t : s.tones)
+    o << "tone " << t.name << ' ' << t.body << ' ' << t.reference << ' ' << exact(t.stiffness) << ' '
+      << exact(t.damping) << ' ' << exact(t.rest) << ' ' << tone_side_name(t.resists) << '\n';
   for (const auto& p : s.parameters)
     o << "parameter " << p.name << ' ' << exact(p.value) << ' ' << p.unit << '\n';
   return hex64(fnv1a64(o.str()));

@@ -236,6 +236,18 @@ TEST(SweepKey, StableForTheSameInputsAndDifferentOtherwise) {
   EXPECT_NE(model_fingerprint(*a[0].spec.model), model_fingerprint(*a[2].spec.model));
   EXPECT_NE(model_fingerprint(*load_model("model1")), model_fingerprint(*load_model("model1-ch5")));
   EXPECT_NE(device_fingerprint(load_device("sitting")), device_fingerprint(load_device("inclined")));
+  // Regression: muscles, tones and the halter's pretension change the results, so the print.
+  const ModelSpec m3 = load_model_spec("model3");
+  const std::string p3 = model_fingerprint(*Model::compile(m3));
+  for (const auto& [name, value] :
+       std::vector<std::pair<std::string, double>>{{"muscle.follower.gain", 0.9},
+                                                   {"muscle.follower.preload", 10.0},
+                                                   {"tone.head_tone.k", 10.0},
+                                                   {"halter.pretension", 30.0}}) {
+    ModelSpec changed = m3;
+    set_parameter(changed, name, value);
+    EXPECT_NE(model_fingerprint(*Model::compile(changed)), p3) << name;
+  }
   SweepTrial t = a[0];
   t.spec.protocol.dt *= 0.5;
   EXPECT_NE(sweep_key(t), sweep_key(a[0]));
