@@ -34,7 +34,10 @@ std::vector<std::string> discovery_model_comment(const DiscoveryResult& r, const
               (r.sigma_rule.empty() ? num(r.noise_mm) + " mm per value" : r.sigma_rule) + ", seed " +
               std::to_string(r.seed) + ".");
   for (std::size_t i = 0; i < r.recalibrated.size(); ++i)
-    c.push_back("recalibrated base parameter " + r.recalibrated[i] + " = " + num(r.recalibrated_values[i]));
+    c.push_back(
+        "recalibrated base parameter " + r.recalibrated[i] + " = " + num(r.recalibrated_values[i]) +
+        " in step 1" +
+        (i < r.final_base_values.size() ? ", " + num(r.final_base_values[i]) + " in this model" : ""));
   int named = 0;
   for (const auto& e : r.named) {
     if (e.dropped) continue;

@@ -101,6 +101,9 @@ nlohmann::ordered_json discovery_json(const DiscoveryResult& r, const DiscoveryR
   j["recalibrated"] = nlohmann::ordered_json::object();
   for (std::size_t i = 0; i < r.recalibrated.size(); ++i)
     j["recalibrated"][r.recalibrated[i]] = r.recalibrated_values[i];
+  j["final_base"] = nlohmann::ordered_json::object();
+  for (std::size_t i = 0; i < r.recalibrated.size() && i < r.final_base_values.size(); ++i)
+    j["final_base"][r.recalibrated[i]] = r.final_base_values[i];
   j["disagreement"] = r.disagreement_words;
   j["stop_reason"] = r.stop_reason;
   auto rounds = nlohmann::ordered_json::array();
@@ -281,7 +284,8 @@ void result_section(std::ostream& md, const DiscoveryResult& r) {
   if (!r.recalibrated.empty()) {
     md << "Step 1 recalibrated the base's free parameters:";
     for (std::size_t i = 0; i < r.recalibrated.size(); ++i)
-      md << " " << r.recalibrated[i] << " = " << f(r.recalibrated_values[i], 4);
+      md << " " << r.recalibrated[i] << " = " << f(r.recalibrated_values[i], 4)
+         << (i < r.final_base_values.size() ? " (final model: " + f(r.final_base_values[i], 4) + ")" : "");
     md << ".\n\n";
   }
 }

@@ -304,3 +304,31 @@ TEST(DiscoveryLogic, BoundFlagsAreTheFinalValues) {
   }
   EXPECT_NEAR(r.named[0].values[0], 1.2, 0.01);  // inside its bounds
 }
+
+TEST(DiscoveryLogic, FinalBaseValuesAreTheFinalModels) {
+  // Step 1's recalibration is cut short (one evaluation), so later fits move
+  // the base parameter on: the result reports both, and the final value with
+  // the named effects reproduces the final model.
+  ModelSpec base = load_model_spec("model1-ch5");
+  apply_effect(base, *effect_registry().get("posterior_ligaments"), {0.3});
+  DiscoveryOptions o = opts(overlapping);
+  o.effects = {"halter_split", "shear_freedom"};
+  o.noise_mm = 0.02;
+  o.free = {"ligament_scale"};
+  o.recalibration_evaluations = 1;
+  o.refit_evaluations = 10;
+  const auto pts = grid(
+      with(load_model_spec("model1-ch5"), {{"posterior_ligaments", 0.6}, {"halter_split", 0.3}}), 0.0, 1, o);
+  const auto r = discover(base, pts, o);
+  ASSERT_EQ(r.recalibrated_values.size(), 1u);
+  ASSERT_EQ(r.final_base_values.size(), 1u);
+  ASSERT_FALSE(r.named.empty()) << r.stop_reason;
+  ModelSpec again = base;
+  free_parameter(base, "ligament_scale").apply(again, r.final_base_values[0]);
+  for (const auto& ne : r.named) apply_effect(again, *effect_registry().get(ne.effect), ne.values);
+  EXPECT_EQ(again.halter.chin_fraction, r.final_spec.halter.chin_fraction);
+  ASSERT_EQ(again.ligaments.size(), r.final_spec.ligaments.size());
+  for (std::size_t i = 0; i < again.ligaments.size(); ++i)
+    EXPECT_DOUBLE_EQ(again.ligaments[i].stiffness, r.final_spec.ligaments[i].stiffness);
+  EXPECT_NEAR(r.final_base_values[0], 2.0, 0.02);  // 0.6 / 0.3
+}

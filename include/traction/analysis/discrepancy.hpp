@@ -188,8 +188,9 @@ struct DiscoveryResult {
   std::string sigma_rule;  ///< how the per-value sigmas were set, in words (empty: noise_mm for all)
   bool estimated_dispersion = true;  ///< options.estimate_dispersion (false: sigmas known, φ = 1)
   std::uint64_t seed = 0;
-  std::vector<std::string> recalibrated;  ///< base free parameters
-  std::vector<double> recalibrated_values;
+  std::vector<std::string> recalibrated;    ///< base free parameters
+  std::vector<double> recalibrated_values;  ///< after step 1
+  std::vector<double> final_base_values;    ///< the same parameters in the final model (later fits move them)
   std::vector<double> predicted_before, predicted_recalibrated, predicted_after;  ///< m
   RmseTable rmse_before, rmse_after;
   /// RMSE (m) per traction angle, before and after.

@@ -495,7 +495,8 @@ DiscoveryResult discover(const ModelSpec& base_in, const std::vector<FitPoint>& 
     if (!named) break;
   }
   for (auto& w : not_applicable) R.disagreement_words.push_back("not screened: " + w);
-  sync_named_values(s, R);  // the final model's values
+  sync_named_values(s, R);                                                     // the final model's values
+  R.final_base_values.assign(s.x.data(), s.x.data() + R.recalibrated.size());  // the base's terms come first
   std::stable_partition(R.named.begin(), R.named.end(), [](const NamedEffect& e) { return !e.dropped; });
   R.predicted_after = as_vector(ev.to_mu(s.r));
   R.chi2_after = s.r.squaredNorm();
