@@ -35,6 +35,16 @@ Coords coords(const FitPoint& p) {
   return {p.side == "posterior" ? 1.0 : -1.0, p.angle_deg / 40.0, double(p.segment[1] - '0') - 4.0};
 }
 
+/// A fake predictor's values (m) from its value in mm at each point, given the
+/// spec's features and the point's coordinates.
+template <class Mm>
+std::vector<double> per_point(const ModelSpec& s, const std::vector<FitPoint>& pts, Mm mm) {
+  const Features f = features(s);
+  std::vector<double> y;
+  for (const auto& p : pts) y.push_back(1e-3 * mm(f, coords(p), p));
+  return y;
+}
+
 // Over the seed's grid (2 devices x 4 angles x 2 sides x 5 segments) the
 // patterns side, side*seg, (a - 0.625) and seg*(a - 0.625) are mutually
 // orthogonal. Ligaments and chin share each move every value a lot along
@@ -45,14 +55,10 @@ Coords coords(const FitPoint& p) {
 // feature is the mean ligament stiffness over T12's C2-C3 value, so the chin
 // shift that cancels strength 0.6 is computed, not assumed.)
 std::vector<double> cancelling_pair(const ModelSpec& s, const std::vector<FitPoint>& pts) {
-  const Features f = features(s);
-  std::vector<double> y;
-  for (const auto& p : pts) {
-    const Coords c = coords(p);
-    y.push_back(1e-3 * (0.2 * c.side + f.lig * (100 * c.side + c.side * c.seg) +
-                        f.chin * (-200 * c.side + 2 * (c.a - 0.625)) + f.shear * 40 * c.seg * (c.a - 0.625)));
-  }
-  return y;
+  return per_point(s, pts, [](const Features& f, const Coords& c, const FitPoint&) {
+    return (0.2 * c.side + f.lig * (100 * c.side + c.side * c.seg) +
+            f.chin * (-200 * c.side + 2 * (c.a - 0.625)) + f.shear * 40 * c.seg * (c.a - 0.625));
+  });
 }
 
 std::vector<FitPoint> grid(const ModelSpec& truth, double noise_mm, std::uint64_t seed,
@@ -124,14 +130,9 @@ namespace {
 // Ligaments and shear change the values along nearly the same pattern: the
 // data cannot tell them apart, and both together fit no better than either.
 std::vector<double> aliased(const ModelSpec& s, const std::vector<FitPoint>& pts) {
-  const Features f = features(s);
-  std::vector<double> y;
-  for (const auto& p : pts) {
-    const Coords c = coords(p);
-    y.push_back(1e-3 *
-                (0.2 * c.side + f.lig * 2 * c.side * c.a + f.shear * 40 * c.side * c.a * (1 + 0.01 * c.seg)));
-  }
-  return y;
+  return per_point(s, pts, [](const Features& f, const Coords& c, const FitPoint&) {
+    return (0.2 * c.side + f.lig * 2 * c.side * c.a + f.shear * 40 * c.side * c.a * (1 + 0.01 * c.seg));
+  });
 }
 }  // namespace
 
@@ -156,14 +157,10 @@ namespace {
 // pattern that fits the gap less well in-sample but predicts every held-out
 // fold.
 std::vector<double> gap_at_40(const ModelSpec& s, const std::vector<FitPoint>& pts) {
-  const Features f = features(s);
-  std::vector<double> y;
-  for (const auto& p : pts) {
-    const Coords c = coords(p);
-    y.push_back(1e-3 * (0.2 * c.side + f.lig * c.side * c.a +
-                        f.shear * 10 * c.side * (p.angle_deg == 40 ? 1 + c.seg : 0)));
-  }
-  return y;
+  return per_point(s, pts, [](const Features& f, const Coords& c, const FitPoint& p) {
+    return (0.2 * c.side + f.lig * c.side * c.a +
+            f.shear * 10 * c.side * (p.angle_deg == 40 ? 1 + c.seg : 0));
+  });
 }
 }  // namespace
 
@@ -201,15 +198,10 @@ namespace {
 // gap_at_40 with a shear effect that grows faster than its compliance: its
 // linearised fit is not its real one.
 std::vector<double> gap_at_40_curved(const ModelSpec& s, const std::vector<FitPoint>& pts) {
-  const Features f = features(s);
-  std::vector<double> y;
-  for (const auto& p : pts) {
-    const Coords c = coords(p);
-    y.push_back(1e-3 *
-                (0.2 * c.side + f.lig * c.side * c.a +
-                 (f.shear + 30 * f.shear * f.shear) * 10 * c.side * (p.angle_deg == 40 ? 1 + c.seg : 0)));
-  }
-  return y;
+  return per_point(s, pts, [](const Features& f, const Coords& c, const FitPoint& p) {
+    return (0.2 * c.side + f.lig * c.side * c.a +
+            (f.shear + 30 * f.shear * f.shear) * 10 * c.side * (p.angle_deg == 40 ? 1 + c.seg : 0));
+  });
 }
 }  // namespace
 
@@ -243,14 +235,10 @@ namespace {
 // Two effects along overlapping patterns, found one per round: the second
 // round's fit moves the first effect's value too (the polish of the joint fit).
 std::vector<double> overlapping(const ModelSpec& s, const std::vector<FitPoint>& pts) {
-  const Features f = features(s);
-  std::vector<double> y;
-  for (const auto& p : pts) {
-    const Coords c = coords(p);
-    y.push_back(1e-3 * (0.2 * c.side + f.lig * 2 * c.side * c.a + f.chin * 3 * c.side * c.a * c.a +
-                        f.shear * 40 * c.seg * (c.a - 0.625)));
-  }
-  return y;
+  return per_point(s, pts, [](const Features& f, const Coords& c, const FitPoint&) {
+    return (0.2 * c.side + f.lig * 2 * c.side * c.a + f.chin * 3 * c.side * c.a * c.a +
+            f.shear * 40 * c.seg * (c.a - 0.625));
+  });
 }
 }  // namespace
 
