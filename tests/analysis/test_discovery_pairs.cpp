@@ -162,18 +162,29 @@ std::vector<double> gap_at_40(const ModelSpec& s, const std::vector<FitPoint>& p
             f.shear * 10 * c.side * (p.angle_deg == 40 ? 1 + c.seg : 0));
   });
 }
-}  // namespace
 
-TEST(HoldoutRule, ChecksTheNextCandidateWhenItRejectsTheWinner) {
-  const ModelSpec base = load_model_spec("model1-ch5");
-  DiscoveryOptions o = opts(gap_at_40);
+DiscoveryOptions next_candidate_opts(decltype(DiscoveryOptions::predictor) predictor) {
+  DiscoveryOptions o = opts(std::move(predictor));
   o.effects = {"posterior_ligaments", "shear_freedom"};
   o.noise_mm = 0.02;
   o.max_effects = 1;
   o.holdout = {"angle", "device"};
+  return o;
+}
+
+/// The base's prediction plus 0.3 mm (posterior +, anterior -) at 40° only.
+std::vector<FitPoint> base_with_gap_at_40(const ModelSpec& base, const DiscoveryOptions& o) {
   auto pts = grid(base, 0.0, 1, o);
   for (auto& p : pts)
     if (p.angle_deg == 40) p.measured += 0.3e-3 * (p.side == "posterior" ? 1 : -1);
+  return pts;
+}
+}  // namespace
+
+TEST(HoldoutRule, ChecksTheNextCandidateWhenItRejectsTheWinner) {
+  const ModelSpec base = load_model_spec("model1-ch5");
+  DiscoveryOptions o = next_candidate_opts(gap_at_40);
+  const auto pts = base_with_gap_at_40(base, o);
   const auto r = discover(base, pts, o);
   ASSERT_EQ(r.rounds.size(), 1u);
   ASSERT_FALSE(r.rounds[0].candidates.empty());
@@ -211,16 +222,9 @@ TEST(HoldoutRule, TheNextCandidateIsNamedOnARealFit) {
   // fit, and the model's residuals (predicted_after, chi2_after) were that
   // linearisation's, not a simulation's.
   const ModelSpec base = load_model_spec("model1-ch5");
-  DiscoveryOptions o = opts(gap_at_40_curved);
-  o.effects = {"posterior_ligaments", "shear_freedom"};
-  o.noise_mm = 0.02;
-  o.max_effects = 1;
+  DiscoveryOptions o = next_candidate_opts(gap_at_40_curved);
   o.refine_top = 1;
-  o.holdout = {"angle", "device"};
-  auto pts = grid(base, 0.0, 1, o);
-  for (auto& p : pts)
-    if (p.angle_deg == 40) p.measured += 0.3e-3 * (p.side == "posterior" ? 1 : -1);
-  const auto r = discover(base, pts, o);
+  const auto r = discover(base, base_with_gap_at_40(base, o), o);
   ASSERT_EQ(r.rounds.size(), 1u);
   EXPECT_EQ(r.rounds[0].heldout_rejected, "posterior_ligaments");
   ASSERT_EQ(r.named.size(), 1u) << r.stop_reason;
