@@ -1,13 +1,13 @@
 <?xml version="1.0"?>
 <!-- Model 'model3-discovered': 'model2' with the effects named by the discrepancy workflow (traction discover, docs/discovery.md).
      Data models/data/segment_changes.csv (80 values), engine bullet, protocol ch45, noise per-value sigma from the subjects' spread: max(0.05 mm, SD_C2-C7 / sqrt(5) / sqrt(n)), 0.050 to 0.354 mm, 10 of 80 values at the floor, seed 1.
-     recalibrated base parameter rotational_scale = 0.22019
+     recalibrated base parameter rotational_scale = 0.22019 in step 1, 0.4497 in this model
      named (round 1): occiput_position: dy = -25, 95% profile interval [-25, -22.092] (touches a bound), ON ITS LOWER BOUND dz = -25, 95% profile interval [-25, -11.765] (touches a bound), ON ITS LOWER BOUND; bootstrap 100%; held-out check: occiput_position: leave-one-angle-out χ² 2722.2 -> 687.2 (RMSE 0.578 -> 0.306 mm), cross-device χ² 2450.4 -> 968.1 (RMSE 0.574 -> 0.364 mm): kept
      named (round 2): co_contraction: gain = 0.58773, 95% profile interval [0.10133, 0.54794]; bootstrap 29%; held-out check: co_contraction: leave-one-angle-out χ² 687.6 -> 586.1 (RMSE 0.306 -> 0.293 mm), cross-device χ² 968.0 -> 547.6 (RMSE 0.364 -> 0.284 mm): kept
      named (round 3): lordosis: angle = 2.6218, 95% profile interval [0, 3.7989] (touches a bound); bootstrap 97%; held-out check: lordosis: leave-one-angle-out χ² 571.2 -> 469.9 (RMSE 0.288 -> 0.215 mm), cross-device χ² 873.7 -> 511.5 (RMSE 0.360 -> 0.243 mm): kept
      RMSE per value before -> after: overall 0.679 -> 0.212 mm; anterior 0.894 -> 0.215; inclined 0.773 -> 0.219; posterior 0.351 -> 0.209; sitting 0.570 -> 0.205; chi2 3069.6 -> 362.48 on 80 values.
      stopped: no candidate passes the naming test
-     Command: build/traction discover - -base model2 - -data models/data/segment_changes.csv - -library physiology - -free rotational_scale - -noise-from-data - -holdout angle device - -engine bullet - -pairs - -known-noise - -refit 20 - -max-effects 6 - -jobs 2 - -out /work/tmp/e6 - -write-model models/model3-discovered.xml - -name model3-discovered -->
+     Command: build/traction discover - -base model2 - -data models/data/segment_changes.csv - -library physiology - -free rotational_scale - -noise-from-data - -holdout angle device - -engine bullet - -pairs - -known-noise - -refit 20 - -max-effects 6 - -out results/discover-model3 - -write-model models/model3-discovered.xml - -name model3-discovered -->
 <traction version="1" name="model3-discovered">
   <description>Model 'model2' with the effects the discrepancy workflow named: occiput_position, co_contraction, lordosis.</description>
   <extends model="model2"/>
