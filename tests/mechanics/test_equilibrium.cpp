@@ -39,19 +39,7 @@ DofSpec free_dof() {
 
 /// A base "ground" at the origin, the bodies and joints, the halter on the last body.
 ModelSpec spec_of(const std::string& name, std::vector<BodySpec> bodies, std::vector<JointSpec> joints) {
-  ModelSpec s;
-  s.name = name;
-  BodySpec ground = body("ground", 1.0, 1.0, {0, 0});
-  ground.is_base = true;
-  s.bodies.push_back(ground);
-  for (auto& b : bodies) s.bodies.push_back(std::move(b));
-  s.joints = std::move(joints);
-  s.halter.body = s.bodies.back().name;
-  const Vec2 c = s.bodies.back().com_ref;
-  s.halter.chin_ref = c + Vec2(0.01, 0.0);
-  s.halter.occiput_ref = c + Vec2(-0.01, 0.0);
-  s.halter.apex_ref = c + Vec2(0.0, 0.1);
-  return s;
+  return test_support::grounded_spec(name, std::move(bodies), std::move(joints));
 }
 
 /// A device with the given planes, vertex at the origin; `reclined`: the

@@ -60,19 +60,7 @@ JointSpec joint(const std::string& name, const std::string& parent, const std::s
 /// halter on `halter_body`.
 ModelPtr make_model(const std::string& name, std::vector<BodySpec> bodies, std::vector<JointSpec> joints,
                     const std::string& halter_body) {
-  ModelSpec s;
-  s.name = name;
-  BodySpec ground = body("ground", 1.0, 1.0, {0, 0});
-  ground.is_base = true;
-  s.bodies.push_back(ground);
-  for (auto& b : bodies) s.bodies.push_back(std::move(b));
-  s.joints = std::move(joints);
-  s.halter.body = halter_body;
-  const Vec2 c = s.bodies.back().com_ref;
-  s.halter.chin_ref = c + Vec2(0.01, 0.0);
-  s.halter.occiput_ref = c + Vec2(-0.01, 0.0);
-  s.halter.apex_ref = c + Vec2(0.0, 0.1);
-  return Model::compile(std::move(s));
+  return Model::compile(test_support::grounded_spec(name, std::move(bodies), std::move(joints), halter_body));
 }
 
 /// A device with no planes and a fixed pull direction (pulley distance 0),
