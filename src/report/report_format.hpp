@@ -23,6 +23,22 @@ inline std::string fmt(double v, int prec = 2) {
   return b;
 }
 
+/// Text for SVG/XML character data: <, > and & escaped.
+inline std::string svg_text(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    if (c == '<')
+      o += "&lt;";
+    else if (c == '>')
+      o += "&gt;";
+    else if (c == '&')
+      o += "&amp;";
+    else
+      o += c;
+  }
+  return o;
+}
+
 /// Shortest form: "0.3", "148".
 inline std::string plain(double v) {
   char b[32];

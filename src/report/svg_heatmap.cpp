@@ -5,24 +5,13 @@
 #include <cstdio>
 #include <sstream>
 
+#include "report/report_format.hpp"
+
 namespace traction::report {
 
 namespace {
 
-std::string esc(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '<')
-      o += "&lt;";
-    else if (c == '>')
-      o += "&gt;";
-    else if (c == '&')
-      o += "&amp;";
-    else
-      o += c;
-  }
-  return o;
-}
+std::string esc(const std::string& s) { return svg_text(s); }
 
 std::string num(double v, int decimals) {
   char b[32];

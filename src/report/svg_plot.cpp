@@ -6,24 +6,13 @@
 #include <cstdio>
 #include <sstream>
 
+#include "report/report_format.hpp"
+
 namespace traction::report {
 
 namespace {
 
-std::string esc(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '<')
-      o += "&lt;";
-    else if (c == '>')
-      o += "&gt;";
-    else if (c == '&')
-      o += "&amp;";
-    else
-      o += c;
-  }
-  return o;
-}
+std::string esc(const std::string& s) { return svg_text(s); }
 
 /// A tick's label: as many decimals as the step needs, and 0 for the
 /// rounding residue of an accumulated step (never "-0" or "-2.8e-17").
