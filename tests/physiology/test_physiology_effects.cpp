@@ -193,14 +193,13 @@ TEST_P(HiddenPhysiology, IsNamedAndRecovered) {
   named_and_recovered(GetParam());
 }
 
-// Disabled: known failures, not passing tests (run with
-// --gtest_also_run_disabled_tests). Measured 2026-12-16 (ODE, quick protocol):
-// - head_support is named, but its stiffness comes back 0.45 for 1.0 N.m/deg:
-//   the one-sided tone only has to stop the settling sag, and any stiffness
-//   that does gives nearly the same changes (the value is not identifiable);
-// - halter_pretension is named head_support: both hold the head while it
-//   settles (signature cosine 0.96-0.98 on the real data);
-// - follower_preload is recovered 28.8 for 120 N.
+// Disabled: a known failure, not a passing test (run with
+// --gtest_also_run_disabled_tests). Measured 2026-12-21 (ODE, quick protocol):
+// halter_pretension is named head_support: both hold the head while it
+// settles (signature cosine 0.96-0.98 on the real data). (follower_preload
+// and head_support were known failures until the one-parameter fit polished
+// on the profile χ²: both saturate, and the fit stopped at their knees, 28.8
+// for 120 N and 0.45 for 1.0 Nm/deg.)
 TEST_P(HiddenPhysiologyKnownFailure, DISABLED_IsNamedAndRecovered) {
   REQUIRE_ODE();
   named_and_recovered(GetParam());
@@ -215,12 +214,12 @@ INSTANTIATE_TEST_SUITE_P(
                       Hidden{"ap_cor_shift", {3.0}, 1.0, {"cor_shift", "halter_split"}},
                       Hidden{
                           "rotational_scale", {1.6}, 0.25, {"disc_stiffness_scale", "compression_stiffness"}},
-                      Hidden{"lordosis", {3.0}, 0.75, {"rotational_scale", "ap_cor_shift"}}),
+                      Hidden{"lordosis", {3.0}, 0.75, {"rotational_scale", "ap_cor_shift"}},
+                      Hidden{"follower_preload", {120.0}, 25.0, {"co_contraction", "compression_stiffness"}},
+                      Hidden{"head_support", {1.0}, 0.3, {"halter_pretension", "rotational_scale"}}),
     effect_name);
 
-INSTANTIATE_TEST_SUITE_P(
-    PhysiologyEffectsNotYetRecovered, HiddenPhysiologyKnownFailure,
-    ::testing::Values(Hidden{"follower_preload", {120.0}, 25.0, {"co_contraction", "compression_stiffness"}},
-                      Hidden{"head_support", {1.0}, 0.3, {"halter_pretension", "rotational_scale"}},
-                      Hidden{"halter_pretension", {20.0}, 5.0, {"head_support", "follower_preload"}}),
-    effect_name);
+INSTANTIATE_TEST_SUITE_P(PhysiologyEffectsNotYetRecovered, HiddenPhysiologyKnownFailure,
+                         ::testing::Values(Hidden{
+                             "halter_pretension", {20.0}, 5.0, {"head_support", "follower_preload"}}),
+                         effect_name);

@@ -7,6 +7,13 @@
 
 namespace traction::discovery {
 
+namespace {
+/// The one-parameter fit's polish stops when a secant step predicts a fall of
+/// the profile χ² smaller than this [chosen]: one unit of χ² is the 68%
+/// profile interval's half-width, below what the naming tests resolve.
+constexpr double kPolishChi2 = 1.0;
+}  // namespace
+
 Term effect_term(const EffectPtr& e) {
   Term t;
   t.label = e->name();
@@ -201,18 +208,16 @@ Fit fit_one_parameter(Evaluator& ev, const Terms& ts, const Fit& start, const Ve
     if (w > 0) prev_u = std::abs(sig_step), prev_lw = std::log(w);
     (w > 1.0 ? u_lo : u_hi) = std::abs(sig_step);
   }
-  for (int e = 0; e < search; ++e) {
-    Vec xt = start.x;
-    xt[q] = th0 + dir * u;
-    if (u >= u_max) xt[q] = dir > 0 ? hi[q] : lo[q];
-    Vec rt;
-    ++f.evals;
+  // One real evaluation at theta: kept as a probe, and as the best when its
+  // profile χ² (the current parameters moved linearly, within their bounds)
+  // is the lowest seen. False when the model is invalid or diverges there.
+  int used = 0;
+  auto evaluate = [&](const Vec& xt, Vec& rt) -> bool {
+    ++f.evals, ++used;
     try {
       rt = ev.r(ts, xt);
-    } catch (const std::exception&) {  // an invalid or diverging model: look closer to the neutral value
-      u_hi = std::min(u_hi, u);
-      u = u_lo > 0 ? std::sqrt(u_lo * u) : u / 3.0;
-      continue;
+    } catch (const std::exception&) {
+      return false;
     }
     f.refined = true;
     probes.push_back({xt[q], rt});
@@ -229,6 +234,26 @@ Fit fit_one_parameter(Evaluator& ev, const Terms& ts, const Fit& start, const Ve
       if (q > 0) x_best.head(q) += dx;
       r_best_real = rt;
       f.x = x_best, f.r = rp, f.chi2 = c2;
+    }
+    return true;
+  };
+  auto nearest_to_best = [&]() -> const Probe* {
+    const Probe* other = nullptr;
+    for (const auto& p : probes)
+      if (p.theta != x_best[q] &&
+          (!other || std::abs(p.theta - x_best[q]) < std::abs(other->theta - x_best[q])))
+        other = &p;
+    return other;
+  };
+  while (used < search) {
+    Vec xt = start.x;
+    xt[q] = th0 + dir * u;
+    if (u >= u_max) xt[q] = dir > 0 ? hi[q] : lo[q];
+    Vec rt;
+    if (!evaluate(xt, rt)) {  // an invalid or diverging model: look closer to the neutral value
+      u_hi = std::min(u_hi, u);
+      u = u_lo > 0 ? std::sqrt(u_lo * u) : u / 3.0;
+      continue;
     }
     const Vec D = project(r0 - rt);
     const double dd = D.squaredNorm();
@@ -256,14 +281,47 @@ Fit fit_one_parameter(Evaluator& ev, const Terms& ts, const Fit& start, const Ve
     if (std::abs(un - u) <= 1e-6 * u_max) break;
     u = un;
   }
-  // The last column: the chord through the best probe and its nearest neighbour.
-  {
+  // Polish on the profile χ² itself. w = 1 says the chord from the neutral
+  // value matches the data's demand, which is the least-squares optimum only
+  // for a response linear in theta: a saturating one (a follower preload does
+  // most of its work in the first 30 N of 120) stops far short. Secant
+  // Gauss–Newton steps through the best probe and its nearest neighbour,
+  // inside the bounds, while they predict a fall of at least kPolishChi2.
+  // Beyond a saturating response's knee the secant through the knee is too
+  // steep and its steps too short, so after a step that lowered χ² by at
+  // least kPolishChi2 the next one the same way is at least twice as long (an
+  // expanding search), but never past a probe on that side: a worse probe
+  // there brackets the optimum. The polish has its own budget of max_evals:
+  // it spends it only while χ² still falls.
+  double last_step = 0.0;  // the previous polish step, if it lowered χ² by kPolishChi2 or more
+  for (int k = 0; k < max_evals; ++k) {
+    const Probe* nb = nearest_to_best();
+    if (!nb) break;
     const double tb = x_best[q];
-    const Probe* other = nullptr;
-    for (const auto& p : probes)
-      if (p.theta != tb && (!other || std::abs(p.theta - tb) < std::abs(other->theta - tb))) other = &p;
-    if (other) f.J.col(q) = (other->r - r_best_real) / (tb - other->theta);
+    const Vec g = project((nb->r - r_best_real) / (nb->theta - tb));  // d(residual)/d(theta)
+    const Vec pb = project(r_best_real);
+    const double gg = g.squaredNorm(), gr = g.dot(pb);
+    const bool newton = gg > 0 && gr * gr / gg >= kPolishChi2;
+    double step = newton ? -gr / gg : 0.0;
+    if (last_step != 0.0 && step * last_step >= 0 && std::abs(step) < 2.0 * std::abs(last_step)) {
+      step = 2.0 * last_step;
+      for (const auto& p : probes)  // halfway to a probe beyond, at most
+        if ((p.theta - tb) * step > 0 && std::abs(step) > 0.5 * std::abs(p.theta - tb))
+          step = 0.5 * (p.theta - tb);
+    }
+    if (step == 0.0) break;
+    Vec xt = start.x;
+    xt[q] = std::clamp(tb + step, lo[q], hi[q]);
+    if (xt[q] == tb) break;  // the step points out of the bounds
+    bool seen = false;
+    for (const auto& p : probes) seen = seen || p.theta == xt[q];
+    Vec rt;
+    const double before = chi2_best;
+    if (seen || !evaluate(xt, rt)) break;
+    last_step = chi2_best <= before - kPolishChi2 ? xt[q] - tb : 0.0;
   }
+  if (const Probe* other = nearest_to_best())
+    f.J.col(q) = (other->r - r_best_real) / (x_best[q] - other->theta);
   if (q > 0 && f.refined) {
     // Polish for real: from the best probe with the current parameters where they were.
     Fit g = f;

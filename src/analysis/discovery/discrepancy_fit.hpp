@@ -170,8 +170,12 @@ SignatureColumn adapted_signature(Evaluator& ev, const Terms& ts, const Vec& x, 
 /// the current parameters' columns: w is the multiple of that change the data
 /// ask for; secant steps on log w against log |theta - neutral| (exact for a
 /// power-law response), kept inside the bracket and the bounds. The best real
-/// χ² seen is kept; with current parameters, the last evaluations polish the
-/// joint fit by fit_terms. The returned J's last column is the chord through
+/// χ² seen is kept. w = 1 is the optimum only for a response linear in theta,
+/// so the evaluations left then take secant Gauss–Newton steps on the profile
+/// χ² through the best probe and its nearest neighbour while they predict a
+/// fall of at least one unit (a saturating response, such as a follower
+/// preload's, otherwise stops far short). With current parameters, the last
+/// evaluations polish the joint fit by fit_terms. The returned J's last column is the chord through
 /// the two evaluations nearest the optimum. `sig_step` != 0: the last column of
 /// start.J is the signature (r0 - r(neutral + sig_step)) / sig_step, whose
 /// evaluation then serves as a first probe.
