@@ -23,7 +23,7 @@ struct DiscoverCli : DiscoveryCli {
   std::string out;
   std::uint64_t seed = 1;
   std::vector<std::string> effects;
-  int max_effects = 3, bootstrap = 200, refine = 4, refit = 0;
+  int max_effects = 3, bootstrap = 200, refine = 4, refit = 0, pair_refits = 8;
   bool json = false, no_holdout_rule = false, known_noise = false, pairs = false, first_only = false;
   std::string write_model, model_name;
   std::string library = "builtin";
@@ -90,6 +90,10 @@ void add_discover_command(CLI::App& app, const CommandContext& ctx) {
   c->add_flag("--pairs", o->pairs,
               "when a round names no single effect, try every pair of candidates jointly (effects that only "
               "help together; docs/discovery.md \"Pairs\")");
+  c->add_option("--pair-refits", o->pair_refits,
+                "with --pairs: pairs fitted with real simulations per pair step (best linearised first)")
+      ->capture_default_str()
+      ->check(whole_number("--pair-refits", 1, 1000));
   c->add_flag("--no-next-candidate", o->first_only,
               "with the held-out rule: stop when it rejects a round's winner instead of checking the next "
               "candidate the in-sample rule names");
@@ -124,6 +128,7 @@ void add_discover_command(CLI::App& app, const CommandContext& ctx) {
     d.refine_top = o->refine;
     d.holdout_rule = !o->no_holdout_rule;
     d.pairs = o->pairs;
+    d.pair_refits = o->pair_refits;
     d.refit_evaluations = o->refit;
     d.next_after_holdout_rejection = !o->first_only;
     if (o->known_noise && (!o->noise_from_data || o->holdout.empty() || o->no_holdout_rule))

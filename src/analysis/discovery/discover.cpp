@@ -295,9 +295,8 @@ int named_pair(Evaluator& ev, const ModelSpec& base, const State& s, Screen& sc,
                NamingDecision& pd, std::vector<Term>& store, const std::vector<HoldoutFold>& folds,
                const DiscoveryOptions& o, Round& rd, DiscoveryResult& R,
                std::optional<HoldoutSummary>& current) {
-  if (o.log)
-    o.log("  pairs: " + std::to_string(sc.cands.size() * (sc.cands.size() - 1) / 2) + " tried jointly");
-  ps = pair_screen(s, sc, store);
+  ps = pair_screen(s, sc, store, ev.spec(s.cur, s.x));
+  if (o.log) o.log("  pairs: " + std::to_string(ps.cands.size()) + " tried jointly");
   // Real fits of the pairs that could lead, best linearised first, until the
   // best linearised one no longer beats the best real one or the budget is spent.
   for (int k = 0; k < o.pair_refits; ++k) {
@@ -344,7 +343,14 @@ int named_pair(Evaluator& ev, const ModelSpec& base, const State& s, Screen& sc,
   rd.pair_decision = w + (v.named ? "" : ": a member does not earn its place, not named");
   if (o.log) o.log("  " + rd.pair_decision);
   if (!v.named) return -1;
-  if (o.holdout_rule && !folds.empty() && !passes_holdout(base, s, win, folds, o, rd, R, current)) return -1;
+  if (o.holdout_rule && !folds.empty()) {
+    const std::string singles = rd.decision;  // the round's decision on the single effects stands
+    if (!passes_holdout(base, s, win, folds, o, rd, R, current)) {
+      rd.pair_decision += "; " + rd.decision;
+      rd.decision = singles;
+      return -1;
+    }
+  }
   return pd.named;
 }
 /// What one round's search needs besides the state: the evaluator, the base,

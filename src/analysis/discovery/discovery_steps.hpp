@@ -87,9 +87,12 @@ Term pair_term(const Term& a, const Term& b);
 /// "a+b" -> {"a", "b"}; a single effect's label -> {label}.
 std::vector<std::string> pair_members(const std::string& label);
 /// Every pair of the round's candidates, fitted jointly and linearly on their
-/// signatures (no simulation). `storage` holds the pair terms the candidates
-/// point into (kept alive by the caller).
-Screen pair_screen(const State& s, const Screen& singles, std::vector<Term>& storage);
+/// signatures (no simulation), except those not applicable to `current` (the
+/// current model; the second member is checked after the first is applied).
+/// `storage` holds the pair terms the candidates point into (kept alive by
+/// the caller).
+Screen pair_screen(const State& s, const Screen& singles, std::vector<Term>& storage,
+                   const ModelSpec& current);
 /// Whether the named pair's members each earn their place.
 struct PairVerdict {
   bool named = false;

@@ -45,8 +45,20 @@ class JointEffect final : public Effect {
   }
   bool smooth() const override { return a_->smooth() && b_->smooth(); }
   std::string applicable(const ModelSpec& s) const override {
-    std::string w = a_->applicable(s);
-    return w.empty() ? b_->applicable(s) : w;
+    if (std::string w = a_->applicable(s); !w.empty()) return w;
+    // b is applied after a, so it is checked on the spec a makes: at a's
+    // neutral value plus one step (inside its bounds), where a changes the
+    // model's structure if it ever does (a curve law that becomes a sum).
+    ModelSpec t = s;
+    std::vector<double> va;
+    for (const auto& p : a_->parameters()) va.push_back(std::clamp(p.neutral + p.step, p.lower, p.upper));
+    try {
+      apply_effect(t, *a_, va);
+    } catch (const std::exception& e) {
+      return a_->name() + " at one step from neutral: " + e.what();
+    }
+    if (std::string w = b_->applicable(t); !w.empty()) return "after " + a_->name() + ": " + w;
+    return {};
   }
   void apply(ModelSpec& s, const std::vector<double>& v) const override {
     const std::size_t ka = a_->parameters().size();
@@ -87,46 +99,60 @@ std::vector<std::string> pair_members(const std::string& label) {
   return {label.substr(0, plus), label.substr(plus + 1)};
 }
 
-Screen pair_screen(const State& s, const Screen& singles, std::vector<Term>& storage) {
+Screen pair_screen(const State& s, const Screen& singles, std::vector<Term>& storage,
+                   const ModelSpec& current) {
   const int n = int(s.r.size()), q = int(s.x.size());
   Screen ps;
   ps.Jc = singles.Jc, ps.lo = singles.lo, ps.hi = singles.hi, ps.step = singles.step;
   const auto& c = singles.cands;
+  // Each pair in the candidates' order, or the other way round when the
+  // second cannot follow the first on the current model (a curve law that
+  // the first turns into a sum); neither: not tried.
+  std::vector<std::pair<std::size_t, std::size_t>> order;
   storage.clear();
   storage.reserve(c.size() * (c.size() - 1) / 2);  // the candidates point into it
   for (std::size_t a = 0; a < c.size(); ++a)
-    for (std::size_t b = a + 1; b < c.size(); ++b) storage.push_back(pair_term(*c[a].term, *c[b].term));
-  std::size_t next = 0;
-  for (std::size_t a = 0; a < c.size(); ++a)
     for (std::size_t b = a + 1; b < c.size(); ++b) {
-      const Term& t = storage[next++];
-      const int k = t.size();
-      Candidate p;
-      p.term = &t;
-      p.terms = s.cur;
-      p.terms.push_back(&t);
-      p.S.resize(n, k), p.St.resize(n, k);
-      p.S << c[a].S, c[b].S;
-      p.St << c[a].St, c[b].St;
-      p.lo.resize(q + k), p.hi.resize(q + k), p.scale.resize(q + k);
-      p.lo << ps.lo, Eigen::Map<const Vec>(t.lo.data(), k);
-      p.hi << ps.hi, Eigen::Map<const Vec>(t.hi.data(), k);
-      p.scale << ps.step.cwiseAbs(), Eigen::Map<const Vec>(t.step.data(), k).cwiseAbs();
-      p.fit.x.resize(q + k);
-      p.fit.x << s.x, Eigen::Map<const Vec>(t.neutral.data(), k);
-      p.fit.J.resize(n, q + k);
-      p.fit.J << ps.Jc, p.S;
-      const Vec d = bounded_ls(p.fit.J, s.r, p.fit.x, p.lo, p.hi);  // linearised joint fit
-      p.fit.x += d;
-      p.fit.r = s.r - p.fit.J * d;
-      p.fit.chi2 = p.fit.r.squaredNorm();
-      CandidateFit f;
-      f.effect = t.label;
-      f.parameters = t.names;
-      f.lower = t.lo, f.upper = t.hi, f.neutral = t.neutral;
-      ps.cands.push_back(std::move(p));
-      ps.table.push_back(std::move(f));
+      Term t = pair_term(*c[a].term, *c[b].term);
+      if (t.effect->applicable(current).empty()) {
+        order.emplace_back(a, b);
+      } else {
+        t = pair_term(*c[b].term, *c[a].term);
+        if (!t.effect->applicable(current).empty()) continue;
+        order.emplace_back(b, a);
+      }
+      storage.push_back(std::move(t));
     }
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    const auto [a, b] = order[i];
+    const Term& t = storage[i];
+    const int k = t.size();
+    Candidate p;
+    p.term = &t;
+    p.terms = s.cur;
+    p.terms.push_back(&t);
+    p.S.resize(n, k), p.St.resize(n, k);
+    p.S << c[a].S, c[b].S;
+    p.St << c[a].St, c[b].St;
+    p.lo.resize(q + k), p.hi.resize(q + k), p.scale.resize(q + k);
+    p.lo << ps.lo, Eigen::Map<const Vec>(t.lo.data(), k);
+    p.hi << ps.hi, Eigen::Map<const Vec>(t.hi.data(), k);
+    p.scale << ps.step.cwiseAbs(), Eigen::Map<const Vec>(t.step.data(), k).cwiseAbs();
+    p.fit.x.resize(q + k);
+    p.fit.x << s.x, Eigen::Map<const Vec>(t.neutral.data(), k);
+    p.fit.J.resize(n, q + k);
+    p.fit.J << ps.Jc, p.S;
+    const Vec d = bounded_ls(p.fit.J, s.r, p.fit.x, p.lo, p.hi);  // linearised joint fit
+    p.fit.x += d;
+    p.fit.r = s.r - p.fit.J * d;
+    p.fit.chi2 = p.fit.r.squaredNorm();
+    CandidateFit f;
+    f.effect = t.label;
+    f.parameters = t.names;
+    f.lower = t.lo, f.upper = t.hi, f.neutral = t.neutral;
+    ps.cands.push_back(std::move(p));
+    ps.table.push_back(std::move(f));
+  }
   return ps;
 }
 
