@@ -18,14 +18,6 @@ namespace {
 
 std::string f(double v, int prec = 3) { return fixed(v, prec); }
 std::string fs(double v, int prec = 2) { return fmt(v, prec); }
-std::string pval(double p) {
-  char b[48];
-  if (p < 1e-4)
-    std::snprintf(b, sizeof b, "%.1e", p);
-  else
-    std::snprintf(b, sizeof b, "%.4f", p);
-  return b;
-}
 
 std::string values_text(const std::vector<std::string>& names, const std::vector<double>& v) {
   std::string s;

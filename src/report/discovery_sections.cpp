@@ -47,7 +47,7 @@ void pairs_section(std::ostream& md, const Round& rd) {
     for (std::size_t i = 0; i < c.values.size() && i < c.parameters.size(); ++i)
       v += (v.empty() ? "" : ", ") + c.parameters[i] + " " + f(c.values[i], 4);
     md << "| " << k++ << " | " << c.effect << " | " << v << (c.on_bound ? " (bound)" : "") << " | "
-       << f(c.gain, 1) << " | " << f(c.lrt, 1) << " | " << f(c.p_holm, 4) << " | " << f(c.aicc, 1) << " | "
+       << f(c.gain, 1) << " | " << f(c.lrt, 1) << " | " << pval(c.p_holm) << " | " << f(c.aicc, 1) << " | "
        << (c.passes ? "yes" : "no") << " | "
        << (c.refined ? std::to_string(c.evaluations) + " evals" : "linearised") << " |\n";
   }

@@ -54,6 +54,13 @@ inline std::string fixed(double v, int prec) {
   return b;
 }
 
+/// A p-value for a table: four decimals, or scientific below 1e-4 (so a
+/// tiny p does not print as 0.0000).
+inline std::string pval(double p) {
+  char b[48];
+  std::snprintf(b, sizeof b, p < 1e-4 ? "%.1e" : "%.4f", p);
+  return b;
+}
 inline std::string angle_label(double a) { return std::to_string(int(std::lround(a))) + "°"; }
 inline bool same(double a, double b) { return std::abs(a - b) < 1e-9; }
 

@@ -198,6 +198,16 @@ TEST(HoldoutRule, ChecksTheNextCandidateWhenItRejectsTheWinner) {
   EXPECT_EQ(r.named[0].holdout_note.find("posterior_ligaments"), std::string::npos)
       << r.named[0].holdout_note;
   EXPECT_NE(r.rounds[0].holdout.find("posterior_ligaments: "), std::string::npos);  // the round lists both
+  // Its adjusted p is reported as in the full family, not in the family with
+  // the rejected winner set aside (which would halve it here).
+  double p_full = -1;
+  for (const auto& c : r.rounds[0].candidates)
+    if (c.effect == "shear_freedom") p_full = c.p_holm;
+  const auto at = r.rounds[0].decision.find("adjusted p ");
+  ASSERT_NE(at, std::string::npos) << r.rounds[0].decision;
+  // With the winner set aside it is the only candidate left: no runner-up (not "leads by 1e49").
+  EXPECT_NE(r.rounds[0].decision.find("no runner-up to lead"), std::string::npos) << r.rounds[0].decision;
+  EXPECT_GE(std::stod(r.rounds[0].decision.substr(at + 11)), p_full * (1 - 1e-3)) << r.rounds[0].decision;
   // Off: the round stops at the rejection, as before.
   o.next_after_holdout_rejection = false;
   const auto first_only = discover(base, pts, o);

@@ -137,8 +137,10 @@ void add_named(Evaluator& ev, State& s, Screen& sc, const NamingDecision& dec, i
     if (int(i) != dec.named) runner_up = std::min(runner_up, dec.aicc[i]);
   rd.named = ne.effect;
   rd.decision =
-      "named " + ne.effect + " (adjusted p " + fmt(dec.p_holm[dec.named], 4) + ", leads by ΔAICc " +
-      fmt(runner_up - dec.aicc[dec.named], 1) + ", bootstrap " + fmt(100 * ne.bootstrap_frequency, 0) + "%" +
+      "named " + ne.effect + " (adjusted p " + fmt_p(dec.p_holm[dec.named]) +
+      (runner_up < 1e300 ? ", leads by ΔAICc " + fmt(runner_up - dec.aicc[dec.named], 1)
+                         : ", no runner-up to lead") +
+      ", bootstrap " + fmt(100 * ne.bootstrap_frequency, 0) + "%" +
       (ne.bootstrap_frequency < o.bootstrap_min ? ", below the 60% check: treat as tentative" : "") + ")";
   if (o.log) o.log("  " + rd.decision);
   // Step 6: add, then the backward check.
@@ -164,7 +166,7 @@ void no_name(const Screen& sc, const NamingDecision& dec, const std::vector<int>
   if (dec.passing.empty()) {
     rd.decision =
         "nothing passes the Holm-corrected likelihood-ratio test (best: " + sc.cands[order[0]].term->label +
-        ", adjusted p " + fmt(dec.p_holm[order[0]], 3) + ")";
+        ", adjusted p " + fmt_p(dec.p_holm[order[0]]) + ")";
     R.stop_reason = "no candidate passes the naming test";
   } else {
     std::string s;
@@ -212,8 +214,11 @@ bool named_with_holdout(Evaluator& ev, const ModelSpec& base, const State& s, Sc
                         const std::vector<HoldoutFold>& folds, const DiscoveryOptions& o, Round& rd,
                         DiscoveryResult& R, std::optional<HoldoutSummary>& current) {
   std::vector<std::string> passed_full, rejected;
-  std::set<std::string> refitted;  // refined here (a refit that gains nothing stays "linearised")
+  std::map<std::string, double> p_full;  // the Holm-adjusted p of each candidate in the full family
+  std::set<std::string> refitted;        // refined here (a refit that gains nothing stays "linearised")
   for (int c : dec.passing) passed_full.push_back(sc.cands[c].term->label);
+  for (std::size_t c = 0; c < sc.cands.size() && c < dec.p_holm.size(); ++c)
+    p_full[sc.cands[c].term->label] = dec.p_holm[c];
   for (;;) {
     if (passes_holdout(base, s, sc.cands[dec.named], folds, o, rd, R, current)) return true;
     if (!o.next_after_holdout_rejection) return false;
@@ -241,6 +246,10 @@ bool named_with_holdout(Evaluator& ev, const ModelSpec& base, const State& s, Sc
       return false;
     }
     if (o.log) o.log("  next: " + rest.cands[d2.named].term->label);
+    // Its p is reported as adjusted in the full family (the larger family's
+    // adjustment, never the reduced one's smaller p).
+    double& pn = d2.p_holm[d2.named];
+    pn = std::max(pn, p_full[rest.cands[d2.named].term->label]);
     sc = std::move(rest);
     dec = d2;
   }

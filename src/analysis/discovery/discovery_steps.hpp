@@ -40,6 +40,8 @@ struct Screen {
 
 NamingRule naming_rule(const DiscoveryOptions& o);
 std::string fmt(double v, int prec = 3);
+/// A p-value: four decimals, or scientific below 1e-4 (not "0.0000").
+std::string fmt_p(double p);
 
 /// Step 1: fits the base's free parameters (no-op without any); fills
 /// R.recalibrated and R.recalibrated_values.

@@ -20,6 +20,13 @@ std::string fmt(double v, int prec) {
   return b;
 }
 
+std::string fmt_p(double p) {
+  if (!(p < 1e-4)) return fmt(p, 4);
+  char b[48];
+  std::snprintf(b, sizeof b, "%.1e", p);
+  return b;
+}
+
 void recalibrate(Evaluator& ev, State& s, const DiscoveryOptions& o, DiscoveryResult& R) {
   if (s.cur.empty()) return;
   if (o.log) o.log("step 1: recalibrating " + std::to_string(s.cur.size()) + " base parameter(s)");
