@@ -564,8 +564,9 @@ class ApCorShift final : public SimpleEffect {
   }
 };
 
-/// A theta law centred on `a` (rad) instead of its own rest: linear and
-/// bilinear laws move q0, a curve moves its table; null for any other law.
+/// A theta law centred `a` (rad) beyond its own rest: linear and bilinear
+/// laws move q0, a curve moves its table, a sum moves each of its parts; null
+/// for any other law.
 ForceLawPtr recentred(const ForceLawPtr& law, double a) {
   if (auto* l = dynamic_cast<const LinearLaw*>(law.get()))
     return std::make_shared<LinearLaw>(l->k, l->c, l->q0 + a);
@@ -573,6 +574,14 @@ ForceLawPtr recentred(const ForceLawPtr& law, double a) {
     return std::make_shared<BilinearLaw>(b->k_pos, b->k_neg, b->c, b->q0 + a);
   if (auto* c = dynamic_cast<const CurveLaw*>(law.get())) {
     return std::make_shared<CurveLaw>(c->q_table(), c->m_table(), c->c, c->scale, c->q0 + a);
+  }
+  if (auto* sum = dynamic_cast<const SumLaw*>(law.get())) {  // e.g. nonlinear_rotation's blend
+    std::vector<ForceLawPtr> parts;
+    for (const auto& part : sum->parts()) {
+      parts.push_back(recentred(part, a));
+      if (!parts.back()) return nullptr;
+    }
+    return std::make_shared<SumLaw>(parts);
   }
   return nullptr;
 }
@@ -596,7 +605,7 @@ class Lordosis final : public SimpleEffect {
     for (const JointSpec* j : js) {
       const DofSpec& d = j->dof(Dof::theta);
       if (d.mode != DofMode::spring || !d.law || !recentred(d.law, 0.0))
-        return "joint '" + j->name + "' has no linear, bilinear or curve theta law";
+        return "joint '" + j->name + "' has no linear, bilinear, curve or sum-of-those theta law";
     }
     return {};
   }
