@@ -79,15 +79,17 @@ if(TRACTION_WERROR)
 endif()
 
 # Provenance recorded in every output (src/report/provenance.cpp): the git
-# commit the build was configured from, when it is a checkout (read at
-# configure time: re-run cmake after a commit to refresh it).
-set(TRACTION_GIT_COMMIT "")
+# commit the binary was built from, when it is a checkout. The header is
+# regenerated at every build (cmake/GitCommit.cmake; rewritten only when the
+# commit or its dirty flag changes), so a build directory configured at an
+# older commit still reports the right one.
 find_package(Git QUIET)
-if(GIT_FOUND AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/.git")
-  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short=12 HEAD
-    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
-    OUTPUT_VARIABLE TRACTION_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-endif()
+set(TRACTION_GIT_COMMIT_HEADER ${CMAKE_BINARY_DIR}/generated/traction_git_commit.h)
+set(_git_commit_args -DGIT=${GIT_EXECUTABLE} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}
+  -DOUT=${TRACTION_GIT_COMMIT_HEADER} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/GitCommit.cmake)
+execute_process(COMMAND ${CMAKE_COMMAND} ${_git_commit_args})  # present before the first build
+add_custom_target(traction_git_commit COMMAND ${CMAKE_COMMAND} ${_git_commit_args}
+  BYPRODUCTS ${TRACTION_GIT_COMMIT_HEADER} COMMENT "" VERBATIM)
 
 include(cmake/TractionLayers.cmake)
 add_subdirectory(src)

@@ -8,9 +8,7 @@
 #ifndef TRACTION_VERSION_STRING
 #define TRACTION_VERSION_STRING "unknown"
 #endif
-#ifndef TRACTION_GIT_COMMIT
-#define TRACTION_GIT_COMMIT ""
-#endif
+#include "traction_git_commit.h"  // generated at build time (cmake/GitCommit.cmake)
 #ifndef TRACTION_BUILD_TYPE
 #define TRACTION_BUILD_TYPE ""
 #endif
