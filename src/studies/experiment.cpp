@@ -197,6 +197,27 @@ void experiment_rmse_figure(const ExperimentStudyOptions& o, const ExperimentRes
 
 // ---- report text ------------------------------------------------------------------
 
+/// The trials still moving at their end (a body faster than kRestSpeed over
+/// the last second): their changes are read in motion, not at a rest pose.
+/// Empty when every trial ends at rest.
+constexpr double kRestSpeed = 1e-3;  // m/s: compare-engines' rest test [chosen]
+std::string not_at_rest_md(const ExperimentResults& res) {
+  std::ostringstream md;
+  int n = 0;
+  for (const auto& c : res.cells) {
+    if (!(c.r.max_body_speed_end > kRestSpeed)) continue;
+    if (n++ == 0)
+      md << "\n**Not at rest at the end** (a body moves faster than " << fmt_u(kRestSpeed * kMmPerM, 0)
+         << " mm/s over the last second; these values are read in motion, docs/validation.md §7):\n\n"
+            "| model | device | angle | fastest body | speed mm/s | hip angle change ° |\n"
+            "|---|---|---|---|---|---|\n";
+    md << "| `" << c.model << "` | " << c.device << " | " << angle_label(c.angle_deg) << " | "
+       << c.r.fastest_body_end << " | " << fmt_u(c.r.max_body_speed_end * kMmPerM, 1) << " | "
+       << fmt(rad2deg(c.r.movement.trunk_lean), 1) << " |\n";
+  }
+  return md.str();
+}
+
 std::string experiment_rmse_md(const ExperimentStudyOptions& o, const ExperimentResults& res,
                                const MeasuredData& data) {
   std::ostringstream md;
@@ -225,6 +246,7 @@ std::string experiment_rmse_md(const ExperimentStudyOptions& o, const Experiment
       md << " " << (t.by_group.count(g) ? fmt_u(t.by_group.at(g) * kMmPerM) : "–") << " |";
     md << "\n";
   }
+  md << not_at_rest_md(res);
   return md.str();
 }
 
