@@ -7,8 +7,12 @@
 //   traction_discovery_grid [--reps N] [--null-reps N] [--lambdas 20,40] [--noise-mm SD]
 //        [--protocol quick|ch45] [--angles 10,20,30,40] [--effects a,b,...]
 //        [--engine bullet|ode] [--jobs 2] [--bootstrap 200] [--signature-lambda 10]
-//        [--ceiling-draws 20000] [--forces 148] [--out DIR] [--sizes-only]
+//        [--ceiling-draws 20000] [--forces 148] [--out DIR] [--sizes-only] [--pairs]
 //        [--curve EFFECT]   (lambda and direction along one effect's range, then exit)
+//        [--help]
+//
+// --pairs: the workflow's pair step on (DiscoveryOptions::pairs, `discover
+// --pairs`), to measure what it does to the recovery and false-positive rates.
 //
 // Defaults: base model1-ch5, Bullet, the "quick" protocol, the full angle grid
 // 10/20/30/40 x both devices (80 segment values, as the real data), noise
@@ -90,7 +94,7 @@ int main(int argc, char** argv) {
 #endif
   int reps = 10, null_reps = -1, jobs = 2, bootstrap = 200, ceiling_draws = 20000;  // null_reps < 0: as reps
   double noise = 0.1, signature_lambda = DiscoveryOptions{}.signature_lambda;
-  bool sizes_only = false;
+  bool sizes_only = false, pairs = false;
   std::string curve;  // --curve EFFECT: print lambda and directions along the effect's range, then exit
   std::string protocol = "quick", out = "results/discovery_grid", base_name = "model1-ch5", engine = "bullet";
   std::vector<double> lambdas{20, 40}, angles{10, 20, 30, 40}, forces{PredictOptions{}.force};
@@ -102,6 +106,19 @@ int main(int argc, char** argv) {
     if (a == "--sizes-only") {
       sizes_only = true;
       continue;
+    }
+    if (a == "--pairs") {
+      pairs = true;
+      continue;
+    }
+    if (a == "--help" || a == "-h") {
+      std::printf(
+          "traction_discovery_grid [--reps N] [--null-reps N] [--lambdas 20,40] [--noise-mm SD]\n"
+          "  [--protocol quick|ch45] [--angles 10,20,30,40] [--effects a,b,...] [--engine bullet|ode]\n"
+          "  [--jobs 2] [--bootstrap 200] [--signature-lambda 10] [--ceiling-draws 20000] [--forces 148]\n"
+          "  [--out DIR] [--sizes-only] [--pairs] [--curve EFFECT]\n"
+          "The hidden-effect benchmark of the discrepancy workflow (docs/discovery.md).\n");
+      return 0;
     }
     if (i + 1 >= argc) {
       std::fprintf(stderr, "option %s needs a value\n", a.c_str());
@@ -258,6 +275,7 @@ int main(int argc, char** argv) {
   dopt.profile_evaluations =
       0;  // the interval is not scored here (Wald interval instead): 4 simulations saved per name
   dopt.max_effects = 2;
+  dopt.pairs = pairs;
   dopt.cache = std::make_shared<EvaluationCache>();
   if (forces.size() > 1) {  // the workflow simulates the stacked grid too (counted through r.evaluations)
     dopt.predictor = [&](const ModelSpec& s, const std::vector<FitPoint>&) { return stacked(s); };
