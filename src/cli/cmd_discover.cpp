@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <stdexcept>
 
 #include "cli/discovery_options.hpp"
@@ -55,8 +56,21 @@ double write_model(const DiscoveryResult& r, const ModelSpec& base, const Discov
   report::write_file_atomic(o.write_model, report::discovery_model_xml(r, base, mi));
   const ModelSpec back = load_model_spec(o.write_model);
   const auto diffs = model_differences(r.final_spec, back);
-  const std::vector<double> y = predict(back, r.points, d.predict);
+  std::map<std::string, TrialResult> trials;
+  const std::vector<double> y = predict(back, r.points, d.predict, &trials);
   const double e = rmse(r.points, y).overall;
+  // A trial still moving at its end is read in motion (as the experiment
+  // study's report lists): say so, the fit used those values as they are.
+  std::string moving;
+  for (const auto& [key, t] : trials)
+    if (t.max_body_speed_end > 1e-3)
+      moving += (moving.empty() ? "" : ", ") + key + " (" + t.fastest_body_end + " at " +
+                std::to_string(t.max_body_speed_end * 1e3).substr(0, 5) + " mm/s)";
+  if (!moving.empty())
+    std::fprintf(stderr,
+                 "warning: the written model %s is not at rest at the end of %s: those values are read in "
+                 "motion\n",
+                 o.write_model.c_str(), moving.c_str());
   if (!diffs.empty() || std::abs(e - r.rmse_after.overall) > 1e-9) {
     std::string m = "the written model " + o.write_model + " does not reproduce the fit: RMSE " +
                     std::to_string(e * 1e3) + " mm against " + std::to_string(r.rmse_after.overall * 1e3) +
