@@ -4,6 +4,8 @@
 // header), and lordosis acts on the sum law that nonlinear_rotation makes.
 #include <gtest/gtest.h>
 
+#include <numbers>
+
 #include "../../src/analysis/discovery/discovery_steps.hpp"
 #include "traction/analysis/effects.hpp"
 #include "traction/parse/model_io.hpp"
@@ -73,7 +75,7 @@ TEST(PairTerm, LordosisRecentresTheSumThatNonlinearRotationMakes) {
   ASSERT_TRUE(j && j->dof(Dof::theta).law);
   const auto& law = *j->dof(Dof::theta).law;
   EXPECT_EQ(law.kind(), "sum");
-  const double q0 = 3.0 * M_PI / 180.0;
+  const double q0 = 3.0 * std::numbers::pi / 180.0;
   EXPECT_NEAR(law.evaluate(q0, 0.0).force, 0.0, 1e-12);
   EXPECT_LT(law.evaluate(q0 + 0.01, 0.0).force, 0.0);  // restoring on either side
   EXPECT_GT(law.evaluate(q0 - 0.01, 0.0).force, 0.0);
