@@ -158,8 +158,8 @@ class ImplicitStep {
     return row_(q);
   }
   void clear_row();
-  /// A += w row_ row_^T (on the marked DOFs).
-  void add_outer(Eigen::MatrixXd& A, double w) const;
+  /// A += w row_ row_^T (on the marked DOFs; sorts them).
+  void add_outer(Eigen::MatrixXd& A, double w);
   std::vector<char> row_mark_;
   std::vector<int> row_nz_;
 };

@@ -242,14 +242,21 @@ void ImplicitStep::clear_row() {
   row_nz_.clear();
 }
 
-void ImplicitStep::add_outer(Eigen::MatrixXd& A, double w) const {
+void ImplicitStep::add_outer(Eigen::MatrixXd& A, double w) {
   // A += w row row^T on its lower triangle (M, K and C are symmetric; the
   // solve reads the lower triangle only), over the entries row_ touches: the
-  // other entries would add exact zeros.
-  for (int j : row_nz_) {
+  // other entries would add exact zeros. With the touched DOFs in ascending
+  // order the lower triangle is i from j on: each entry gets the same single
+  // addition as over every (i, j) pair with i >= j, in half the iterations.
+  if (!std::is_sorted(row_nz_.begin(), row_nz_.end())) std::sort(row_nz_.begin(), row_nz_.end());
+  const std::size_t n = row_nz_.size();
+  for (std::size_t a = 0; a < n; ++a) {
+    const int j = row_nz_[a];
     const double wj = w * row_(j);
-    for (int i : row_nz_)
-      if (i >= j) A(i, j) += row_(i) * wj;
+    for (std::size_t b = a; b < n; ++b) {
+      const int i = row_nz_[b];
+      A(i, j) += row_(i) * wj;
+    }
   }
 }
 
