@@ -12,5 +12,5 @@ command -v git >/dev/null && git -C "$SRC" rev-parse --git-dir >/dev/null 2>&1 |
 want=$(git -C "$SRC" rev-parse --short=12 HEAD)
 out=$("$EXE" --version) || { echo "FAIL: traction --version failed: $out" >&2; exit 1; }
 got=$(sed -n 's/^git commit: //p' <<<"$out")
-[ "${got%-dirty}" = "$want" ] || { echo "FAIL: traction --version names commit '$got', the checkout is at $want" >&2; exit 1; }
+[ "${got%-dirty}" = "$want" ] || { echo "FAIL: traction --version names commit '$got', the checkout is at $want (a binary built before the last commit: rebuild)" >&2; exit 1; }
 echo "ok: $got"
