@@ -23,7 +23,7 @@ struct CompareOptions {
   std::vector<std::string> models{"model1", "model2"}, devices{"sitting", "inclined"}, engines;
   std::vector<double> angles{10, 20, 30, 40}, forces{148};
   std::string protocol = "ch45", start_at_rest = "frictionless";
-  double abs_um = 5, rel = 0.01, rest_mm_s = 1.0;
+  double abs_um = 5, rel = 0.01, rest_mm_s = kEndRestSpeed * 1e3;
   bool json = false;
   double accuracy = 0.0;  ///< error-controlled engines (simbody); 0 = the engine's default
   /// Convergence mode: each other engine at 1/steps_per_s against this engine at ref_accuracy.

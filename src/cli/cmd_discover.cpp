@@ -62,10 +62,12 @@ double write_model(const DiscoveryResult& r, const ModelSpec& base, const Discov
   // A trial still moving at its end is read in motion (as the experiment
   // study's report lists): say so, the fit used those values as they are.
   std::string moving;
-  for (const auto& [key, t] : trials)
-    if (t.max_body_speed_end > 1e-3)
-      moving += (moving.empty() ? "" : ", ") + key + " (" + t.fastest_body_end + " at " +
-                std::to_string(t.max_body_speed_end * 1e3).substr(0, 5) + " mm/s)";
+  for (const auto& [key, t] : trials) {
+    if (ended_at_rest(t)) continue;
+    char speed[32];
+    std::snprintf(speed, sizeof speed, "%.1f", t.max_body_speed_end * 1e3);
+    moving += (moving.empty() ? "" : ", ") + key + " (" + t.fastest_body_end + " at " + speed + " mm/s)";
+  }
   if (!moving.empty())
     std::fprintf(stderr,
                  "warning: the written model %s is not at rest at the end of %s: those values are read in "

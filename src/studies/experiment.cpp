@@ -197,17 +197,16 @@ void experiment_rmse_figure(const ExperimentStudyOptions& o, const ExperimentRes
 
 // ---- report text ------------------------------------------------------------------
 
-/// The trials still moving at their end (a body faster than kRestSpeed over
-/// the last second): their changes are read in motion, not at a rest pose.
-/// Empty when every trial ends at rest.
-constexpr double kRestSpeed = 1e-3;  // m/s: compare-engines' rest test [chosen]
+/// The trials still moving at their end (not ended_at_rest: a body faster
+/// than kEndRestSpeed over the last second): their changes are read in
+/// motion, not at a rest pose. Empty when every trial ends at rest.
 std::string not_at_rest_md(const ExperimentResults& res) {
   std::ostringstream md;
   int n = 0;
   for (const auto& c : res.cells) {
-    if (!(c.r.max_body_speed_end > kRestSpeed)) continue;
+    if (ended_at_rest(c.r)) continue;
     if (n++ == 0)
-      md << "\n**Not at rest at the end** (a body moves faster than " << fmt_u(kRestSpeed * kMmPerM, 0)
+      md << "\n**Not at rest at the end** (a body moves faster than " << fmt_u(kEndRestSpeed * kMmPerM, 0)
          << " mm/s over the last second; these values are read in motion, docs/validation.md §7):\n\n"
             "| model | device | angle | fastest body | speed mm/s | hip angle change ° |\n"
             "|---|---|---|---|---|---|\n";

@@ -12,7 +12,7 @@ struct AgreementTolerance {
   double abs_m = 5e-6;  ///< 5 µm ...
   double rel = 0.01;    ///< ... or 1% of the magnitude, whichever is larger
   double rest_speed =
-      1e-3;  ///< a trial is at rest if no body moved faster than this over its last second, m/s
+      kEndRestSpeed;  ///< a trial is at rest if no body moved faster than this over its last second, m/s
 };
 
 struct EngineRun {

@@ -142,6 +142,15 @@ struct TrialResult {
   std::vector<std::string> warnings;
 };
 
+/// A trial ended at rest when no body moved faster than this over its last
+/// second, m/s (1 mm/s) [chosen]: the rest test of compare-engines, of the
+/// experiment study's report and of `discover --write-model`'s check.
+inline constexpr double kEndRestSpeed = 1e-3;
+/// Whether the trial ended at rest (no body faster than `speed` over its last second).
+inline bool ended_at_rest(const TrialResult& r, double speed = kEndRestSpeed) {
+  return r.max_body_speed_end <= speed;
+}
+
 /// Thrown when the state becomes non-finite or a body leaves the box around the chair.
 class DivergenceError : public std::runtime_error {
  public:
