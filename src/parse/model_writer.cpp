@@ -10,6 +10,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "traction/parse/xml_escape.hpp"
+
 namespace traction {
 namespace {
 
@@ -21,22 +23,7 @@ std::string g17(double v) {
 std::string q(double v, const char* unit) { return g17(v) + (unit[0] ? std::string(" ") + unit : ""); }
 std::string pt(const Vec2& p) { return g17(p[0]) + " " + g17(p[1]) + " m"; }
 
-std::string escape(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '&')
-      o += "&amp;";
-    else if (c == '<')
-      o += "&lt;";
-    else if (c == '>')
-      o += "&gt;";
-    else if (c == '"')
-      o += "&quot;";
-    else
-      o += c;
-  }
-  return o;
-}
+std::string escape(const std::string& s) { return xml_escape(s); }
 
 struct Units {
   const char *k, *c, *q;

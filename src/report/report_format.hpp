@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <string>
 #include "traction/model/units.hpp"
+#include "traction/parse/xml_escape.hpp"
 
 #include "traction/mechanics/sensors.hpp"
 
@@ -24,20 +25,7 @@ inline std::string fmt(double v, int prec = 2) {
 }
 
 /// Text for SVG/XML character data: <, > and & escaped.
-inline std::string svg_text(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    if (c == '<')
-      o += "&lt;";
-    else if (c == '>')
-      o += "&gt;";
-    else if (c == '&')
-      o += "&amp;";
-    else
-      o += c;
-  }
-  return o;
-}
+inline std::string svg_text(const std::string& s) { return xml_escape(s, false); }
 
 /// Shortest form: "0.3", "148".
 inline std::string plain(double v) {
