@@ -5,8 +5,14 @@
      - halter chin_fraction 0 [chosen start, fitted in model3]: an occiput-dominant split halter; the resultant
        lies behind the spine line and gives the flexing couple the radiographs show at 10-20 deg (issue 13,
        finding 1). The share is a fraction, [0, 1].
-     - hip flexion range 5 deg (was 20 deg) [chosen]: the sitting trunk leans 6.5-8 deg instead of 22-24 deg;
-       the seed's hip stiffness 10 Nm/rad is kept (seed §4.5.1, §5.4.1; issue 13 finding 4).
+     - tone "trunk_tone" 5 Nm/deg [chosen, inside the effect trunk_tone's 0-10]: the trunk muscles' postural tone
+       holding the seated trunk against forward lean, across the hip (trunk to lower body), one-sided
+       (resists="flexion": the backrest takes a backward lean), damping 0.2 s x k, beside the seed's passive
+       10 Nm/rad hip and its 20 deg range. Trunk stiffness at 20-40% of maximal effort is about 20-50 Nm/deg
+       (Gardner-Morse & Stokes 2001, J Biomech 34:457); the seed says the sitting subject spends effort to keep
+       balance (seed §5.4.1). The sitting trunk then leans 0.6-9 deg, growing with the angle, instead of falling
+       onto the 20 deg stop (22-24 deg; issue 13 finding 4). Until 2026-12-21 a hand-set 5 deg hip range stood in
+       for it (docs/chosen-values.md).
      - muscle "follower": neck-muscle co-contraction that follows the pull, a follower line through every
        intervertebral centre of rotation (C0 at C0-C1 ... C7 at C7-T1), tension = gain x halter pull
        (Patwardhan et al. 2000, Spine 25:1548: 0-250 N follower loads on cervical specimens). The seed assumed
@@ -16,7 +22,7 @@
        one-sided (resists="extension"): the neck flexors' tone or a head support holds a reclined head, and
        neither resists the pull's flexion; damping 0.2 s x k. -->
 <traction version="1" name="model3-elements">
-  <description>Model 2 with the physiology of issue 13 (occiput-dominant halter, 5 deg hip range, co-contraction follower line, one-sided head postural tone) at start values; see models/model3.xml for the fitted values.</description>
+  <description>Model 2 with the physiology of issue 13 (occiput-dominant halter, co-contraction follower line, one-sided head and trunk postural tones) at start values; see models/model3.xml for the fitted values.</description>
   <extends model="model2"/>
   <halter body="C0" mode="split" chin_fraction="0" chin="-0.050 1.200 m" occiput="-0.220 1.280 m" apex="-0.140 1.550 m"/>
   <muscle name="follower" preload="0 N" gain="0.5">
@@ -30,6 +36,6 @@
     <via body="C7" at="-0.185 1.1400 m"/>
   </muscle>
   <tone name="head_tone" body="C0" reference="trunk" stiffness="1 Nm/deg" damping="0.2 Nm.s/deg" resists="extension"/>
-  <set name="hip.theta.rom_min" value="-5 deg"/>
+  <tone name="trunk_tone" body="trunk" reference="lower_body" stiffness="5 Nm/deg" damping="1 Nm.s/deg" resists="flexion"/>
   <scale group="rotational" factor="0.140941"/>
 </traction>

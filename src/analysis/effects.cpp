@@ -551,6 +551,53 @@ class HipRange final : public SimpleEffect {
   }
 };
 
+constexpr const char* kTrunkTone = "trunk_tone";
+
+/// The hip joint (group "hip"), or null.
+const JointSpec* hip_joint(const ModelSpec& s) {
+  for (const auto& j : s.joints)
+    if (j.group == "hip") return &j;
+  return nullptr;
+}
+
+class TrunkTone final : public SimpleEffect {
+ public:
+  TrunkTone()
+      : SimpleEffect(
+            "trunk_tone",
+            "postural tone of the trunk muscles holding the seated trunk against forward lean: a one-sided "
+            "rotational spring-damper across the hip (trunk to lower body) of stiffness k (damping 0.2 s x "
+            "k) that resists flexion past the reference pose only, in addition to the seed's passive 10 "
+            "Nm/rad hip; the backrest still takes any backward lean",
+            "Gardner-Morse & Stokes 2001, J Biomech 34:457-463 (trunk driving-point stiffness 14.5-19.8 "
+            "N/mm at 20-40% of maximal extension effort, pelvis fixed; about 1-3 kNm/rad, 20-50 Nm/deg, "
+            "at a 0.3-0.4 m lever); seed §5.4.1 (the sitting subject spends effort to keep balance, the "
+            "hip stiffness depends on muscle resistance); bound [chosen] 0-10 Nm/deg (up to about a third "
+            "of the 20%-effort figure: a relaxed patient)",
+            {{"stiffness", "Nm/deg", "trunk-lower body postural stiffness against forward lean", 0.0, 10.0,
+              0.0, 0.5}}) {}
+  std::string applicable(const ModelSpec& s) const override {
+    return hip_joint(s) ? std::string{} : std::string("the model has no hip joint");
+  }
+  void apply(ModelSpec& s, const std::vector<double>& v) const override {
+    const double k = v[0] / kDeg;  // Nm/rad
+    if (ToneSpec* t = s.find_tone(kTrunkTone)) {
+      t->stiffness += k;
+      t->damping += 0.2 * k;
+      return;
+    }
+    const JointSpec* hip = hip_joint(s);
+    ToneSpec t;
+    t.name = kTrunkTone;
+    t.body = hip->child;
+    t.reference = hip->parent;
+    t.stiffness = k;
+    t.damping = 0.2 * k;
+    t.resists = ToneSide::flexion;
+    s.tones.push_back(t);
+  }
+};
+
 class ApCorShift final : public SimpleEffect {
  public:
   ApCorShift()
@@ -702,6 +749,7 @@ std::vector<EffectPtr> physiology_effects() {
       std::make_shared<OcciputPosition>(),
       std::make_shared<LigamentSlack>(),
       std::make_shared<HipRange>(),
+      std::make_shared<TrunkTone>(),
       std::make_shared<ApCorShift>(),
       std::make_shared<Lordosis>(),
       std::make_shared<LordosisShape>(),

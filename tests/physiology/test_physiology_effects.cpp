@@ -1,6 +1,7 @@
 // Hidden-effect tests of the physiology candidates (follower
 // preload, co-contraction, head support, halter pre-tension, occiput position,
-// ligament slack, hip range, anterior-posterior COR shift, rotational scale)
+// ligament slack, hip range, trunk tone, anterior-posterior COR shift,
+// rotational scale, lordosis and its shape)
 // on the ODE engine: zero-noise synthetic data from `model2-calibrated` with one
 // hidden effect (the quick protocol, 10° and 40°, both devices), then the
 // workflow, restricted to the hidden effect and two physically close rivals,
@@ -16,7 +17,9 @@
 #include "fixtures/quick_discovery.hpp"
 #include "traction/analysis/discrepancy.hpp"
 #include "traction/analysis/effects.hpp"
+#include "traction/parse/model_io.hpp"
 #include "traction/sim/backend.hpp"
+#include "traction/sim/trial.hpp"
 
 using namespace traction;
 
@@ -44,13 +47,14 @@ std::shared_ptr<EvaluationCache> shared_cache() {
   return c;
 }
 
-std::vector<FitPoint> synth(const std::string& effect, const std::vector<double>& values) {
+std::vector<FitPoint> synth(const std::string& effect, const std::vector<double>& values,
+                            const std::vector<double>& angles_deg = {10, 40}) {
   SynthOptions o;
   o.model = kBase;
   if (!effect.empty()) o.effects = {{effect, values}};
   o.noise_mm = 0.0;
   o.seed = 1;
-  o.angles_deg = {10, 40};
+  o.angles_deg = angles_deg;
   o.predict = quick();
   return fit_points(synthesize(o));
 }
@@ -60,6 +64,7 @@ struct Hidden {
   std::vector<double> values;
   double tolerance;  ///< on the first value
   std::vector<std::string> rivals;
+  std::vector<double> angles_deg = {10, 40};  ///< of the synthetic data
 };
 
 }  // namespace
@@ -68,9 +73,9 @@ struct Hidden {
   if (!have_ode()) GTEST_SKIP() << "ODE backend not built"
 
 TEST(PhysiologyEffects, ShippedWithBoundsSourcesAndUnits) {
-  for (const char* n :
-       {"follower_preload", "co_contraction", "head_support", "halter_pretension", "occiput_position",
-        "ligament_slack", "hip_range", "ap_cor_shift", "rotational_scale", "lordosis", "lordosis_shape"}) {
+  for (const char* n : {"follower_preload", "co_contraction", "head_support", "halter_pretension",
+                        "occiput_position", "ligament_slack", "hip_range", "trunk_tone", "ap_cor_shift",
+                        "rotational_scale", "lordosis", "lordosis_shape"}) {
     const EffectPtr e = effect_registry().find(n);
     ASSERT_TRUE(e) << n;
     EXPECT_FALSE(e->source().empty()) << n;
@@ -150,9 +155,9 @@ TEST(PhysiologyEffects, NeutralIsTheBaseBitForBit) {
   REQUIRE_ODE();
   const auto pts = synth("", {});
   const auto y0 = predict(base(), pts, quick());
-  for (const char* name :
-       {"follower_preload", "co_contraction", "head_support", "halter_pretension", "occiput_position",
-        "ligament_slack", "hip_range", "ap_cor_shift", "rotational_scale", "lordosis", "lordosis_shape"}) {
+  for (const char* name : {"follower_preload", "co_contraction", "head_support", "halter_pretension",
+                           "occiput_position", "ligament_slack", "hip_range", "trunk_tone", "ap_cor_shift",
+                           "rotational_scale", "lordosis", "lordosis_shape"}) {
     const EffectPtr e = effect_registry().get(name);
     ModelSpec s = base();
     apply_effect(s, *e, neutral_values(*e));
@@ -195,13 +200,68 @@ TEST(PhysiologyEffects, LordosisShapeTiltsTheRestAnglesDownTheNeckAroundZero) {
   }
 }
 
+TEST(PhysiologyEffects, TrunkToneIsAOneSidedSpringAcrossTheHip) {
+  // One tone across the hip joint (its child, the trunk, held to its parent,
+  // the lower body) that resists flexion (forward lean) only, k in Nm/rad
+  // from Nm/deg, damping 0.2 s x k; applied twice it adds up; the seed's hip
+  // law is unchanged.
+  ModelSpec b = load_model_spec("model2");
+  ModelSpec s = b;
+  const EffectPtr e = effect_registry().get("trunk_tone");
+  apply_effect(s, *e, {2.0});
+  ASSERT_EQ(s.tones.size(), b.tones.size() + 1);
+  const ToneSpec& t = s.tones.back();
+  EXPECT_EQ(t.name, "trunk_tone");
+  EXPECT_EQ(t.body, "trunk");
+  EXPECT_EQ(t.reference, "lower_body");
+  EXPECT_EQ(t.resists, ToneSide::flexion);
+  EXPECT_NEAR(t.stiffness, 2.0 / deg2rad(1.0), 1e-12);
+  EXPECT_NEAR(t.damping, 0.2 * t.stiffness, 1e-12);
+  EXPECT_EQ(t.rest, 0.0);
+  apply_effect(s, *e, {1.0});
+  EXPECT_EQ(s.tones.size(), b.tones.size() + 1);
+  EXPECT_NEAR(s.tones.back().stiffness, 3.0 / deg2rad(1.0), 1e-12);
+  const JointSpec* hip0 = b.find_joint("hip");
+  const JointSpec* hip1 = s.find_joint("hip");
+  ASSERT_TRUE(hip0 && hip1);
+  EXPECT_EQ(hip0->dof(Dof::theta).law, hip1->dof(Dof::theta).law);
+  EXPECT_NO_THROW(Model::compile(s));
+}
+
+TEST(PhysiologyEffects, TrunkToneKeepsTheSittingTrunkOffItsHipStop) {
+  // model2-calibrated sitting at 40 deg, 148 N: without tone the trunk is
+  // pulled onto the hip's 20 deg flexion stop (lean 23.8 deg, ODE); 5 Nm/deg
+  // of tone holds it to about 9 deg, and the inclined trunk (on its backrest)
+  // is hardly moved by it.
+  REQUIRE_ODE();
+  const auto lean_deg = [](const ModelSpec& m, const char* device) {
+    TrialSpec t;
+    t.model = Model::compile(m);
+    t.device = load_device(device);
+    t.angle = deg2rad(40);
+    t.force = 148;
+    t.protocol = quick().protocol;
+    t.engine = "ode";
+    t.series_stride = 0;
+    return rad2deg(run_trial(t).movement.trunk_lean);
+  };
+  ModelSpec s = base();
+  const double sit0 = lean_deg(s, "sitting"), inc0 = lean_deg(s, "inclined");
+  apply_effect(s, *effect_registry().get("trunk_tone"), {5.0});
+  const double sit1 = lean_deg(s, "sitting"), inc1 = lean_deg(s, "inclined");
+  EXPECT_LT(sit0, -19.0);
+  EXPECT_GT(sit1, -12.0);
+  EXPECT_LT(sit1, 0.0);
+  EXPECT_NEAR(inc1, inc0, 0.5);
+}
+
 namespace {
 // Zero-noise synthetic data from model2-calibrated with the effect hidden at
 // `values`, screened against the effect and two physically close rivals: the
 // effect must be named, its first value recovered within the tolerance, and
 // the RMSE at least halved.
 void named_and_recovered(const Hidden& h) {
-  const auto pts = synth(h.effect, h.values);
+  const auto pts = synth(h.effect, h.values, h.angles_deg);
   DiscoveryOptions o;
   o.predict = quick();
   o.noise_mm = 0.01;
@@ -251,6 +311,7 @@ INSTANTIATE_TEST_SUITE_P(
                           "rotational_scale", {1.6}, 0.25, {"disc_stiffness_scale", "compression_stiffness"}},
                       Hidden{"lordosis", {3.0}, 0.75, {"rotational_scale", "ap_cor_shift"}},
                       Hidden{"lordosis_shape", {2.0}, 0.5, {"lordosis", "rotational_scale"}},
+                      Hidden{"trunk_tone", {5.0}, 1.25, {"hip_range", "hip_stiffness"}, {10, 20, 30, 40}},
                       Hidden{"follower_preload", {120.0}, 25.0, {"co_contraction", "compression_stiffness"}},
                       Hidden{"head_support", {1.0}, 0.3, {"halter_pretension", "rotational_scale"}}),
     effect_name);
