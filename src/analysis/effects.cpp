@@ -705,6 +705,89 @@ class LordosisShape final : public SimpleEffect {
     for (std::size_t i = 0; i < js.size(); ++i) add_rest_angle(*js[i], v[0] * kDeg * (1.0 - 2.0 * i / n));
   }
 };
+
+/// A theta law with a lax neutral zone of `w` (rad) each side of its rest: a
+/// curve's table angles q are moved away from the rest by w (1 - q/q_end)
+/// (q_end the table's end on that side), so the moment the curve had at q is
+/// reached w later near the rest and at the same angle at the ends; the range
+/// of motion is unchanged. A sum stretches its curve parts. Null for a law
+/// without a curve, or when w is not below both table ends.
+ForceLawPtr with_neutral_zone(const ForceLawPtr& law, double w) {
+  if (auto* c = dynamic_cast<const CurveLaw*>(law.get())) {
+    const auto& q = c->q_table();
+    const double lo = q.front(), hi = q.back();
+    if (!(lo < 0.0 && hi > 0.0) || w >= hi || w >= -lo) return nullptr;
+    std::vector<double> moved(q.size());
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      const double x = q[i];
+      moved[i] = x > 0.0 ? x + w * (1.0 - x / hi) : x < 0.0 ? x - w * (1.0 - x / lo) : 0.0;
+    }
+    return std::make_shared<CurveLaw>(moved, c->m_table(), c->c, c->scale, c->q0);
+  }
+  if (auto* sum = dynamic_cast<const SumLaw*>(law.get())) {
+    std::vector<ForceLawPtr> parts;
+    bool curve = false;
+    for (const auto& part : sum->parts()) {
+      if (ForceLawPtr p = with_neutral_zone(part, w)) {
+        parts.push_back(p);
+        curve = true;
+      } else if (dynamic_cast<const CurveLaw*>(part.get()) || dynamic_cast<const SumLaw*>(part.get())) {
+        return nullptr;
+      } else {
+        parts.push_back(part);
+      }
+    }
+    return curve ? std::make_shared<SumLaw>(parts) : nullptr;
+  }
+  return nullptr;
+}
+
+constexpr double kMaxNeutralZoneDeg = 3.0;
+
+class NeutralZone final : public SimpleEffect {
+ public:
+  NeutralZone()
+      : SimpleEffect(
+            "neutral_zone",
+            "a lax neutral zone about each C2-C7 disc joint's rest angle, its width graded linearly from the "
+            "top disc (upper) to the bottom one (lower): the flexion/extension curve's angles are moved away "
+            "from the rest by w (1 - q/q_end), so near the rest the same moment needs w more rotation and "
+            "at the curve's ends none; the range of motion is unchanged",
+            "Panjabi 1992, J Spinal Disord 5:383-389 (the neutral zone: the lax part of a segment's "
+            "load-displacement curve about neutral); Anderst, Donaldson, Lee & Kang 2013, Spine 38:E533-E539 "
+            "(in vivo, C2-C3 to C4-C5 contribute most to flexion-extension in its mid-range, C5-C6 and C6-C7 "
+            "near its ends: the lax region differs down the neck); bound [chosen] 0-3 deg each side, under "
+            "half of the shortest curve end of the shipped models (6.7 deg)",
+            {{"upper", "deg", "neutral-zone width of the top C2-C7 disc joint, each side", 0.0,
+              kMaxNeutralZoneDeg, 0.0, 0.5},
+             {"lower", "deg", "neutral-zone width of the bottom C2-C7 disc joint, each side", 0.0,
+              kMaxNeutralZoneDeg, 0.0, 0.5}}) {}
+  std::string applicable(const ModelSpec& s) const override {
+    const auto js = disc_joints(s);
+    if (js.size() < 2) return "the model has fewer than two disc joints with sensors";
+    for (const JointSpec* j : js) {
+      const DofSpec& d = j->dof(Dof::theta);
+      if (d.mode != DofMode::spring || !d.law || !with_neutral_zone(d.law, kMaxNeutralZoneDeg * kDeg))
+        return "joint '" + j->name + "' has no theta curve reaching beyond " +
+               std::to_string(static_cast<int>(kMaxNeutralZoneDeg)) + " deg each side";
+    }
+    return {};
+  }
+  void apply(ModelSpec& s, const std::vector<double>& v) const override {
+    std::vector<JointSpec*> js = disc_joints(s);
+    if (js.size() < 2) return;  // not applicable()
+    std::stable_sort(js.begin(), js.end(), [](const JointSpec* a, const JointSpec* b) {
+      return a->anchor_ref[1] > b->anchor_ref[1];
+    });
+    const double n = static_cast<double>(js.size() - 1);
+    for (std::size_t i = 0; i < js.size(); ++i) {
+      const double w = (v[0] + (v[1] - v[0]) * static_cast<double>(i) / n) * kDeg;
+      if (w == 0.0) continue;  // neutral: the base's law, bit for bit
+      DofSpec& d = js[i]->dof(Dof::theta);
+      d.law = with_neutral_zone(d.law, w);
+    }
+  }
+};
 }  // namespace
 
 std::vector<EffectPtr> builtin_effects() {
@@ -753,6 +836,7 @@ std::vector<EffectPtr> physiology_effects() {
       std::make_shared<ApCorShift>(),
       std::make_shared<Lordosis>(),
       std::make_shared<LordosisShape>(),
+      std::make_shared<NeutralZone>(),
   };
 }
 

@@ -1,7 +1,7 @@
 // Hidden-effect tests of the physiology candidates (follower
 // preload, co-contraction, head support, halter pre-tension, occiput position,
 // ligament slack, hip range, trunk tone, anterior-posterior COR shift,
-// rotational scale, lordosis and its shape)
+// rotational scale, lordosis and its shape, neutral zone)
 // on the ODE engine: zero-noise synthetic data from `model2-calibrated` with one
 // hidden effect (the quick protocol, 10° and 40°, both devices), then the
 // workflow, restricted to the hidden effect and two physically close rivals,
@@ -75,7 +75,7 @@ struct Hidden {
 TEST(PhysiologyEffects, ShippedWithBoundsSourcesAndUnits) {
   for (const char* n : {"follower_preload", "co_contraction", "head_support", "halter_pretension",
                         "occiput_position", "ligament_slack", "hip_range", "trunk_tone", "ap_cor_shift",
-                        "rotational_scale", "lordosis", "lordosis_shape"}) {
+                        "rotational_scale", "lordosis", "lordosis_shape", "neutral_zone"}) {
     const EffectPtr e = effect_registry().find(n);
     ASSERT_TRUE(e) << n;
     EXPECT_FALSE(e->source().empty()) << n;
@@ -157,7 +157,7 @@ TEST(PhysiologyEffects, NeutralIsTheBaseBitForBit) {
   const auto y0 = predict(base(), pts, quick());
   for (const char* name : {"follower_preload", "co_contraction", "head_support", "halter_pretension",
                            "occiput_position", "ligament_slack", "hip_range", "trunk_tone", "ap_cor_shift",
-                           "rotational_scale", "lordosis", "lordosis_shape"}) {
+                           "rotational_scale", "lordosis", "lordosis_shape", "neutral_zone"}) {
     const EffectPtr e = effect_registry().get(name);
     ModelSpec s = base();
     apply_effect(s, *e, neutral_values(*e));
@@ -255,6 +255,48 @@ TEST(PhysiologyEffects, TrunkToneKeepsTheSittingTrunkOffItsHipStop) {
   EXPECT_NEAR(inc1, inc0, 0.5);
 }
 
+TEST(PhysiologyEffects, NeutralZoneStretchesTheCurvesNearRestOnlyGradedDownTheNeck) {
+  // widths upper 2, lower 0 deg: C2-C3 2, C3-C4 1.5, C4-C5 1, C5-C6 0.5,
+  // C6-C7 0 (its law untouched). Each curve point q moves to
+  // q + w (1 - q/q_end) on its side: the moment at the rest and at both table
+  // ends is the base's, the moment near the rest needs w more rotation, and
+  // the range of motion does not move.
+  ModelSpec b = load_model_spec("model2");
+  ModelSpec s = b;
+  apply_effect(s, *effect_registry().get("neutral_zone"), {2.0, 0.0});
+  const std::map<std::string, double> width = {
+      {"C23", 2.0}, {"C34", 1.5}, {"C45", 1.0}, {"C56", 0.5}, {"C67", 0.0}};
+  for (const auto& [name, deg] : width) {
+    const DofSpec& d0 = b.find_joint(name)->dof(Dof::theta);
+    const DofSpec& d1 = s.find_joint(name)->dof(Dof::theta);
+    if (deg == 0.0) {
+      EXPECT_EQ(d0.law, d1.law) << name;
+      continue;
+    }
+    const auto* c0 = dynamic_cast<const CurveLaw*>(d0.law.get());
+    const auto* c1 = dynamic_cast<const CurveLaw*>(d1.law.get());
+    ASSERT_TRUE(c0 && c1) << name;
+    const double w = deg2rad(deg), lo = c0->q_table().front(), hi = c0->q_table().back();
+    EXPECT_EQ(c1->q_table().front(), lo) << name;
+    EXPECT_EQ(c1->q_table().back(), hi) << name;
+    EXPECT_EQ(c1->evaluate(c1->q0, 0.0).force, c0->evaluate(c0->q0, 0.0).force) << name;
+    for (double x : {-0.5 * deg2rad(1.0), 0.3 * hi, 0.8 * hi, 0.5 * lo}) {
+      const double moved = x > 0 ? x + w * (1 - x / hi) : x - w * (1 - x / lo);
+      const double f0 = c0->evaluate(c0->q0 + x, 0.0).force;
+      EXPECT_NEAR(c1->evaluate(c1->q0 + moved, 0.0).force, f0, 1e-9 * (1 + std::abs(f0))) << name << " " << x;
+    }
+    // laxer near the rest: at +w/2 the moment is smaller than the base's
+    EXPECT_LT(std::abs(c1->evaluate(c1->q0 + 0.5 * w, 0.0).force),
+              std::abs(c0->evaluate(c0->q0 + 0.5 * w, 0.0).force))
+        << name;
+    ASSERT_TRUE(d0.rom && d1.rom);
+    EXPECT_EQ(d1.rom->q_min, d0.rom->q_min) << name;
+    EXPECT_EQ(d1.rom->q_max, d0.rom->q_max) << name;
+  }
+  // Model 1's linear theta laws have no curve: not applicable.
+  EXPECT_FALSE(effect_registry().get("neutral_zone")->applicable(load_model_spec("model1")).empty());
+}
+
 namespace {
 // Zero-noise synthetic data from model2-calibrated with the effect hidden at
 // `values`, screened against the effect and two physically close rivals: the
@@ -312,6 +354,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Hidden{"lordosis", {3.0}, 0.75, {"rotational_scale", "ap_cor_shift"}},
                       Hidden{"lordosis_shape", {2.0}, 0.5, {"lordosis", "rotational_scale"}},
                       Hidden{"trunk_tone", {5.0}, 1.25, {"hip_range", "hip_stiffness"}, {10, 20, 30, 40}},
+                      Hidden{"neutral_zone", {2.0, 0.5}, 0.5, {"rotational_scale", "lordosis"}},
                       Hidden{"follower_preload", {120.0}, 25.0, {"co_contraction", "compression_stiffness"}},
                       Hidden{"head_support", {1.0}, 0.3, {"halter_pretension", "rotational_scale"}}),
     effect_name);
