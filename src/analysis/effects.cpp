@@ -788,6 +788,74 @@ class NeutralZone final : public SimpleEffect {
     }
   }
 };
+
+/// A theta curve with k (Nm/rad) added on its extension side (q > its rest):
+/// each table moment at q > 0 gains k q / scale (a point at the rest is added
+/// if the table has none), so the law is the curve's plus a one-sided linear
+/// spring, exactly, extrapolation included. A sum adds it to its first curve.
+/// Null for a law without a curve.
+ForceLawPtr with_extension_spring(const ForceLawPtr& law, double k) {
+  if (auto* c = dynamic_cast<const CurveLaw*>(law.get())) {
+    if (!(c->scale > 0.0)) return nullptr;
+    std::vector<double> q = c->q_table(), m = c->m_table();
+    if (!std::binary_search(q.begin(), q.end(), 0.0)) {
+      if (!(q.front() < 0.0 && q.back() > 0.0)) return nullptr;
+      const auto it = std::upper_bound(q.begin(), q.end(), 0.0);
+      const std::size_t i = static_cast<std::size_t>(it - q.begin());
+      const double m0 = c->moment(0.0);
+      q.insert(q.begin() + static_cast<std::ptrdiff_t>(i), 0.0);
+      m.insert(m.begin() + static_cast<std::ptrdiff_t>(i), m0);
+    }
+    for (std::size_t i = 0; i < q.size(); ++i)
+      if (q[i] > 0.0) m[i] += k * q[i] / c->scale;
+    return std::make_shared<CurveLaw>(q, m, c->c, c->scale, c->q0);
+  }
+  if (auto* sum = dynamic_cast<const SumLaw*>(law.get())) {
+    std::vector<ForceLawPtr> parts = sum->parts();
+    for (auto& part : parts)
+      if (ForceLawPtr p = with_extension_spring(part, k)) {
+        part = p;
+        return std::make_shared<SumLaw>(parts);
+      }
+  }
+  return nullptr;
+}
+
+class ExtensionTone final : public SimpleEffect {
+ public:
+  ExtensionTone()
+      : SimpleEffect(
+            "extension_tone",
+            "segmental postural tone of the deep neck flexors holding each C2-C7 segment against "
+            "extension: a one-sided rotational spring of stiffness k added on the extension side of every "
+            "disc joint's flexion/extension curve (none on the flexion side), so the reclined neck does not "
+            "sag segment by segment into extension while the subject settles, and the pull still flexes it "
+            "freely",
+            "Mayoux-Benhamou et al. 1994, Surg Radiol Anat 16:367-371 (the longus colli, segment by segment "
+            "in front of the vertebral bodies, has a postural function on the cervical curvature); bound "
+            "[chosen] 0-5 Nm/deg per segment, from the moment the reclined head and neck put on a lower "
+            "segment at 30-40 deg of recline (about 50 N x sin 30-40 deg at ~0.1 m, 2.5-3 Nm) held within "
+            "0.5-1 deg",
+            {{"stiffness", "Nm/deg", "added extension stiffness of each C2-C7 disc joint", 0.0, 5.0, 0.0,
+              0.25}}) {}
+  std::string applicable(const ModelSpec& s) const override {
+    const auto js = disc_joints(s);
+    if (js.empty()) return "the model has no disc joints with sensors";
+    for (const JointSpec* j : js) {
+      const DofSpec& d = j->dof(Dof::theta);
+      if (d.mode != DofMode::spring || !d.law || !with_extension_spring(d.law, 1.0))
+        return "joint '" + j->name + "' has no theta curve";
+    }
+    return {};
+  }
+  void apply(ModelSpec& s, const std::vector<double>& v) const override {
+    if (v[0] == 0.0) return;  // neutral: the base's laws, bit for bit
+    for (JointSpec* j : disc_joints(s)) {
+      DofSpec& d = j->dof(Dof::theta);
+      d.law = with_extension_spring(d.law, v[0] / kDeg);
+    }
+  }
+};
 }  // namespace
 
 std::vector<EffectPtr> builtin_effects() {
@@ -837,6 +905,7 @@ std::vector<EffectPtr> physiology_effects() {
       std::make_shared<Lordosis>(),
       std::make_shared<LordosisShape>(),
       std::make_shared<NeutralZone>(),
+      std::make_shared<ExtensionTone>(),
   };
 }
 

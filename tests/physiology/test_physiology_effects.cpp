@@ -1,7 +1,7 @@
 // Hidden-effect tests of the physiology candidates (follower
 // preload, co-contraction, head support, halter pre-tension, occiput position,
 // ligament slack, hip range, trunk tone, anterior-posterior COR shift,
-// rotational scale, lordosis and its shape, neutral zone)
+// rotational scale, lordosis and its shape, neutral zone, extension tone)
 // on the ODE engine: zero-noise synthetic data from `model2-calibrated` with one
 // hidden effect (the quick protocol, 10° and 40°, both devices), then the
 // workflow, restricted to the hidden effect and two physically close rivals,
@@ -75,7 +75,7 @@ struct Hidden {
 TEST(PhysiologyEffects, ShippedWithBoundsSourcesAndUnits) {
   for (const char* n : {"follower_preload", "co_contraction", "head_support", "halter_pretension",
                         "occiput_position", "ligament_slack", "hip_range", "trunk_tone", "ap_cor_shift",
-                        "rotational_scale", "lordosis", "lordosis_shape", "neutral_zone"}) {
+                        "rotational_scale", "lordosis", "lordosis_shape", "neutral_zone", "extension_tone"}) {
     const EffectPtr e = effect_registry().find(n);
     ASSERT_TRUE(e) << n;
     EXPECT_FALSE(e->source().empty()) << n;
@@ -155,9 +155,10 @@ TEST(PhysiologyEffects, NeutralIsTheBaseBitForBit) {
   REQUIRE_ODE();
   const auto pts = synth("", {});
   const auto y0 = predict(base(), pts, quick());
-  for (const char* name : {"follower_preload", "co_contraction", "head_support", "halter_pretension",
-                           "occiput_position", "ligament_slack", "hip_range", "trunk_tone", "ap_cor_shift",
-                           "rotational_scale", "lordosis", "lordosis_shape", "neutral_zone"}) {
+  for (const char* name :
+       {"follower_preload", "co_contraction", "head_support", "halter_pretension", "occiput_position",
+        "ligament_slack", "hip_range", "trunk_tone", "ap_cor_shift", "rotational_scale", "lordosis",
+        "lordosis_shape", "neutral_zone", "extension_tone"}) {
     const EffectPtr e = effect_registry().get(name);
     ModelSpec s = base();
     apply_effect(s, *e, neutral_values(*e));
@@ -297,6 +298,31 @@ TEST(PhysiologyEffects, NeutralZoneStretchesTheCurvesNearRestOnlyGradedDownTheNe
   EXPECT_FALSE(effect_registry().get("neutral_zone")->applicable(load_model_spec("model1")).empty());
 }
 
+TEST(PhysiologyEffects, ExtensionToneAddsAOneSidedSpringOnTheExtensionSideOfEveryDiscCurve) {
+  // k = 2 Nm/deg: every C2-C7 theta law is the base's plus k (q - q0) for
+  // q > q0 (extension) and the base's for q <= q0; the range is unchanged and
+  // the joints above C2 are untouched.
+  ModelSpec b = load_model_spec("model2");
+  ModelSpec s = b;
+  apply_effect(s, *effect_registry().get("extension_tone"), {2.0});
+  const double k = 2.0 / deg2rad(1.0);
+  for (const char* name : {"C23", "C34", "C45", "C56", "C67"}) {
+    const DofSpec& d0 = b.find_joint(name)->dof(Dof::theta);
+    const DofSpec& d1 = s.find_joint(name)->dof(Dof::theta);
+    for (double dq : {-0.15, -0.03, -0.001, 0.0, 0.001, 0.02, 0.1, 0.3}) {
+      const double f0 = d0.law->evaluate(dq, 0.0).force;
+      const double extra = dq > 0 ? -k * dq : 0.0;  // a restoring moment: force = -dM
+      EXPECT_NEAR(d1.law->evaluate(dq, 0.0).force, f0 + extra, 1e-9 * (1 + std::abs(f0)))
+          << name << " " << dq;
+    }
+    ASSERT_TRUE(d0.rom && d1.rom);
+    EXPECT_EQ(d1.rom->q_min, d0.rom->q_min) << name;
+    EXPECT_EQ(d1.rom->q_max, d0.rom->q_max) << name;
+  }
+  for (const char* name : {"C01", "C12"})
+    EXPECT_EQ(b.find_joint(name)->dof(Dof::theta).law, s.find_joint(name)->dof(Dof::theta).law) << name;
+}
+
 namespace {
 // Zero-noise synthetic data from model2-calibrated with the effect hidden at
 // `values`, screened against the effect and two physically close rivals: the
@@ -355,6 +381,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Hidden{"lordosis_shape", {2.0}, 0.5, {"lordosis", "rotational_scale"}},
                       Hidden{"trunk_tone", {5.0}, 1.25, {"hip_range", "hip_stiffness"}, {10, 20, 30, 40}},
                       Hidden{"neutral_zone", {2.0, 0.5}, 0.5, {"rotational_scale", "lordosis"}},
+                      Hidden{"extension_tone", {1.0}, 0.3, {"rotational_scale", "head_support"}},
                       Hidden{"follower_preload", {120.0}, 25.0, {"co_contraction", "compression_stiffness"}},
                       Hidden{"head_support", {1.0}, 0.3, {"halter_pretension", "rotational_scale"}}),
     effect_name);
