@@ -3,7 +3,8 @@
 // ligament slack, hip range, trunk tone, anterior-posterior COR shift,
 // rotational scale, lordosis and its shape, neutral zone, extension tone)
 // on the ODE engine: zero-noise synthetic data from `model2-calibrated` with one
-// hidden effect (the quick protocol, 10° and 40°, both devices), then the
+// hidden effect (the quick protocol, 10° and 40°, or 10-40° where two angles
+// cannot tell the candidate from a rival; both devices), then the
 // workflow, restricted to the hidden effect and two physically close rivals,
 // must name it and recover its value. Kept small for CI: three candidates per
 // run, one effect named, few bootstrap resamples.
@@ -349,44 +350,31 @@ std::string effect_name(const ::testing::TestParamInfo<Hidden>& i) { return i.pa
 }  // namespace
 
 class HiddenPhysiology : public ::testing::TestWithParam<Hidden> {};
-class HiddenPhysiologyKnownFailure : public ::testing::TestWithParam<Hidden> {};
 
 TEST_P(HiddenPhysiology, IsNamedAndRecovered) {
   REQUIRE_ODE();
   named_and_recovered(GetParam());
 }
 
-// Disabled: a known failure, not a passing test (run with
-// --gtest_also_run_disabled_tests). Measured 2026-12-21 (ODE, quick protocol):
-// halter_pretension is named head_support: both hold the head while it
-// settles (signature cosine 0.96-0.98 on the real data). (follower_preload
-// and head_support were known failures until the one-parameter fit polished
-// on the profile χ²: both saturate, and the fit stopped at their knees, 28.8
-// for 120 N and 0.45 for 1.0 Nm/deg.)
-TEST_P(HiddenPhysiologyKnownFailure, DISABLED_IsNamedAndRecovered) {
-  REQUIRE_ODE();
-  named_and_recovered(GetParam());
-}
-
 INSTANTIATE_TEST_SUITE_P(
     EveryPhysiologyEffect, HiddenPhysiology,
-    ::testing::Values(Hidden{"co_contraction", {0.6}, 0.1, {"follower_preload", "disc_stiffness_scale"}},
-                      Hidden{"occiput_position", {10.0, 0.0}, 4.0, {"halter_split", "ap_cor_shift"}},
-                      Hidden{"ligament_slack", {1.0}, 0.3, {"posterior_ligaments", "rotational_scale"}},
-                      Hidden{"hip_range", {0.4}, 0.1, {"hip_stiffness", "halter_split"}},
-                      Hidden{"ap_cor_shift", {3.0}, 1.0, {"cor_shift", "halter_split"}},
-                      Hidden{
-                          "rotational_scale", {1.6}, 0.25, {"disc_stiffness_scale", "compression_stiffness"}},
-                      Hidden{"lordosis", {3.0}, 0.75, {"rotational_scale", "ap_cor_shift"}},
-                      Hidden{"lordosis_shape", {2.0}, 0.5, {"lordosis", "rotational_scale"}},
-                      Hidden{"trunk_tone", {5.0}, 1.25, {"hip_range", "hip_stiffness"}, {10, 20, 30, 40}},
-                      Hidden{"neutral_zone", {2.0, 0.5}, 0.5, {"rotational_scale", "lordosis"}},
-                      Hidden{"extension_tone", {1.0}, 0.3, {"rotational_scale", "head_support"}},
-                      Hidden{"follower_preload", {120.0}, 25.0, {"co_contraction", "compression_stiffness"}},
-                      Hidden{"head_support", {1.0}, 0.3, {"halter_pretension", "rotational_scale"}}),
+    ::testing::Values(
+        Hidden{"co_contraction", {0.6}, 0.1, {"follower_preload", "disc_stiffness_scale"}},
+        Hidden{"occiput_position", {10.0, 0.0}, 4.0, {"halter_split", "ap_cor_shift"}},
+        Hidden{"ligament_slack", {1.0}, 0.3, {"posterior_ligaments", "rotational_scale"}},
+        Hidden{"hip_range", {0.4}, 0.1, {"hip_stiffness", "halter_split"}},
+        Hidden{"ap_cor_shift", {3.0}, 1.0, {"cor_shift", "halter_split"}},
+        Hidden{"rotational_scale", {1.6}, 0.25, {"disc_stiffness_scale", "compression_stiffness"}},
+        Hidden{"lordosis", {3.0}, 0.75, {"rotational_scale", "ap_cor_shift"}},
+        Hidden{"lordosis_shape", {2.0}, 0.5, {"lordosis", "rotational_scale"}},
+        Hidden{"trunk_tone", {5.0}, 1.25, {"hip_range", "hip_stiffness"}, {10, 20, 30, 40}},
+        Hidden{"neutral_zone", {2.0, 0.5}, 0.5, {"rotational_scale", "lordosis"}},
+        Hidden{"extension_tone", {1.0}, 0.3, {"rotational_scale", "head_support"}},
+        // halter_pretension and head_support both hold the head while it
+        // settles; from 10 and 40 deg alone head_support is named
+        // (a known failure until 2026-12-21); the 20 and 30 deg
+        // trials tell them apart.
+        Hidden{"halter_pretension", {20.0}, 5.0, {"head_support", "follower_preload"}, {10, 20, 30, 40}},
+        Hidden{"follower_preload", {120.0}, 25.0, {"co_contraction", "compression_stiffness"}},
+        Hidden{"head_support", {1.0}, 0.3, {"halter_pretension", "rotational_scale"}}),
     effect_name);
-
-INSTANTIATE_TEST_SUITE_P(PhysiologyEffectsNotYetRecovered, HiddenPhysiologyKnownFailure,
-                         ::testing::Values(Hidden{
-                             "halter_pretension", {20.0}, 5.0, {"head_support", "follower_preload"}}),
-                         effect_name);
