@@ -97,11 +97,12 @@ std::vector<EffectPtr> builtin_effects();
 /// The physiology candidates: rotational_scale, follower_preload,
 /// co_contraction, head_support, halter_pretension, occiput_position,
 /// ligament_slack, hip_range, trunk_tone, ap_cor_shift, lordosis,
-/// lordosis_shape, neutral_zone, extension_tone. Not in the default registry: screened together with the
-/// built-in ones, the hidden-effect tests of posterior_ligaments,
-/// nonlinear_rotation and hip_stiffness stop naming the truth (near-collinear
-/// pairs: ligament_slack, rotational_scale, hip_range; docs/discovery.md).
-/// Screen them with `discover --library physiology|all`, or add them with
+/// lordosis_shape, neutral_zone, extension_tone. Not in the default
+/// registry: screened together with the built-in ones, the hidden-effect
+/// tests of posterior_ligaments, nonlinear_rotation and hip_stiffness stop
+/// naming the truth (near-collinear pairs: ligament_slack, rotational_scale,
+/// hip_range; docs/discovery.md). Screen them with
+/// `discover --library physiology|all`, or add them with
 /// effect_registry().add(e).
 std::vector<EffectPtr> physiology_effects();
 
