@@ -31,7 +31,12 @@ if(TRACTION_WITH_ODE)
   target_link_libraries(traction_backends PUBLIC traction::ode)
 endif()
 if(TRACTION_WITH_SIMBODY)
-  target_link_libraries(traction_backends PUBLIC traction::simbody)
+  # Not linked: loaded on demand from lib/traction/ (simbody/simbody_plugin.cpp).
+  add_dependencies(traction_backends traction_simbody_plugin)
+  target_compile_definitions(traction_backends PRIVATE
+    TRACTION_SIMBODY_PLUGIN_NAME="$<TARGET_FILE_NAME:traction_simbody_plugin>"
+    TRACTION_SIMBODY_PLUGIN_INSTALLED="${CMAKE_INSTALL_FULL_LIBDIR}/traction/$<TARGET_FILE_NAME:traction_simbody_plugin>")
+  target_link_libraries(traction_backends PRIVATE ${CMAKE_DL_LIBS})
 endif()
 install(TARGETS traction_backends EXPORT tractionTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

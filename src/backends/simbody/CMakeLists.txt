@@ -20,3 +20,16 @@ target_link_libraries(traction_simbody PUBLIC traction::sim PRIVATE ${Simbody_LI
 install(TARGETS traction_simbody EXPORT tractionTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+
+# The same backend as a module loaded on demand (simbody_plugin.cpp): the
+# registry (builtin_backends.cpp) finds it next to the binary (lib/traction/)
+# or in the install's lib/traction/, so nothing else links Simbody. Its copy of
+# the core's static libraries is private to it (--exclude-libs, -Bsymbolic).
+add_library(traction_simbody_plugin MODULE simbody_plugin.cpp)
+set_target_properties(traction_simbody_plugin PROPERTIES
+  OUTPUT_NAME traction-simbody PREFIX ""
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib/traction)
+set_source_files_properties(simbody_plugin.cpp PROPERTIES COMPILE_OPTIONS -std=c++17)
+target_link_libraries(traction_simbody_plugin PRIVATE traction::simbody)
+target_link_options(traction_simbody_plugin PRIVATE -Wl,--exclude-libs,ALL -Wl,-Bsymbolic)
+install(TARGETS traction_simbody_plugin LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/traction)
