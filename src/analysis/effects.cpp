@@ -104,6 +104,16 @@ std::vector<const JointSpec*> disc_joints(const ModelSpec& s) {
       if (j.name == sen.name && j.group == "spine") out.push_back(&j);
   return out;
 }
+/// The disc joints top to bottom, by their reference heights (z); empty when
+/// there are fewer than two (no gradient down the neck).
+std::vector<JointSpec*> disc_joints_top_down(ModelSpec& s) {
+  std::vector<JointSpec*> js = disc_joints(s);
+  if (js.size() < 2) return {};
+  std::stable_sort(js.begin(), js.end(), [](const JointSpec* a, const JointSpec* b) {
+    return a->anchor_ref[1] > b->anchor_ref[1];
+  });
+  return js;
+}
 
 class SimpleEffect : public Effect {
  public:
@@ -695,12 +705,9 @@ class LordosisShape final : public SimpleEffect {
     return {};
   }
   void apply(ModelSpec& s, const std::vector<double>& v) const override {
-    // Top to bottom by the joints' reference heights (z), weights +1 ... -1.
-    std::vector<JointSpec*> js = disc_joints(s);
-    if (js.size() < 2) return;  // not applicable()
-    std::stable_sort(js.begin(), js.end(), [](const JointSpec* a, const JointSpec* b) {
-      return a->anchor_ref[1] > b->anchor_ref[1];
-    });
+    // Top to bottom, weights +1 ... -1.
+    const std::vector<JointSpec*> js = disc_joints_top_down(s);
+    if (js.empty()) return;  // not applicable()
     const double n = static_cast<double>(js.size() - 1);
     for (std::size_t i = 0; i < js.size(); ++i) add_rest_angle(*js[i], v[0] * kDeg * (1.0 - 2.0 * i / n));
   }
@@ -774,11 +781,8 @@ class NeutralZone final : public SimpleEffect {
     return {};
   }
   void apply(ModelSpec& s, const std::vector<double>& v) const override {
-    std::vector<JointSpec*> js = disc_joints(s);
-    if (js.size() < 2) return;  // not applicable()
-    std::stable_sort(js.begin(), js.end(), [](const JointSpec* a, const JointSpec* b) {
-      return a->anchor_ref[1] > b->anchor_ref[1];
-    });
+    const std::vector<JointSpec*> js = disc_joints_top_down(s);
+    if (js.empty()) return;  // not applicable()
     const double n = static_cast<double>(js.size() - 1);
     for (std::size_t i = 0; i < js.size(); ++i) {
       const double w = (v[0] + (v[1] - v[0]) * static_cast<double>(i) / n) * kDeg;
