@@ -56,7 +56,7 @@ traction_add_layer(report DIRS report LAYERS model mechanics parse sim sweep ana
   PUBLIC_DEPS nlohmann_json::nlohmann_json)
 # The provenance of every output (version, commit, build type, engines).
 set_source_files_properties(report/provenance.cpp PROPERTIES COMPILE_DEFINITIONS
-  "TRACTION_VERSION_STRING=\"${PROJECT_VERSION}\";TRACTION_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\";TRACTION_BULLET_VERSION=\"${TRACTION_BULLET_VERSION}\";TRACTION_ODE_VERSION=\"${TRACTION_ODE_VERSION}\"")
+  "TRACTION_VERSION_STRING=\"${PROJECT_VERSION}\";TRACTION_BUILD_TYPE=\"${CMAKE_BUILD_TYPE}\";TRACTION_BULLET_VERSION=\"${TRACTION_BULLET_VERSION}\";TRACTION_ODE_VERSION=\"${TRACTION_ODE_VERSION}\";TRACTION_SIMBODY_VERSION=\"${TRACTION_SIMBODY_VERSION}\"")
 # The commit, from the header regenerated at every build (top-level CMakeLists).
 add_dependencies(traction_report traction_git_commit)
 target_include_directories(traction_report PRIVATE ${CMAKE_BINARY_DIR}/generated)

@@ -15,6 +15,7 @@ endif()
 if(TRACTION_WITH_SIMBODY)
   find_package(Simbody REQUIRED)
   add_subdirectory(simbody)
+  set(TRACTION_SIMBODY_VERSION "${Simbody_VERSION}" PARENT_SCOPE)
   list(APPEND _builtin_defs TRACTION_HAVE_SIMBODY=1)
 endif()
 

@@ -95,7 +95,8 @@ void register_builtin_backends() {
     }
     if (!found.empty())
       register_backend(
-          "simbody", [found] { return make_simbody_from(found); }, BackendTraits{.fixed_step = false});
+          "simbody", [found] { return make_simbody_from(found); },
+          BackendTraits{.fixed_step = false, .module = found});
     else
       register_unavailable_backend("simbody", "traction was built with Simbody, but its module " +
                                                   std::string(TRACTION_SIMBODY_PLUGIN_NAME) +

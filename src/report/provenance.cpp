@@ -1,8 +1,12 @@
 #include "report/provenance.hpp"
 
+#include <algorithm>
 #include <ctime>
 #include <sstream>
+#include <string>
+#include <vector>
 
+#include "traction/sim/backend.hpp"
 #include "traction/sweep/sweep.hpp"
 
 #ifndef TRACTION_VERSION_STRING
@@ -17,6 +21,9 @@
 #endif
 #ifndef TRACTION_ODE_VERSION
 #define TRACTION_ODE_VERSION ""
+#endif
+#ifndef TRACTION_SIMBODY_VERSION
+#define TRACTION_SIMBODY_VERSION ""
 #endif
 
 namespace traction::report {
@@ -46,7 +53,19 @@ std::string version_text() {
   o << "git commit: " << (*git_commit() ? git_commit() : "(not built from a git checkout)") << "\n";
   o << "build type: " << (*TRACTION_BUILD_TYPE ? TRACTION_BUILD_TYPE : "(none)") << "\n";
   o << "bullet: " << (*TRACTION_BULLET_VERSION ? TRACTION_BULLET_VERSION : "(not built)") << "\n";
-  o << "ode: " << (*TRACTION_ODE_VERSION ? TRACTION_ODE_VERSION : "(not built)");
+  o << "ode: " << (*TRACTION_ODE_VERSION ? TRACTION_ODE_VERSION : "(not built)") << "\n";
+  o << "simbody: " << (*TRACTION_SIMBODY_VERSION ? TRACTION_SIMBODY_VERSION : "(not built)");
+  // A module loaded on demand (docs/engines.md "Simbody"): where the registry
+  // found it, or that it did not (once the registry is built).
+  const auto has = [](const std::vector<std::string>& v) {
+    return std::find(v.begin(), v.end(), "simbody") != v.end();
+  };
+  if (*TRACTION_SIMBODY_VERSION && has(registered_backends())) {
+    if (!has(available_backends()))
+      o << " (its module was not found; `--engine simbody` says where it looked)";
+    else if (const std::string mod = backend_traits("simbody").module; !mod.empty())
+      o << " (module " << mod << ", loaded on demand)";
+  }
   return o.str();
 }
 

@@ -31,7 +31,8 @@ TEST(BackendRegistry, TraitsDecideTheFixedStepSet) {
 
   // A user's engine: left out of the fixed-step set by its traits, not its name.
   register_backend(
-      "test_reference", [] { return std::unique_ptr<Backend>(); }, BackendTraits{.fixed_step = false});
+      "test_reference", [] { return std::unique_ptr<Backend>(); },
+      BackendTraits{.fixed_step = false, .module = {}});
   EXPECT_TRUE(has(available_backends(), "test_reference"));
   EXPECT_FALSE(has(fixed_step_backends(), "test_reference"));
   register_backend("test_fixed", [] { return std::unique_ptr<Backend>(); });

@@ -60,6 +60,9 @@ struct BackendTraits {
   /// (docs/engines.md): `compare-engines` and the tests that run whole trials
   /// on every engine leave those out unless named.
   bool fixed_step = true;
+  /// The file the backend is loaded from the first time it is made (a module,
+  /// e.g. Simbody's lib/traction/traction-simbody.so); empty when linked in.
+  std::string module;
 };
 
 /// The engine every command, study, fit and options struct uses unless told
