@@ -14,6 +14,7 @@
 #ifdef TRACTION_HAVE_SIMBODY
 #include <dlfcn.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -25,15 +26,16 @@ namespace traction {
 #ifdef TRACTION_HAVE_SIMBODY
 namespace {
 
-/// Where the Simbody module may be, in order: $TRACTION_SIMBODY_PLUGIN; then,
-/// from the directory of the binary holding this code (the command, a test,
-/// the Python module or libtraction_backends.so) and up to three of its
-/// parents, A/lib/traction/NAME (the build tree; an install's bin/) and
-/// A/traction/NAME (an install's lib/); then the configured install path.
+/// Where the Simbody module may be: $TRACTION_SIMBODY_PLUGIN if set (then
+/// only there); else, from the directory of the binary holding this code (the
+/// command, a test, the Python module or libtraction_backends.so) and up to
+/// three of its parents, A/lib/traction/NAME (the build tree; an install's
+/// bin/) and A/traction/NAME (an install's lib/), then the configured install
+/// path.
 std::vector<std::filesystem::path> simbody_plugin_candidates() {
   namespace fs = std::filesystem;
+  if (const char* env = std::getenv("TRACTION_SIMBODY_PLUGIN"); env && *env) return {fs::path(env)};
   std::vector<fs::path> out;
-  if (const char* env = std::getenv("TRACTION_SIMBODY_PLUGIN"); env && *env) out.emplace_back(env);
   Dl_info info{};
   if (dladdr(reinterpret_cast<void*>(&register_builtin_backends), &info) && info.dli_fname) {
     std::error_code ec;
@@ -101,7 +103,8 @@ void register_builtin_backends() {
       register_unavailable_backend("simbody", "traction was built with Simbody, but its module " +
                                                   std::string(TRACTION_SIMBODY_PLUGIN_NAME) +
                                                   " was not found (looked for: " + looked +
-                                                  "); set TRACTION_SIMBODY_PLUGIN to its path");
+                                                  "); set TRACTION_SIMBODY_PLUGIN to its path (when set, "
+                                                  "it is the only place looked in)");
 #else
     register_unavailable_backend(
         "simbody", "traction was built without Simbody (configure with -DTRACTION_WITH_SIMBODY=ON)");

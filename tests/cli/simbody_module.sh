@@ -36,4 +36,12 @@ grep -q "traction-simbody.so was not found (looked for: .*$tmp/lib/traction/trac
   grep -q "TRACTION_SIMBODY_PLUGIN" <<<"$out" || { echo "unclear error: $out"; exit 1; }
 v3="$(TRACTION_SIMBODY_PLUGIN="$module" "$tmp/traction" --version)"
 grep -qF "(module $module, loaded on demand)" <<<"$v3" || { echo "with TRACTION_SIMBODY_PLUGIN: $v3"; exit 1; }
+# Set, the variable is the only place looked in: a wrong path is an error,
+# even where the module is next to the command.
+set +e
+out="$(TRACTION_SIMBODY_PLUGIN="$tmp/nowhere.so" "$exe" run --model "$src/models/model1.urdf" \
+  --device sitting --angle 10 --engine simbody 2>&1)"
+rc=$?
+set -e
+[ "$rc" -ne 0 ] && grep -qF "looked for: $tmp/nowhere.so)" <<<"$out" || { echo "wrong TRACTION_SIMBODY_PLUGIN: $out"; exit 1; }
 echo "ok: $module"
