@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -643,17 +644,30 @@ ForceLawPtr recentred(const ForceLawPtr& law, double a) {
   return nullptr;
 }
 
+/// Why an effect on the disc joints' theta laws cannot act on `s` (empty: it
+/// can): at least `min_joints` C2-C7 disc joints, each with a spring theta law
+/// that `can` accepts; `lacks` ends the message for one that has none.
+std::string disc_theta_inapplicable(const ModelSpec& s, std::size_t min_joints,
+                                    const std::function<bool(const ForceLawPtr&)>& can,
+                                    const std::string& lacks) {
+  const auto js = disc_joints(s);
+  if (js.empty()) return "the model has no disc joints with sensors";
+  if (js.size() < min_joints)
+    return "the model has " + std::to_string(js.size()) + " disc joints with sensors, the effect needs " +
+           std::to_string(min_joints);
+  for (const JointSpec* j : js) {
+    const DofSpec& d = j->dof(Dof::theta);
+    if (d.mode != DofMode::spring || !d.law || !can(d.law)) return "joint '" + j->name + "' " + lacks;
+  }
+  return {};
+}
+
 /// Why the rest-angle effects cannot act on `s` (empty: they can): every
 /// C2-C7 disc joint needs a theta law recentred() can move.
 std::string rest_angle_inapplicable(const ModelSpec& s) {
-  const auto js = disc_joints(s);
-  if (js.empty()) return "the model has no disc joints with sensors";
-  for (const JointSpec* j : js) {
-    const DofSpec& d = j->dof(Dof::theta);
-    if (d.mode != DofMode::spring || !d.law || !recentred(d.law, 0.0))
-      return "joint '" + j->name + "' has no linear, bilinear, curve or sum-of-those theta law";
-  }
-  return {};
+  return disc_theta_inapplicable(
+      s, 1, [](const ForceLawPtr& l) { return recentred(l, 0.0) != nullptr; },
+      "has no linear, bilinear, curve or sum-of-those theta law");
 }
 
 /// Centres joint j's theta law and range of motion `a` (rad, + = extension,
@@ -770,15 +784,10 @@ class NeutralZone final : public SimpleEffect {
              {"lower", "deg", "neutral-zone width of the bottom C2-C7 disc joint, each side", 0.0,
               kMaxNeutralZoneDeg, 0.0, 0.5}}) {}
   std::string applicable(const ModelSpec& s) const override {
-    const auto js = disc_joints(s);
-    if (js.size() < 2) return "the model has fewer than two disc joints with sensors";
-    for (const JointSpec* j : js) {
-      const DofSpec& d = j->dof(Dof::theta);
-      if (d.mode != DofMode::spring || !d.law || !with_neutral_zone(d.law, kMaxNeutralZoneDeg * kDeg))
-        return "joint '" + j->name + "' has no theta curve reaching beyond " +
-               std::to_string(static_cast<int>(kMaxNeutralZoneDeg)) + " deg each side";
-    }
-    return {};
+    return disc_theta_inapplicable(
+        s, 2, [](const ForceLawPtr& l) { return with_neutral_zone(l, kMaxNeutralZoneDeg * kDeg) != nullptr; },
+        "has no theta curve reaching beyond " + std::to_string(static_cast<int>(kMaxNeutralZoneDeg)) +
+            " deg each side");
   }
   void apply(ModelSpec& s, const std::vector<double>& v) const override {
     const std::vector<JointSpec*> js = disc_joints_top_down(s);
@@ -843,14 +852,9 @@ class ExtensionTone final : public SimpleEffect {
             {{"stiffness", "Nm/deg", "added extension stiffness of each C2-C7 disc joint", 0.0, 5.0, 0.0,
               0.25}}) {}
   std::string applicable(const ModelSpec& s) const override {
-    const auto js = disc_joints(s);
-    if (js.empty()) return "the model has no disc joints with sensors";
-    for (const JointSpec* j : js) {
-      const DofSpec& d = j->dof(Dof::theta);
-      if (d.mode != DofMode::spring || !d.law || !with_extension_spring(d.law, 1.0))
-        return "joint '" + j->name + "' has no theta curve";
-    }
-    return {};
+    return disc_theta_inapplicable(
+        s, 1, [](const ForceLawPtr& l) { return with_extension_spring(l, 1.0) != nullptr; },
+        "has no theta curve");
   }
   void apply(ModelSpec& s, const std::vector<double>& v) const override {
     if (v[0] == 0.0) return;  // neutral: the base's laws, bit for bit
