@@ -458,6 +458,28 @@ class CoContraction final : public SimpleEffect {
 
 constexpr const char* kHeadTone = "head_tone";
 
+/// Adds k (Nm/rad) of postural tone named `name` to `s`, damping 0.2 s x k
+/// [chosen: docs/chosen-values.md]: to the tone of that name if there is one
+/// (its body, reference and side stay), else as a new one-sided tone of
+/// `body` held to `reference`.
+void add_postural_tone(ModelSpec& s, const char* name, const std::string& body, const std::string& reference,
+                       ToneSide side, double k) {
+  constexpr double kTimeConstant = 0.2;  // s
+  if (ToneSpec* t = s.find_tone(name)) {
+    t->stiffness += k;
+    t->damping += kTimeConstant * k;
+    return;
+  }
+  ToneSpec t;
+  t.name = name;
+  t.body = body;
+  t.reference = reference;
+  t.stiffness = k;
+  t.damping = kTimeConstant * k;
+  t.resists = side;
+  s.tones.push_back(t);
+}
+
 class HeadSupport final : public SimpleEffect {
  public:
   HeadSupport()
@@ -477,20 +499,7 @@ class HeadSupport final : public SimpleEffect {
     return {};
   }
   void apply(ModelSpec& s, const std::vector<double>& v) const override {
-    const double k = v[0] / kDeg;  // Nm/rad
-    if (ToneSpec* t = s.find_tone(kHeadTone)) {
-      t->stiffness += k;
-      t->damping += 0.2 * k;
-      return;
-    }
-    ToneSpec t;
-    t.name = kHeadTone;
-    t.body = s.halter.body;
-    t.reference = "trunk";
-    t.stiffness = k;
-    t.damping = 0.2 * k;
-    t.resists = ToneSide::extension;
-    s.tones.push_back(t);
+    add_postural_tone(s, kHeadTone, s.halter.body, "trunk", ToneSide::extension, v[0] / kDeg);
   }
 };
 
@@ -591,21 +600,8 @@ class TrunkTone final : public SimpleEffect {
     return hip_joint(s) ? std::string{} : std::string("the model has no hip joint");
   }
   void apply(ModelSpec& s, const std::vector<double>& v) const override {
-    const double k = v[0] / kDeg;  // Nm/rad
-    if (ToneSpec* t = s.find_tone(kTrunkTone)) {
-      t->stiffness += k;
-      t->damping += 0.2 * k;
-      return;
-    }
     const JointSpec* hip = hip_joint(s);
-    ToneSpec t;
-    t.name = kTrunkTone;
-    t.body = hip->child;
-    t.reference = hip->parent;
-    t.stiffness = k;
-    t.damping = 0.2 * k;
-    t.resists = ToneSide::flexion;
-    s.tones.push_back(t);
+    add_postural_tone(s, kTrunkTone, hip->child, hip->parent, ToneSide::flexion, v[0] / kDeg);
   }
 };
 
