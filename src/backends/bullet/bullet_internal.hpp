@@ -50,24 +50,29 @@ void set_configuration(btMultiBody& mb, const Model& m, const LinkMap& map, cons
 /// at the centres of mass, in world (addLinkForce / addLinkTorque).
 void apply_loads(btMultiBody& mb, const Model& m, const LinkMap& map, const SimState& s, LoadSet loads);
 
-/// Reads body states back from the multibody (scratch kept between calls).
+/// Reads body states back from the multibody.
 class StateReader {
  public:
   StateReader(const Model& m, const LinkMap& map, const Pose2& base_pose);
-  /// Fills out.bodies (out.t is left to the caller): CoM positions and
-  /// velocities from Bullet's forward kinematics and tree velocities, angles
-  /// as the base angle plus the revolute coordinates along the chain (so they
-  /// never wrap), angular velocities from the tree velocities.
-  void read(btMultiBody& mb, SimState& out);
+  /// Fills out.bodies (out.t is left to the caller) from the joint
+  /// coordinates and rates alone, by the core's planar forward kinematics
+  /// (state_readback.cpp): Bullet's coordinates are the core's, so no
+  /// quaternion or spatial transform is needed. Angles are the base angle
+  /// plus the revolute coordinates along the chain, so they never wrap.
+  void read(const btMultiBody& mb, SimState& out);
 
  private:
   const Model& model_;
   const LinkMap& map_;
   Pose2 base_pose_;
-  btAlignedObjectArray<btQuaternion> world_to_local_;
-  btAlignedObjectArray<btVector3> local_origin_;
-  std::vector<btVector3> omega_, vel_;
+  std::vector<Vec2> cs_;  ///< per body, (cos, sin) of its angle in the last read (scratch)
 };
+
+/// The same states from Bullet's own forwardKinematics and
+/// compTreeLinkVelocities (the reader before 2026-12-21): kept for the test
+/// that the two agree, and as the reference if the link layout changes.
+void read_with_bullets_kinematics(btMultiBody& mb, const Model& m, const LinkMap& map, const Pose2& base_pose,
+                                  SimState& out);
 
 /// How the adapter integrates (BackendOptions::integrator, else the
 /// environment variable TRACTION_BULLET_INTEGRATOR, else implicit).
