@@ -9,8 +9,8 @@
 // time of each trial (median of --reps runs, s), and the static solve's
 // iterations, residual and wall time. 0 = Protocol::start_at_rest off (the reference
 // pose, at least 2 s, until at rest), 1 = on (the static equilibrium, at
-// least 0.5 s, until at rest); the default (frictionless) is 1 where no
-// contact's plane has friction (the sitting device) and 0 elsewhere.
+// least 0.5 s, until at rest); the default (auto, since 2026-12-21) is 1 in
+// every device (before, frictionless: 1 in the sitting device, 0 elsewhere).
 #include <time.h>
 
 #include <algorithm>
@@ -67,8 +67,9 @@ int main(int argc, char** argv) {
   int reps = 1;
   bool poses = false;  // --poses: every body's rest pose both ways
   std::vector<std::string> engines = fixed_step_backends();
-  std::vector<std::string> models = {
-      "model1", "model1-ch5", "model1-modified", "model2", "model2-calibrated", "model3-elements", "model3"};
+  std::vector<std::string> models = {"model1", "model1-ch5",        "model1-modified",
+                                     "model2", "model2-calibrated", "model3-elements",
+                                     "model3", "model3-discovered"};
   std::vector<std::string> devices = {"sitting", "inclined", "supine"};
   std::vector<double> angles = {10, 20, 30, 40};
   for (int i = 1; i < argc; i += 2) {

@@ -1,6 +1,6 @@
 // Prints one trial (ch45 protocol, 148 N) at full precision, for before/after checks:
 //   traction_trial_digits ENGINE MODEL DEVICE ANGLE_DEG [REPS [DT_INVERSE [START_AT_REST]]]
-// (START_AT_REST: off, frictionless (the default) or on; DT_INVERSE 0 keeps 360)
+// (START_AT_REST: off, frictionless, on or auto (the default); DT_INVERSE 0 keeps 360)
 // (wall and thread-CPU time per run, settle time and steps on stderr)
 #include <time.h>
 

@@ -68,7 +68,7 @@ def protocol(name: str = "ch45") -> Protocol:
     "intermittent", or "quick" (short, for tests). Fields in s (and m/s):
     dt_s, settle_s, settle_max_s, rest_speed_m_s, baseline_window_s,
     measure_window_s, ramp_s, hold_s, settle_at_rest_s; start_at_rest is
-    "frictionless" (the default), "on" or "off"."""
+    "auto" (the default), "frictionless", "on" or "off"."""
     return Protocol(name)
 
 

@@ -22,7 +22,7 @@ constexpr double kMinAccuracy = 1e-12, kMaxAccuracy = 0.1;
 struct CompareOptions {
   std::vector<std::string> models{"model1", "model2"}, devices{"sitting", "inclined"}, engines;
   std::vector<double> angles{10, 20, 30, 40}, forces{148};
-  std::string protocol = "ch45", start_at_rest = "frictionless";
+  std::string protocol = "ch45", start_at_rest = "auto";
   double abs_um = 5, rel = 0.01, rest_mm_s = kEndRestSpeed * 1e3;
   bool json = false;
   double accuracy = 0.0;  ///< error-controlled engines (simbody); 0 = the engine's default
@@ -213,9 +213,10 @@ void add_compare_engines_command(CLI::App& app, int& rc) {
        "engines, comma- or space-separated (default: every built fixed-step engine, i.e. not simbody)")
       ->delimiter(',');
   c->add_option("--protocol", o->protocol, "protocol")->capture_default_str();
-  c->add_option("--start-at-rest", o->start_at_rest, "start at the static equilibrium: frictionless, on, off")
+  c->add_option("--start-at-rest", o->start_at_rest,
+                "start at the static equilibrium: auto, frictionless, on, off (traction run --help)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"off", "frictionless", "on"}));
+      ->check(CLI::IsMember({"off", "frictionless", "on", "auto"}));
   c->add_option("--tol-um", o->abs_um, "absolute tolerance, um")
       ->capture_default_str()
       ->check(decimal_number("--tol-um", 0, 1e6, "um"));

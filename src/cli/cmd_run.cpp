@@ -18,7 +18,7 @@ namespace {
 struct RunOptions {
   ModelOptions model;
   std::string device = "inclined", engine = kDefaultEngine, protocol = "ch45", out;
-  std::string start_at_rest = "frictionless";
+  std::string start_at_rest = "auto";
   double angle_deg = 30, force = 148, dt = 0, rate_hz = 10;
   int substeps = 0;
   bool json = false, allow_out_of_range = false, view = false;
@@ -107,13 +107,13 @@ void add_run_command(CLI::App& app, int& rc) {
       ->capture_default_str();
   c->add_option("--protocol", o->protocol, "ch45 (10 s ramp, 5 s hold), ch3 (60 s ramp), intermittent")
       ->capture_default_str();
-  c->add_option(
-       "--start-at-rest", o->start_at_rest,
-       "start at the static equilibrium: frictionless (where no contact's plane has friction; the "
-       "settle's rest within 1 um), on (always; with friction a rest pose, not the settle's), off (the "
-       "reference pose)")
+  c->add_option("--start-at-rest", o->start_at_rest,
+                "start at the static equilibrium: auto (wherever the settle runs until rest; with friction a "
+                "rest pose of its own, not the settle's), frictionless (only where no contact's plane has "
+                "friction: the settle's rest within 1 um), on (always, even in a fixed settle), off (the "
+                "reference pose)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"off", "frictionless", "on"}));
+      ->check(CLI::IsMember({"off", "frictionless", "on", "auto"}));
   c->add_option("--dt", o->dt, "time step, s (default: the protocol's, 1/360)")
       ->check(plausible_number("--dt", Quantity::time_step));
   c->add_option("--substeps", o->substeps, "internal steps per time step (default: the engine's choice)")

@@ -53,14 +53,16 @@ const char* start_at_rest_name(StartAtRest s) {
       return "frictionless";
     case StartAtRest::on:
       return "on";
+    case StartAtRest::automatic:
+      return "auto";
   }
   return "?";
 }
 
 StartAtRest start_at_rest_from_name(const std::string& name) {
-  for (StartAtRest s : {StartAtRest::off, StartAtRest::frictionless, StartAtRest::on})
+  for (StartAtRest s : {StartAtRest::off, StartAtRest::frictionless, StartAtRest::on, StartAtRest::automatic})
     if (name == start_at_rest_name(s)) return s;
-  throw std::invalid_argument("unknown start_at_rest '" + name + "' (known: off, frictionless, on)");
+  throw std::invalid_argument("unknown start_at_rest '" + name + "' (known: off, frictionless, on, auto)");
 }
 
 Protocol fixed_settle_protocol(const std::string& name, double settle_s, double baseline_window_s,
@@ -161,6 +163,8 @@ bool wants_start_at_rest(const Model& m, const Protocol& p, const Scene& sc) {
       return false;
     case StartAtRest::on:
       return true;
+    case StartAtRest::automatic:
+      return p.settle_max_s > p.settle_s;  // a fixed settle, as asked, from the reference pose
     case StartAtRest::frictionless:
       break;
   }

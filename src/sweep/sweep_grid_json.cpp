@@ -58,7 +58,8 @@ Protocol protocol_from(const json& v) {
   for (const auto& [k, x] : v.items()) {
     if (k == "base" || k == "name") continue;
     if (k == "start_at_rest") {
-      if (!x.is_string()) bad("protocol field 'start_at_rest' must be a string (off, frictionless, on)");
+      if (!x.is_string())
+        bad("protocol field 'start_at_rest' must be a string (off, frictionless, on, auto)");
       try {
         p.start_at_rest = start_at_rest_from_name(x.get<std::string>());
       } catch (const std::invalid_argument& e) {

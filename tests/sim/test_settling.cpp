@@ -26,7 +26,8 @@ std::vector<std::string> engines() {
   return test::fixed_step_engines();  // Simbody: tests/consistency, closed form
 }
 
-/// Settle then a short pull (the pull is not what is tested).
+/// Settle from the reference pose (the settle rule is what is tested, so not
+/// the default start at rest), then a short pull (not tested).
 TrialSpec inclined_40(double settle_s, double settle_max_s) {
   TrialSpec t;
   t.model = load_model("model2");
@@ -35,6 +36,7 @@ TrialSpec inclined_40(double settle_s, double settle_max_s) {
   t.protocol = protocol_by_name("ch45");
   t.protocol.settle_s = settle_s;
   t.protocol.settle_max_s = settle_max_s;
+  t.protocol.start_at_rest = StartAtRest::off;
   t.protocol.profile.ramp_s = 0.2;
   t.protocol.profile.hold_s = 0.2;
   t.protocol.measure_window_s = 0.1;

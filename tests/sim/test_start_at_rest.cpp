@@ -2,7 +2,7 @@
 // engine started at the core's static equilibrium stays there, and a trial
 // that starts there gives the settle's rest pose and results where the rest
 // pose is unique (no friction: the sitting device), with a settle that only
-// confirms rest. With friction the default leaves the trial as it was.
+// confirms rest. With friction the default starts at a rest pose of its own.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -114,29 +114,44 @@ TEST_P(StartAtRestEngines, WithoutFrictionATrialGivesTheSettlesRestAndResultsAft
   EXPECT_NEAR(at_rest.changes.c2c7.posterior, from_ref.changes.c2c7.posterior, 1e-7);
 }
 
-TEST_P(StartAtRestEngines, WithFrictionTheDefaultSettlesFromTheReferencePoseAsBefore) {
+TEST_P(StartAtRestEngines, WithFrictionTheDefaultStartsAtARestPoseOfItsOwn) {
   // The inclined chair has friction (mu 0.5): the rest pose depends on the
-  // path, so the default (frictionless) leaves the trial exactly as "off".
+  // path. "frictionless" leaves the trial exactly as "off"; the default
+  // ("auto") starts at the solved rest pose, exactly as "on", and only
+  // confirms rest (docs/performance.md: its results are within 7 µm of the
+  // settle's on every shipped model, 10-40°).
   TrialSpec t = sitting_trial(GetParam(), StartAtRest::off);
   t.device = load_device("inclined");
   t.protocol.profile.ramp_s = 0.2;  // the pull is not what is tested
   t.protocol.profile.hold_s = 0.2;
   t.protocol.measure_window_s = 0.1;
   const TrialResult off = run_trial(t);
+  EXPECT_GT(off.settle_time_s, 2.0);
   t.protocol.start_at_rest = StartAtRest::frictionless;
-  const TrialResult dflt = run_trial(t);
-  EXPECT_FALSE(dflt.rest_solve.used);
-  EXPECT_EQ(dflt.settle_time_s, off.settle_time_s);
+  const TrialResult frictionless = run_trial(t);
+  EXPECT_FALSE(frictionless.rest_solve.used);
+  EXPECT_EQ(frictionless.settle_time_s, off.settle_time_s);
   for (std::size_t i = 0; i < off.changes.segments.size(); ++i) {
-    EXPECT_EQ(dflt.changes.segments[i].anterior, off.changes.segments[i].anterior) << i;
-    EXPECT_EQ(dflt.changes.segments[i].posterior, off.changes.segments[i].posterior) << i;
+    EXPECT_EQ(frictionless.changes.segments[i].anterior, off.changes.segments[i].anterior) << i;
+    EXPECT_EQ(frictionless.changes.segments[i].posterior, off.changes.segments[i].posterior) << i;
   }
-  // "on" starts at a rest pose of its own and only confirms it.
   t.protocol.start_at_rest = StartAtRest::on;
   const TrialResult on = run_trial(t);
   EXPECT_TRUE(on.rest_solve.used);
   EXPECT_TRUE(on.settled);
   EXPECT_LE(on.settle_time_s, 1.0);
+  t.protocol = protocol_by_name("ch45");
+  t.protocol.profile.ramp_s = 0.2;
+  t.protocol.profile.hold_s = 0.2;
+  t.protocol.measure_window_s = 0.1;
+  ASSERT_EQ(t.protocol.start_at_rest, StartAtRest::automatic);
+  const TrialResult dflt = run_trial(t);
+  EXPECT_TRUE(dflt.rest_solve.used);
+  EXPECT_EQ(dflt.settle_time_s, on.settle_time_s);
+  for (std::size_t i = 0; i < on.changes.segments.size(); ++i) {
+    EXPECT_EQ(dflt.changes.segments[i].anterior, on.changes.segments[i].anterior) << i;
+    EXPECT_EQ(dflt.changes.segments[i].posterior, on.changes.segments[i].posterior) << i;
+  }
 }
 
 TEST(StartAtRestProtocol, AFixedSettleKeepsItsLengthAndStartUnlessAskedForOn) {
@@ -146,6 +161,8 @@ TEST(StartAtRestProtocol, AFixedSettleKeepsItsLengthAndStartUnlessAskedForOn) {
   const TrialResult r = run_trial(t);
   EXPECT_FALSE(r.rest_solve.used);
   EXPECT_NEAR(r.settle_time_s, 0.5, 1e-9);
+  t.protocol.start_at_rest = StartAtRest::automatic;  // the default keeps a fixed settle too
+  EXPECT_FALSE(run_trial(t).rest_solve.used);
   t.protocol.start_at_rest = StartAtRest::on;
   const TrialResult s = run_trial(t);
   EXPECT_TRUE(s.rest_solve.used);
@@ -154,14 +171,15 @@ TEST(StartAtRestProtocol, AFixedSettleKeepsItsLengthAndStartUnlessAskedForOn) {
 }
 
 TEST(StartAtRestProtocol, NamesRoundTripAndUnknownNamesAreRefused) {
-  for (StartAtRest s : {StartAtRest::off, StartAtRest::frictionless, StartAtRest::on})
+  for (StartAtRest s : {StartAtRest::off, StartAtRest::frictionless, StartAtRest::on, StartAtRest::automatic})
     EXPECT_EQ(start_at_rest_from_name(start_at_rest_name(s)), s);
-  EXPECT_EQ(protocol_by_name("ch45").start_at_rest, StartAtRest::frictionless);
+  EXPECT_EQ(protocol_by_name("ch45").start_at_rest, StartAtRest::automatic);
   try {
     start_at_rest_from_name("yes");
     FAIL() << "no error";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("known: off, frictionless, on"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("known: off, frictionless, on, auto"), std::string::npos)
+        << e.what();
   }
 }
 

@@ -68,7 +68,7 @@ TEST(SweepGridInput, StartAtRestIsANamedChoice) {
   ASSERT_EQ(g.protocols.size(), 1u);
   EXPECT_EQ(g.protocols[0].start_at_rest, StartAtRest::on);
   EXPECT_EQ(g.protocols[0].settle_at_rest_s, 0.75);
-  EXPECT_NE(grid_error(with_protocol(R"("start_at_rest": "yes")")).find("known: off, frictionless, on"),
+  EXPECT_NE(grid_error(with_protocol(R"("start_at_rest": "yes")")).find("known: off, frictionless, on, auto"),
             std::string::npos);
   EXPECT_NE(grid_error(with_protocol(R"("start_at_rest": 1)")).find("must be a string"), std::string::npos);
   // Where a trial starts is one of the inputs its cached result is found by.

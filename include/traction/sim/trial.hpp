@@ -36,8 +36,11 @@ enum class StartAtRest {
                  ///< friction and the settle runs until rest (settle_max_s > settle_s); else off
   on,            ///< the static equilibrium always. With friction it is *a* rest pose, not the
                  ///< one the settle reaches (the rest pose is path dependent; docs/performance.md)
+  automatic,     ///< "auto": the static equilibrium wherever the settle runs until rest
+                 ///< (settle_max_s > settle_s), with or without friction; a fixed settle
+                 ///< starts at the reference pose, as asked
 };
-/// "off", "frictionless", "on".
+/// "off", "frictionless", "on", "auto".
 const char* start_at_rest_name(StartAtRest s);
 /// The inverse of start_at_rest_name; throws std::invalid_argument naming the known values.
 StartAtRest start_at_rest_from_name(const std::string& name);
@@ -58,9 +61,12 @@ struct Protocol {
   /// (solve_equilibrium, docs/theory.md "Start at rest") instead of the
   /// reference pose, so that settling only has to confirm rest. If the solve
   /// does not converge the trial starts from the reference pose (with a
-  /// warning) and settles as before. [chosen: frictionless, where it gives the
-  /// settle's rest pose within 1 µm and its results within 1e-4 mm]
-  StartAtRest start_at_rest = StartAtRest::frictionless;
+  /// warning) and settles as before. [chosen: auto since 2026-12-21, before
+  /// frictionless. Without friction the start is the settle's rest pose within
+  /// 1 µm; with friction (inclined, supine) it is a rest pose of its own,
+  /// results within 7 µm of the settle's, and reached without the settle's
+  /// 2-7 s (or, supine, its 10 s cap): docs/chosen-values.md]
+  StartAtRest start_at_rest = StartAtRest::automatic;
   /// The minimum settle after a start at rest (settle_s is the minimum from
   /// the reference pose): the settle then only confirms rest, which takes
   /// one baseline window at least. A fixed settle (settle_max_s <= settle_s)
