@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "../../src/backends/bullet/bullet_internal.hpp"  // the adapter's internals (not installed)
 #include "traction/model/device.hpp"

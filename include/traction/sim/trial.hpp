@@ -64,8 +64,8 @@ struct Protocol {
   /// warning) and settles as before. [chosen: auto since 2026-12-21, before
   /// frictionless. Without friction the start is the settle's rest pose within
   /// 1 µm; with friction (inclined, supine) it is a rest pose of its own,
-  /// results within 7 µm of the settle's, and reached without the settle's
-  /// 2-7 s (or, supine, its 10 s cap): docs/chosen-values.md]
+  /// results within 7 µm of the settle's inclined, and reached without the
+  /// settle's 2-8 s (or, supine, its 10 s cap): docs/chosen-values.md]
   StartAtRest start_at_rest = StartAtRest::automatic;
   /// The minimum settle after a start at rest (settle_s is the minimum from
   /// the reference pose): the settle then only confirms rest, which takes

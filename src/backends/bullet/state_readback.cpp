@@ -7,7 +7,8 @@
 // a_P + R(theta_P) (q_shear, q_axial), its angle theta_P + q_theta, and the
 // rates by differentiating those. This gives the same states as Bullet's own
 // forwardKinematics + compTreeLinkVelocities (to round-off, checked by
-// BulletStateReader.MatchesBulletsForwardKinematics) at a tenth of the cost:
+// BulletStateReader.MatchesBulletsForwardKinematics) at about a quarter of the
+// cost (callgrind, model 2: 118.6 -> 31.6 M instructions per inclined trial):
 // no quaternions, one sine and cosine per body.
 #include <cmath>
 
