@@ -114,44 +114,50 @@ TEST_P(StartAtRestEngines, WithoutFrictionATrialGivesTheSettlesRestAndResultsAft
   EXPECT_NEAR(at_rest.changes.c2c7.posterior, from_ref.changes.c2c7.posterior, 1e-7);
 }
 
+/// A short pull: the settle is what the next test looks at.
+void shorten_pull(Protocol& p) {
+  p.profile.ramp_s = 0.2;
+  p.profile.hold_s = 0.2;
+  p.measure_window_s = 0.1;
+}
+
+/// Every segment's changes bit-identical.
+void expect_identical_changes(const TrialResult& a, const TrialResult& b) {
+  ASSERT_EQ(a.changes.segments.size(), b.changes.segments.size());
+  for (std::size_t i = 0; i < a.changes.segments.size(); ++i) {
+    EXPECT_EQ(a.changes.segments[i].anterior, b.changes.segments[i].anterior) << i;
+    EXPECT_EQ(a.changes.segments[i].posterior, b.changes.segments[i].posterior) << i;
+  }
+}
+
 TEST_P(StartAtRestEngines, WithFrictionTheDefaultStartsAtARestPoseOfItsOwn) {
   // The inclined chair has friction (mu 0.5): the rest pose depends on the
   // path. "frictionless" leaves the trial exactly as "off"; the default
   // ("auto") starts at the solved rest pose, exactly as "on", and only
   // confirms rest (docs/performance.md: its results are within 7 µm of the
-  // settle's on every shipped model, 10-40°).
+  // settle's in the inclined chair on every shipped model, 10-40°).
   TrialSpec t = sitting_trial(GetParam(), StartAtRest::off);
   t.device = load_device("inclined");
-  t.protocol.profile.ramp_s = 0.2;  // the pull is not what is tested
-  t.protocol.profile.hold_s = 0.2;
-  t.protocol.measure_window_s = 0.1;
+  shorten_pull(t.protocol);
   const TrialResult off = run_trial(t);
   EXPECT_GT(off.settle_time_s, 2.0);
   t.protocol.start_at_rest = StartAtRest::frictionless;
   const TrialResult frictionless = run_trial(t);
   EXPECT_FALSE(frictionless.rest_solve.used);
   EXPECT_EQ(frictionless.settle_time_s, off.settle_time_s);
-  for (std::size_t i = 0; i < off.changes.segments.size(); ++i) {
-    EXPECT_EQ(frictionless.changes.segments[i].anterior, off.changes.segments[i].anterior) << i;
-    EXPECT_EQ(frictionless.changes.segments[i].posterior, off.changes.segments[i].posterior) << i;
-  }
+  expect_identical_changes(frictionless, off);
   t.protocol.start_at_rest = StartAtRest::on;
   const TrialResult on = run_trial(t);
   EXPECT_TRUE(on.rest_solve.used);
   EXPECT_TRUE(on.settled);
   EXPECT_LE(on.settle_time_s, 1.0);
   t.protocol = protocol_by_name("ch45");
-  t.protocol.profile.ramp_s = 0.2;
-  t.protocol.profile.hold_s = 0.2;
-  t.protocol.measure_window_s = 0.1;
+  shorten_pull(t.protocol);
   ASSERT_EQ(t.protocol.start_at_rest, StartAtRest::automatic);
   const TrialResult dflt = run_trial(t);
   EXPECT_TRUE(dflt.rest_solve.used);
   EXPECT_EQ(dflt.settle_time_s, on.settle_time_s);
-  for (std::size_t i = 0; i < on.changes.segments.size(); ++i) {
-    EXPECT_EQ(dflt.changes.segments[i].anterior, on.changes.segments[i].anterior) << i;
-    EXPECT_EQ(dflt.changes.segments[i].posterior, on.changes.segments[i].posterior) << i;
-  }
+  expect_identical_changes(dflt, on);
 }
 
 TEST(StartAtRestProtocol, AFixedSettleKeepsItsLengthAndStartUnlessAskedForOn) {
