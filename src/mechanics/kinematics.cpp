@@ -39,6 +39,19 @@ std::vector<Pose2> forward_kinematics(const Model& m, const Pose2& base,
   return poses;
 }
 
+BodyState child_state(const Model& m, int j, const BodyState& parent, const std::array<double, 3>& q,
+                      const std::array<double, 3>& qd) {
+  const Pose2& P = parent.pose;
+  const Vec2 a = P.to_world(m.anchor_in_parent(j) + Vec2(q[0], q[1]));
+  const Vec2 a_v = parent.v + omega_cross(parent.omega, a - P.p) + rotate(P.theta, Vec2(qd[0], qd[1]));
+  BodyState c;
+  c.pose.theta = P.theta + q[2];
+  c.omega = parent.omega + qd[2];
+  c.pose.p = a - rotate(c.pose.theta, m.anchor_in_child(j));
+  c.v = a_v + omega_cross(c.omega, c.pose.p - a);
+  return c;
+}
+
 void add_point_force(const SimState& s, int b, const Vec2& p_W, const Vec2& f_W, std::vector<Wrench>& w) {
   w[b].force += f_W;
   w[b].torque += cross(p_W - s.bodies[b].pose.p, f_W);

@@ -31,6 +31,14 @@ JointCoords joint_coords(const Model& m, int j, const SimState& s);
 std::vector<Pose2> forward_kinematics(const Model& m, const Pose2& base,
                                       const std::vector<std::array<double, 3>>& q);
 
+/// The state of joint j's child from its parent's state and the joint's
+/// coordinates q and rates qd (shear, axial, theta): the inverse of
+/// joint_coords for positions and velocities. The child's anchor is the
+/// parent's material point a_P + (shear, axial), sliding along the parent's
+/// axes at (shear rate, axial rate); the child turns by theta about it.
+BodyState child_state(const Model& m, int j, const BodyState& parent, const std::array<double, 3>& q,
+                      const std::array<double, 3>& qd);
+
 /// A body wrench in world coordinates: force at the CoM and torque about +x.
 struct Wrench {
   Vec2 force{0, 0};

@@ -59,13 +59,12 @@ class StateReader {
   /// (state_readback.cpp): Bullet's coordinates are the core's, so no
   /// quaternion or spatial transform is needed. Angles are the base angle
   /// plus the revolute coordinates along the chain, so they never wrap.
-  void read(const btMultiBody& mb, SimState& out);
+  void read(const btMultiBody& mb, SimState& out) const;
 
  private:
   const Model& model_;
   const LinkMap& map_;
   Pose2 base_pose_;
-  std::vector<Vec2> cs_;  ///< per body, (cos, sin) of its angle in the last read (scratch)
 };
 
 /// The same states from Bullet's own forwardKinematics and

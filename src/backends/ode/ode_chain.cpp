@@ -299,23 +299,7 @@ void OdeMultibody::project(SimState& s) const {
         q[static_cast<int>(d)] = held_q_[j][static_cast<int>(d)];
         qd[static_cast<int>(d)] = 0.0;
       }
-    const BodyState& P = s.bodies[model_.joint_parent(j)];
-    const int child = model_.joint_child(j);
-    BodyState& C = s.bodies[child];
-    const Vec2 ap = model_.anchor_in_parent(j);
-    // A point fixed in the parent frame at ap + slide, moving with the rates.
-    auto carried = [&](const Vec2& slide, const Vec2& slide_rate) {
-      BodyState x;
-      x.pose = Pose2{P.pose.to_world(ap + slide), P.pose.theta};
-      x.v = P.v + omega_cross(P.omega, x.pose.p - P.pose.p) + rotate(P.pose.theta, slide_rate);
-      x.omega = P.omega;
-      return x;
-    };
-    const BodyState a = carried(Vec2(q[0], q[1]), Vec2(qd[0], qd[1]));  // the child's anchor
-    C.pose.theta = P.pose.theta + q[2];
-    C.omega = P.omega + qd[2];
-    C.pose.p = a.pose.p - rotate(C.pose.theta, model_.anchor_in_child(j));
-    C.v = a.v + omega_cross(C.omega, C.pose.p - a.pose.p);
+    s.bodies[model_.joint_child(j)] = child_state(model_, j, s.bodies[model_.joint_parent(j)], q, qd);
   }
 }
 
