@@ -216,7 +216,7 @@ void add_compare_engines_command(CLI::App& app, int& rc) {
   c->add_option("--start-at-rest", o->start_at_rest,
                 "start at the static equilibrium: auto, frictionless, on, off (traction run --help)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"off", "frictionless", "on", "auto"}));
+      ->check(CLI::IsMember(start_at_rest_names()));
   c->add_option("--tol-um", o->abs_um, "absolute tolerance, um")
       ->capture_default_str()
       ->check(decimal_number("--tol-um", 0, 1e6, "um"));

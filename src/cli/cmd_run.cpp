@@ -113,7 +113,7 @@ void add_run_command(CLI::App& app, int& rc) {
                 "friction: the settle's rest within 1 um), on (always, even in a fixed settle), off (the "
                 "reference pose)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"off", "frictionless", "on", "auto"}));
+      ->check(CLI::IsMember(start_at_rest_names()));
   c->add_option("--dt", o->dt, "time step, s (default: the protocol's, 1/360)")
       ->check(plausible_number("--dt", Quantity::time_step));
   c->add_option("--substeps", o->substeps, "internal steps per time step (default: the engine's choice)")

@@ -59,10 +59,23 @@ const char* start_at_rest_name(StartAtRest s) {
   return "?";
 }
 
+namespace {
+constexpr StartAtRest kEveryStartAtRest[] = {StartAtRest::off, StartAtRest::frictionless, StartAtRest::on,
+                                             StartAtRest::automatic};
+}
+
+std::vector<std::string> start_at_rest_names() {
+  std::vector<std::string> out;
+  for (StartAtRest s : kEveryStartAtRest) out.emplace_back(start_at_rest_name(s));
+  return out;
+}
+
 StartAtRest start_at_rest_from_name(const std::string& name) {
-  for (StartAtRest s : {StartAtRest::off, StartAtRest::frictionless, StartAtRest::on, StartAtRest::automatic})
+  for (StartAtRest s : kEveryStartAtRest)
     if (name == start_at_rest_name(s)) return s;
-  throw std::invalid_argument("unknown start_at_rest '" + name + "' (known: off, frictionless, on, auto)");
+  std::string known;
+  for (const std::string& n : start_at_rest_names()) known += (known.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("unknown start_at_rest '" + name + "' (known: " + known + ")");
 }
 
 Protocol fixed_settle_protocol(const std::string& name, double settle_s, double baseline_window_s,
@@ -164,11 +177,11 @@ bool wants_start_at_rest(const Model& m, const Protocol& p, const Scene& sc) {
     case StartAtRest::on:
       return true;
     case StartAtRest::automatic:
-      return p.settle_max_s > p.settle_s;  // a fixed settle, as asked, from the reference pose
     case StartAtRest::frictionless:
       break;
   }
-  if (p.settle_max_s <= p.settle_s) return false;  // a fixed settle, as asked
+  if (p.settle_max_s <= p.settle_s) return false;  // a fixed settle, as asked, from the reference pose
+  if (p.start_at_rest == StartAtRest::automatic) return true;
   for (const auto& c : m.contacts())
     for (const auto& pl : sc.planes)
       if (pl.name == c.plane && pl.friction > 0) return false;

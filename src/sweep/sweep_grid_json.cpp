@@ -58,8 +58,11 @@ Protocol protocol_from(const json& v) {
   for (const auto& [k, x] : v.items()) {
     if (k == "base" || k == "name") continue;
     if (k == "start_at_rest") {
-      if (!x.is_string())
-        bad("protocol field 'start_at_rest' must be a string (off, frictionless, on, auto)");
+      if (!x.is_string()) {
+        std::string known;
+        for (const std::string& n : start_at_rest_names()) known += (known.empty() ? "" : ", ") + n;
+        bad("protocol field 'start_at_rest' must be a string (" + known + ")");
+      }
       try {
         p.start_at_rest = start_at_rest_from_name(x.get<std::string>());
       } catch (const std::invalid_argument& e) {

@@ -73,10 +73,14 @@ struct Hidden {
 #define REQUIRE_ODE() \
   if (!have_ode()) GTEST_SKIP() << "ODE backend not built"
 
+/// Every physiology candidate, by name (one list for the tests that go through them all).
+constexpr const char* kPhysiologyNames[] = {
+    "follower_preload", "co_contraction", "head_support", "halter_pretension", "occiput_position",
+    "ligament_slack",   "hip_range",      "trunk_tone",   "ap_cor_shift",      "rotational_scale",
+    "lordosis",         "lordosis_shape", "neutral_zone", "extension_tone"};
+
 TEST(PhysiologyEffects, ShippedWithBoundsSourcesAndUnits) {
-  for (const char* n : {"follower_preload", "co_contraction", "head_support", "halter_pretension",
-                        "occiput_position", "ligament_slack", "hip_range", "trunk_tone", "ap_cor_shift",
-                        "rotational_scale", "lordosis", "lordosis_shape", "neutral_zone", "extension_tone"}) {
+  for (const char* n : kPhysiologyNames) {
     const EffectPtr e = effect_registry().find(n);
     ASSERT_TRUE(e) << n;
     EXPECT_FALSE(e->source().empty()) << n;
@@ -156,10 +160,7 @@ TEST(PhysiologyEffects, NeutralIsTheBaseBitForBit) {
   REQUIRE_ODE();
   const auto pts = synth("", {});
   const auto y0 = predict(base(), pts, quick());
-  for (const char* name :
-       {"follower_preload", "co_contraction", "head_support", "halter_pretension", "occiput_position",
-        "ligament_slack", "hip_range", "trunk_tone", "ap_cor_shift", "rotational_scale", "lordosis",
-        "lordosis_shape", "neutral_zone", "extension_tone"}) {
+  for (const char* name : kPhysiologyNames) {
     const EffectPtr e = effect_registry().get(name);
     ModelSpec s = base();
     apply_effect(s, *e, neutral_values(*e));

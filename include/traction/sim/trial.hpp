@@ -42,6 +42,8 @@ enum class StartAtRest {
 };
 /// "off", "frictionless", "on", "auto".
 const char* start_at_rest_name(StartAtRest s);
+/// Every StartAtRest's name, in the enum's order (for option checks and messages).
+std::vector<std::string> start_at_rest_names();
 /// The inverse of start_at_rest_name; throws std::invalid_argument naming the known values.
 StartAtRest start_at_rest_from_name(const std::string& name);
 
