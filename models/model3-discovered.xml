@@ -3,11 +3,11 @@
      Data models/data/segment_changes.csv (80 values), engine bullet, protocol ch45, noise per-value sigma from the subjects' spread: max(0.05 mm, SD_C2-C7 / sqrt(5) / sqrt(n)), 0.050 to 0.354 mm, 10 of 80 values at the floor, seed 1.
      recalibrated base parameter rotational_scale = 0.22064 in step 1, 0.44986 in this model
      named (round 1): occiput_position: dy = -25, 95% profile interval [-25, -22.097] (touches a bound), ON ITS LOWER BOUND dz = -25, 95% profile interval [-25, -11.772] (touches a bound), ON ITS LOWER BOUND; bootstrap 100%; held-out check: occiput_position: leave-one-angle-out χ² 2724.0 -> 688.4 (RMSE 0.579 -> 0.307 mm), cross-device χ² 2452.8 -> 968.3 (RMSE 0.574 -> 0.364 mm): kept
-     named (round 2): co_contraction: gain = 0.58829, 95% profile interval [0.099723, 0.54259]; bootstrap 27.5%; held-out check: co_contraction: leave-one-angle-out χ² 688.7 -> 586.8 (RMSE 0.307 -> 0.293 mm), cross-device χ² 968.4 -> 548.5 (RMSE 0.364 -> 0.284 mm): kept
-     named (round 3): lordosis: angle = 2.6253, 95% profile interval [0, 3.7961] (touches a bound); bootstrap 98%; held-out check: lordosis: leave-one-angle-out χ² 609.4 -> 468.4 (RMSE 0.296 -> 0.215 mm), cross-device χ² 873.9 -> 511.7 (RMSE 0.360 -> 0.243 mm): kept
+     named (round 2): co_contraction: gain = 0.58829, 95% profile interval [0.099722, 0.54259]; bootstrap 22%; held-out check: co_contraction: leave-one-angle-out χ² 688.7 -> 586.8 (RMSE 0.307 -> 0.293 mm), cross-device χ² 968.4 -> 548.5 (RMSE 0.364 -> 0.284 mm): kept
+     named (round 3): lordosis: angle = 2.6253, 95% profile interval [0, 3.7961] (touches a bound); bootstrap 98%; held-out check: lordosis: leave-one-angle-out χ² 609.4 -> 468.3 (RMSE 0.296 -> 0.215 mm), cross-device χ² 873.9 -> 511.7 (RMSE 0.360 -> 0.243 mm): kept
      RMSE per value before -> after: overall 0.679 -> 0.212 mm; anterior 0.895 -> 0.215; inclined 0.774 -> 0.219; posterior 0.351 -> 0.209; sitting 0.570 -> 0.205; chi2 3071.1 -> 362.39 on 80 values.
      stopped: the held-out rule rejects lordosis_shape
-     Command: ./build/traction discover - -base model2 - -data models/data/segment_changes.csv - -library physiology - -free rotational_scale - -noise-from-data - -holdout angle device - -engine bullet - -pairs - -known-noise - -refit 20 - -max-effects 6 - -out results/discover-model3 - -write-model /tmp/model3-discovered.xml - -name model3-discovered -->
+     Command: ./build/traction discover - -base model2 - -data models/data/segment_changes.csv - -library physiology - -free rotational_scale - -noise-from-data - -holdout angle device - -engine bullet - -pairs - -known-noise - -refit 20 - -max-effects 6 - -write-model models/model3-discovered.xml - -name model3-discovered - -out results/discover-model3 -->
 <traction version="1" name="model3-discovered">
   <description>Model 'model2' with the effects the discrepancy workflow named: occiput_position, co_contraction, lordosis.</description>
   <extends model="model2"/>
@@ -291,42 +291,42 @@
     <point angle="0.21816615649929119 rad" moment="2 Nm"/>
   </curve>
   <joint name="C67" group="spine">
-      <dof name="theta" mode="spring" law="curve" curve="model3-discovered.C67.theta" scale="4.4986240302797702" damping="1.4896902673401404 Nm.s/rad" q0="0.045820359699864796 rad">
-        <rom min="-0.11824058998760219 rad" k_lo="36480.309078532511 Nm/rad" damping_lo="1.4896902673401404 Nm.s/rad" max="0.17846538285143382 rad" k_hi="46453.642689753971 Nm/rad" damping_hi="1.4896902673401404 Nm.s/rad"/>
+      <dof name="theta" mode="spring" law="curve" curve="model3-discovered.C67.theta" scale="4.4986210442426682" damping="1.4896902673401404 Nm.s/rad" q0="0.045820440044412838 rad">
+        <rom min="-0.11824050964305415 rad" k_lo="36480.284864115914 Nm/rad" damping_lo="1.4896902673401404 Nm.s/rad" max="0.17846546319598189 rad" k_hi="46453.611855370022 Nm/rad" damping_hi="1.4896902673401404 Nm.s/rad"/>
       </dof>
   </joint>
   <joint name="C56" group="spine">
-      <dof name="theta" mode="spring" law="curve" curve="model3-discovered.C56.theta" scale="4.4986240302797702" damping="1.4896902673401404 Nm.s/rad" q0="0.045820359699864796 rad">
-        <rom min="-0.14791118727150576 rad" k_lo="31937.813700824147 Nm/rad" damping_lo="1.4896902673401404 Nm.s/rad" max="0.20115466312736013 rad" k_hi="38439.096698636225 Nm/rad" damping_hi="1.4896902673401404 Nm.s/rad"/>
+      <dof name="theta" mode="spring" law="curve" curve="model3-discovered.C56.theta" scale="4.4986210442426682" damping="1.4896902673401404 Nm.s/rad" q0="0.045820440044412838 rad">
+        <rom min="-0.14791110692695775 rad" k_lo="31937.792501564989 Nm/rad" damping_lo="1.4896902673401404 Nm.s/rad" max="0.20115474347190815 rad" k_hi="38439.07118404151 Nm/rad" damping_hi="1.4896902673401404 Nm.s/rad"/>
       </dof>
   </joint>
   <joint name="C45" group="spine">
-      <dof name="theta" mode="spring" law="curve" curve="model3-discovered.C45.theta" scale="4.4986240302797702" damping="1.4896902673401404 Nm.s/rad" q0="0.045820359699864796 rad">
-        <rom min="-0.14791118727150576 rad" k_lo="31937.813700824147 Nm/rad" damping_lo="1.4896902673401404 Nm.s/rad" max="0.20115466312736013 rad" k_hi="38439.096698636225 Nm/rad" damping_hi="1.4896902673401404 Nm.s/rad"/>
+      <dof name="theta" mode="spring" law="curve" curve="model3-discovered.C45.theta" scale="4.4986210442426682" damping="1.4896902673401404 Nm.s/rad" q0="0.045820440044412838 rad">
+        <rom min="-0.14791110692695775 rad" k_lo="31937.792501564989 Nm/rad" damping_lo="1.4896902673401404 Nm.s/rad" max="0.20115474347190815 rad" k_hi="38439.07118404151 Nm/rad" damping_hi="1.4896902673401404 Nm.s/rad"/>
       </dof>
   </joint>
   <joint name="C34" group="spine">
-      <dof name="theta" mode="spring" law="curve" curve="model3-discovered.C34.theta" scale="4.4986240302797702" damping="1.4896902673401404 Nm.s/rad" q0="0.045820359699864796 rad">
-        <rom min="-0.099041968215664564 rad" k_lo="41577.143457706319 Nm/rad" damping_lo="1.4896902673401404 Nm.s/rad" max="0.16275741958348489 rad" k_hi="51827.646569660603 Nm/rad" damping_hi="1.4896902673401404 Nm.s/rad"/>
+      <dof name="theta" mode="spring" law="curve" curve="model3-discovered.C34.theta" scale="4.4986210442426682" damping="1.4896902673401404 Nm.s/rad" q0="0.045820440044412838 rad">
+        <rom min="-0.099041887871116521 rad" k_lo="41577.115860180471 Nm/rad" damping_lo="1.4896902673401404 Nm.s/rad" max="0.1627574999280329 rad" k_hi="51827.612168191503 Nm/rad" damping_hi="1.4896902673401404 Nm.s/rad"/>
       </dof>
   </joint>
   <joint name="C23" group="spine">
-      <dof name="theta" mode="spring" law="curve" curve="model3-discovered.C23.theta" scale="4.4986240302797702" damping="1.4896902673401404 Nm.s/rad" q0="0.045820359699864796 rad">
-        <rom min="-0.050172749159823324 rad" k_lo="59468.890092169117 Nm/rad" damping_lo="1.4896902673401404 Nm.s/rad" max="0.12436017603960962 rad" k_hi="71278.991445955224 Nm/rad" damping_hi="1.4896902673401404 Nm.s/rad"/>
+      <dof name="theta" mode="spring" law="curve" curve="model3-discovered.C23.theta" scale="4.4986210442426682" damping="1.4896902673401404 Nm.s/rad" q0="0.045820440044412838 rad">
+        <rom min="-0.050172668815275281 rad" k_lo="59468.850618696553 Nm/rad" damping_lo="1.4896902673401404 Nm.s/rad" max="0.12436025638415767 rad" k_hi="71278.944133329933 Nm/rad" damping_hi="1.4896902673401404 Nm.s/rad"/>
       </dof>
   </joint>
   <joint name="C12" group="spine">
-      <dof name="theta" mode="spring" law="curve" curve="model3-discovered.C12.theta" scale="4.4986240302797702" damping="1.4896902673401404 Nm.s/rad">
-        <rom min="-0.17453292519943295 rad" k_lo="11346.972253739776 Nm/rad" damping_lo="1.4896902673401404 Nm.s/rad" max="0.17453292519943295 rad" k_hi="11346.972253739776 Nm/rad" damping_hi="1.4896902673401404 Nm.s/rad"/>
+      <dof name="theta" mode="spring" law="curve" curve="model3-discovered.C12.theta" scale="4.4986210442426682" damping="1.4896902673401404 Nm.s/rad">
+        <rom min="-0.17453292519943295 rad" k_lo="11346.964721996756 Nm/rad" damping_lo="1.4896902673401404 Nm.s/rad" max="0.17453292519943295 rad" k_hi="11346.964721996756 Nm/rad" damping_hi="1.4896902673401404 Nm.s/rad"/>
       </dof>
   </joint>
   <joint name="C01" group="spine">
-      <dof name="theta" mode="spring" law="curve" curve="model3-discovered.C01.theta" scale="4.4986240302797702" damping="1.4896902673401404 Nm.s/rad">
-        <rom min="-0.21816615649929119 rad" k_lo="9167.471449993247 Nm/rad" damping_lo="1.4896902673401404 Nm.s/rad" max="0.21816615649929119 rad" k_hi="9167.471449993247 Nm/rad" damping_hi="1.4896902673401404 Nm.s/rad"/>
+      <dof name="theta" mode="spring" law="curve" curve="model3-discovered.C01.theta" scale="4.4986210442426682" damping="1.4896902673401404 Nm.s/rad">
+        <rom min="-0.21816615649929119 rad" k_lo="9167.4653649304146 Nm/rad" damping_lo="1.4896902673401404 Nm.s/rad" max="0.21816615649929119 rad" k_hi="9167.4653649304146 Nm/rad" damping_hi="1.4896902673401404 Nm.s/rad"/>
       </dof>
   </joint>
   <halter body="C0" mode="split" chin_fraction="0.20000000000000001" chin="-0.050000000000000003 1.2 m" occiput="-0.245 1.2550000000000001 m" apex="-0.14000000000000001 1.55 m"/>
-  <muscle name="follower" preload="0 N" gain="0.58828727291668892">
+  <muscle name="follower" preload="0 N" gain="0.58828903143641553">
     <via body="C0" at="-0.185 1.2600000000000002 m"/>
     <via body="C1" at="-0.185 1.2400000000000002 m"/>
     <via body="C2" at="-0.185 1.2202000000000002 m"/>

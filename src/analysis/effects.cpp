@@ -456,6 +456,49 @@ class CoContraction final : public SimpleEffect {
   void apply(ModelSpec& s, const std::vector<double>& v) const override { follower(s).gain += v[0]; }
 };
 
+constexpr const char* kExtensor = "extensor";
+constexpr double kExtensorOffset = 0.030;  // m behind each centre of rotation [chosen]
+
+/// The extensor line of the effects: the muscle named "extensor", else a new
+/// one through guide points kExtensorOffset posterior (-x in the reference
+/// pose) of every centre of rotation of the spine chain, halter body to C7,
+/// so that each piece loads its joint with an extension moment T x offset on
+/// top of the compression T.
+MuscleSpec& extensor(ModelSpec& s) {
+  if (MuscleSpec* m = s.find_muscle(kExtensor)) return *m;
+  MuscleSpec m;
+  m.name = kExtensor;
+  for (const auto& [body, p] : spine_path(s)) m.via.push_back({body, p - Vec2(kExtensorOffset, 0.0), {}});
+  s.muscles.push_back(std::move(m));
+  return s.muscles.back();
+}
+
+class ExtensorCoContraction final : public SimpleEffect {
+ public:
+  ExtensorCoContraction()
+      : SimpleEffect(
+            "extensor_co_contraction",
+            "guarding of the neck extensors that follows the pull: a muscle line 30 mm behind every "
+            "intervertebral centre of rotation, halter body to C7, with tension = gain x the halter's pull, "
+            "so each segment carries an extension moment gain x pull x 30 mm on top of the compression "
+            "(the follower line of co_contraction passes through the centres and only compresses)",
+            "Vasavada, Li & Delp 1998, Spine 23:412-422 (semispinalis capitis and splenius capitis, behind "
+            "the column, have the largest extension moment arms of the neck muscles); offset 30 mm and bound "
+            "[chosen]: 0-1 x the pull, at most 200 N x 30 mm = 6 Nm, well inside the neck's isometric "
+            "extension strength; muscle guarding during traction: the seed assumes none (§4.2.1, §5.2)",
+            {{"gain", "", "extensor tension per newton of halter pull", 0.0, 1.0, 0.0, 0.1}}) {}
+  std::string applicable(const ModelSpec& s) const override {
+    for (const auto& m : s.muscles)
+      if (m.name == kExtensor) return {};
+    if (spine_path(s).size() < 2) return "no spine chain below the halter's body '" + s.halter.body + "'";
+    return {};
+  }
+  void apply(ModelSpec& s, const std::vector<double>& v) const override {
+    if (v[0] == 0.0) return;  // neutral: the base, bit for bit (no muscle added)
+    extensor(s).gain += v[0];
+  }
+};
+
 constexpr const char* kHeadTone = "head_tone";
 
 /// Adds k (Nm/rad) of postural tone named `name` to `s`, damping 0.2 s x k
@@ -899,6 +942,7 @@ std::vector<EffectPtr> physiology_effects() {
           0.1, 3.0, -0.1, "theta stiffness / the base's"),
       std::make_shared<FollowerPreload>(),
       std::make_shared<CoContraction>(),
+      std::make_shared<ExtensorCoContraction>(),
       std::make_shared<HeadSupport>(),
       std::make_shared<HalterPretension>(),
       std::make_shared<OcciputPosition>(),

@@ -1,5 +1,5 @@
 // Hidden-effect tests of the physiology candidates (follower
-// preload, co-contraction, head support, halter pre-tension, occiput position,
+// preload, co-contraction, extensor co-contraction, head support, halter pre-tension, occiput position,
 // ligament slack, hip range, trunk tone, anterior-posterior COR shift,
 // rotational scale, lordosis and its shape, neutral zone, extension tone)
 // on the ODE engine: zero-noise synthetic data from `model2-calibrated` with one
@@ -12,12 +12,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <string>
 
 #include "fixtures/quick_discovery.hpp"
 #include "traction/analysis/discrepancy.hpp"
 #include "traction/analysis/effects.hpp"
+#include "traction/mechanics/loads.hpp"
+#include "traction/model/device.hpp"
 #include "traction/parse/model_io.hpp"
 #include "traction/sim/backend.hpp"
 #include "traction/sim/trial.hpp"
@@ -75,9 +78,10 @@ struct Hidden {
 
 /// Every physiology candidate, by name (one list for the tests that go through them all).
 constexpr const char* kPhysiologyNames[] = {
-    "follower_preload", "co_contraction", "head_support", "halter_pretension", "occiput_position",
-    "ligament_slack",   "hip_range",      "trunk_tone",   "ap_cor_shift",      "rotational_scale",
-    "lordosis",         "lordosis_shape", "neutral_zone", "extension_tone"};
+    "follower_preload",  "co_contraction",   "extensor_co_contraction", "head_support",
+    "halter_pretension", "occiput_position", "ligament_slack",          "hip_range",
+    "trunk_tone",        "ap_cor_shift",     "rotational_scale",        "lordosis",
+    "lordosis_shape",    "neutral_zone",     "extension_tone"};
 
 TEST(PhysiologyEffects, ShippedWithBoundsSourcesAndUnits) {
   for (const char* n : kPhysiologyNames) {
@@ -154,6 +158,79 @@ TEST(PhysiologyEffects, FollowerRunsThroughEveryCentreOfRotation) {
   scale_group(t, "ligament", 3.0);
   EXPECT_EQ(t.muscles[0].preload, 100.0);
   EXPECT_EQ(t.muscles[0].gain, 0.5);
+}
+
+TEST(PhysiologyEffects, ExtensorRunsBehindEveryCentreOfRotationAndExtendsEachSegmentByTensionTimesOffset) {
+  ModelSpec s = load_model_spec("model2");
+  apply_effect(s, *effect_registry().get("extensor_co_contraction"), {0.5});
+  ASSERT_EQ(s.muscles.size(), 1u);
+  const MuscleSpec& mu = s.muscles[0];
+  EXPECT_EQ(mu.name, "extensor");
+  EXPECT_EQ(mu.gain, 0.5);
+  EXPECT_EQ(mu.preload, 0.0);
+  ASSERT_EQ(mu.via.size(), 8u);  // C0 ... C7
+  constexpr double d = 0.030;    // m behind each centre of rotation (-x: posterior)
+  for (const auto& v : mu.via) {
+    const JointSpec* below = nullptr;
+    for (const auto& j : s.joints)
+      if (j.child == v.body) below = &j;
+    ASSERT_TRUE(below) << v.body;
+    EXPECT_NEAR(v.point_ref.x() - below->anchor_ref.x(), -d, 1e-15) << v.body;
+    EXPECT_EQ(v.point_ref.y(), below->anchor_ref.y()) << v.body;
+  }
+  // Closed form at the upright reference pose (sitting chair, column vertical):
+  // the guide points are collinear, so the inner pieces' pulls cancel on each
+  // vertebra and every disc carries the tension T = gain x pull as compression
+  // and T x d as an extension moment (+: counter-clockwise, the head back).
+  const ModelPtr m = Model::compile(s);
+  const Scene scene = place(*m, load_device("sitting"), deg2rad(10));
+  SimState st;
+  for (const auto& p : scene.initial_poses) st.bodies.push_back({p, {0, 0}, 0});
+  ForceModel f(m, scene);
+  f.fix_pulley(st);
+  f.set_traction_force(100.0);
+  const LoadSet with = f.evaluate(st);
+  ModelSpec s0 = s;
+  s0.muscles.clear();
+  ForceModel f0(Model::compile(s0), scene);
+  f0.fix_pulley(st);
+  f0.set_traction_force(100.0);
+  const std::size_t n0 = f0.evaluate(st).points.size();
+  ASSERT_EQ(with.points.size(), n0 + 14);  // 7 pieces x 2 ends, after the contacts and the halter
+  const std::vector<PointLoad> muscle(with.points.begin() + static_cast<std::ptrdiff_t>(n0),
+                                      with.points.end());
+  const double T = 0.5 * 100.0;
+  int checked = 0;
+  for (const char* joint : {"C01", "C12", "C23", "C34", "C45", "C56", "C67"}) {
+    const int j = m->joint_index(joint);
+    const Vec2 cor = scene.initial_poses[m->joint_parent(j)].to_world(m->anchor_in_parent(j));
+    // The loads on the bodies above the joint: the child and its own children up to C0.
+    std::vector<bool> above(m->body_count(), false);
+    for (int b = m->joint_child(j);;) {
+      above[b] = true;
+      int up = -1;
+      for (int k = 0; k < m->joint_count(); ++k)
+        if (m->joint_parent(k) == b && m->joint(k).group == "spine") up = m->joint_child(k);
+      if (up < 0) break;
+      b = up;
+    }
+    Vec2 F{0, 0};
+    double M = 0.0;
+    for (const auto& p : muscle)
+      if (above[p.body]) {
+        F += p.f_W;
+        M += cross(p.p_W - cor, p.f_W);
+      }
+    EXPECT_NEAR(F.x(), 0.0, 1e-9) << joint;
+    EXPECT_NEAR(F.y(), -T, 1e-9) << joint;  // compression
+    EXPECT_NEAR(M, T * d, 1e-9) << joint;   // extension
+    ++checked;
+  }
+  EXPECT_EQ(checked, 7);
+  // Neutral adds nothing.
+  ModelSpec n = load_model_spec("model2");
+  apply_effect(n, *effect_registry().get("extensor_co_contraction"), {0.0});
+  EXPECT_TRUE(n.muscles.empty());
 }
 
 TEST(PhysiologyEffects, NeutralIsTheBaseBitForBit) {
@@ -345,6 +422,8 @@ void named_and_recovered(const Hidden& h) {
                                 << (r.ambiguous.empty() ? "" : " ambiguous with " + r.ambiguous.back());
   EXPECT_EQ(r.named[0].effect, h.effect);
   EXPECT_NEAR(r.named[0].values[0], h.values[0], h.tolerance);
+  std::printf("%s: named %s, %.4g for %.4g; RMSE %.4f -> %.4f mm\n", h.effect, r.named[0].effect.c_str(),
+              r.named[0].values[0], h.values[0], 1e3 * r.rmse_before.overall, 1e3 * r.rmse_after.overall);
   EXPECT_LT(r.rmse_after.overall, 0.5 * r.rmse_before.overall);
 }
 std::string effect_name(const ::testing::TestParamInfo<Hidden>& i) { return i.param.effect; }
@@ -361,6 +440,7 @@ INSTANTIATE_TEST_SUITE_P(
     EveryPhysiologyEffect, HiddenPhysiology,
     ::testing::Values(
         Hidden{"co_contraction", {0.6}, 0.1, {"follower_preload", "disc_stiffness_scale"}},
+        Hidden{"extensor_co_contraction", {0.5}, 0.1, {"co_contraction", "rotational_scale"}},
         Hidden{"occiput_position", {10.0, 0.0}, 4.0, {"halter_split", "ap_cor_shift"}},
         Hidden{"ligament_slack", {1.0}, 0.3, {"posterior_ligaments", "rotational_scale"}},
         Hidden{"hip_range", {0.4}, 0.1, {"hip_stiffness", "halter_split"}},
