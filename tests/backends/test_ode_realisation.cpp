@@ -378,5 +378,36 @@ TEST(OdeRealisation, Model2UnderTractionSettlesToTheCoresEquilibrium) {
   EXPECT_LT(max_abs(res), std::max(1e-6, 1e4 * speed)) << "max speed " << speed << " m/s";
 }
 
+TEST(OdeRealisation, Model2LeavesTheOutOfPlaneDirectionsToThePlanesExactSymmetry) {
+  REQUIRE_ODE();
+  ModelPtr m;
+  DeviceSpec dev;
+  try {
+    m = load_model("model2");
+    dev = load_device("inclined");
+  } catch (const std::exception& e) {
+    GTEST_SKIP() << "model files not available: " << e.what();
+  }
+  // Every theta-only joint (hip, shoulders, elbows, C0-C1, C1-C2) is a ball
+  // with an angular motor, every 3-DOF disc (C2-C3 ... C6-C7) two PU joints,
+  // and no PR or hinge is left: about 81 rows where the slider-PR chains had 110.
+  Scene sc = place(*m, dev, deg2rad(30));
+  OdeRun r(m, sc);
+  const std::string d = r.sim->describe();
+  EXPECT_NE(d.find("7 theta-only joints as ball + angular motor about x, 10 PU joints"), std::string::npos)
+      << d;
+  EXPECT_NE(d.find("(0 PR joints"), std::string::npos) << d;
+  // Nothing moves a body out of the plane: the adapter checks every body's
+  // x, x-velocity, y and z angular velocities and off-plane rotation entries
+  // for an exact zero after every step and throws otherwise (ode_chain.cpp),
+  // here through the settle, the ramp to 148 N and the friction of the chair.
+  r.forces->fix_pulley(r.sim->state());
+  for (double F : {0.0, 50.0, 100.0, 148.0}) {
+    r.forces->set_traction_force(F);
+    EXPECT_NO_THROW(r.advance(0.5)) << F << " N";
+  }
+  EXPECT_TRUE(std::isfinite(r.coords(0)[Dof::theta]));
+}
+
 }  // namespace
 }  // namespace traction

@@ -5,6 +5,8 @@
 // confirms rest. With friction the default starts at a rest pose of its own.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -61,10 +63,12 @@ Drift drift_from_rest(const std::string& engine, const std::string& model, const
 // what is left is rounding and ODE's constraint residual (CFM 1e-14). The
 // bounds are 1/1000 of the settle's rest speed (0.01 mm/s) and of the 1 µm
 // the rest pose is asked to agree to. (Bullet stays within 1e-13 m/s; ODE
-// within 3e-10 m/s once its PR couple is seeded, ode_simulation.cpp; before,
-// its first step kicked a vertebra to 0.03 mm/s.)
+// within 1.6e-10 m/s once its PR and PU couples are seeded, ode_simulation.cpp;
+// before the PR seed, its first step kicked a vertebra to 0.03 mm/s.)
 TEST_P(StartAtRestEngines, AnEngineStartedAtTheSolvedPoseStaysThere) {
   const Drift d = drift_from_rest(GetParam(), "model2", "sitting", 30, 1.0);
+  std::printf("[ %s ] started at the solved pose: largest speed %.2e m/s, largest move %.2e m in 1 s\n",
+              GetParam().c_str(), d.max_speed, d.max_move);
   EXPECT_LT(d.max_speed, 1e-8);
   EXPECT_LT(d.max_move, 1e-9);
 }

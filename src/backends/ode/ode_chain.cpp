@@ -2,10 +2,21 @@
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <initializer_list>
 #include <stdexcept>
 #include <string>
 
 namespace traction::ode_detail {
+
+namespace {
+/// A body's rotation about x (its rotation matrix is a rotation about x).
+double body_angle(dBodyID b) {
+  if (!b) return 0.0;                    // the static environment
+  const dReal* R = dBodyGetRotation(b);  // 3x4, row-major: R21 = sin, R11 = cos
+  return std::atan2(R[9], R[5]);
+}
+}  // namespace
 
 double DofLink::position() const {
   switch (kind) {
@@ -17,6 +28,12 @@ double DofLink::position() const {
       return dJointGetPRPosition(joint);
     case Kind::pr_turn:
       return dJointGetPRAngle(joint);
+    case Kind::pu_slide:
+      return dJointGetPUPosition(joint);
+    case Kind::pu_turn:
+      return dJointGetPUAngle1(joint);
+    case Kind::amotor_turn:
+      return std::remainder(body_angle(body1) - (body2 ? body_angle(body2) : base_angle), 2.0 * kPi);
   }
   return 0.0;
 }
@@ -38,12 +55,24 @@ void set_param(const DofLink& l, int p, double v) {
     case DofLink::Kind::pr_turn:
       dJointSetPRParam(l.joint, p + dParamGroup, v);
       break;
+    case DofLink::Kind::pu_slide:
+      dJointSetPUParam(l.joint, p + 2 * dParamGroup, v);  // group 3: the prismatic
+      break;
+    case DofLink::Kind::pu_turn:
+      dJointSetPUParam(l.joint, p, v);  // group 1: the universal's axis 1
+      break;
+    case DofLink::Kind::amotor_turn:
+      dJointSetAMotorParam(l.joint, p, v);
+      break;
   }
 }
 
 }  // namespace
 
 void DofLink::set_stops(double lo, double hi, double erp, double cfm) const {
+  // A user-mode angular motor measures nothing itself: its angle for this
+  // step's limit test and limit error is the bodies' relative rotation.
+  if (kind == Kind::amotor_turn) dJointSetAMotorAngle(joint, 0, position());
   // Widen first so that lo <= hi holds after every call.
   set_param(*this, dParamLoStop, -dInfinity);
   set_param(*this, dParamHiStop, hi);
@@ -69,6 +98,14 @@ double pr_limit_couple(const JointChain& chain) {
   const dReal* p2 = dBodyGetPosition(dJointGetBody(chain.pr, 1));
   const Vec2 r = Vec2(anchor[1], anchor[2]) - 0.5 * Vec2(p1[1] + p2[1], p1[2] + p2[2]);
   return r.x() * f.y() - r.y() * f.x();
+}
+
+double pu_lever_couple(dJointID pu, const dJointFeedback& fb) {
+  dVector3 axis;
+  dJointGetPUAxisP(pu, axis);  // world, unit; position = axis . (A1 - A2)
+  const double s = dJointGetPUPosition(pu);
+  const Vec2 sep = -s * Vec2(axis[1], axis[2]);  // A2 - A1
+  return sep.x() * fb.f1[2] - sep.y() * fb.f1[1];
 }
 
 void set_body_pose(dBodyID b, const Pose2& pose) {
@@ -182,6 +219,7 @@ void OdeMultibody::create_chain(int j, const std::vector<Pose2>& zero_poses) {
     chain.link_index[static_cast<int>(d)] = static_cast<int>(chain.links.size());
     chain.links.push_back(link);
   };
+  if (create_planar_chain(chain, free, parent_body, child_body, P.theta, anchor_W, add_link)) return;
   dBodyID prev = parent_body;
   for (std::size_t i = 0; i < free.size(); ++i) {
     const Dof d = free[i];
@@ -225,6 +263,81 @@ void OdeMultibody::create_chain(int j, const std::vector<Pose2>& zero_poses) {
     }
     prev = body1;
   }
+}
+
+bool OdeMultibody::create_planar_chain(JointChain& chain, const std::vector<Dof>& free, dBodyID parent_body,
+                                       dBodyID child_body, double theta_parent, const Vec2& anchor_W,
+                                       const std::function<void(Dof, DofLink::Kind, dJointID)>& add_link) {
+  const Vec2 us = slider_axis(Dof::shear, theta_parent), ua = slider_axis(Dof::axial, theta_parent);
+  auto add_pu = [&](dJointID pu) {
+    chain.pus.push_back(pu);
+    chain.pu_feedback.push_back(std::make_unique<dJointFeedback>());
+    dJointSetFeedback(pu, chain.pu_feedback.back().get());
+  };
+  // A PU joint between body1 (the parent side: its prismatic axis is fixed in
+  // body1) and body2, turning about x: position and angle are +axial (or
+  // +shear) and +theta with the prismatic axis and axis 1 reversed. Axis 2
+  // (in the plane, never turned) only closes the universal.
+  auto slide_and_turn = [&](dBodyID body1, Dof slide, const Vec2& u, const Vec2& other) {
+    dJointID pu = dJointCreatePU(world_, nullptr);
+    dJointAttach(pu, body1, child_body);
+    dJointSetPUAxis1(pu, -1.0, 0.0, 0.0);
+    dJointSetPUAxis2(pu, 0.0, other.x(), other.y());
+    dJointSetPUAxisP(pu, 0.0, -u.x(), -u.y());
+    dJointSetPUAnchor(pu, 0.0, anchor_W.x(), anchor_W.y());
+    add_pu(pu);
+    add_link(slide, DofLink::Kind::pu_slide, pu);
+    add_link(Dof::theta, DofLink::Kind::pu_turn, pu);
+  };
+  const auto is = [&](std::initializer_list<Dof> ds) { return free == std::vector<Dof>(ds); };
+
+  if (is({Dof::theta})) {
+    // A ball joint at the anchor and a user-mode angular motor about x that
+    // carries theta's stops; body1 the child, so the angle is child - parent.
+    dJointID ball = dJointCreateBall(world_, nullptr);
+    dJointAttach(ball, child_body, parent_body);
+    dJointSetBallAnchor(ball, 0.0, anchor_W.x(), anchor_W.y());
+    dJointID am = dJointCreateAMotor(world_, nullptr);
+    dJointAttach(am, child_body, parent_body);
+    dJointSetAMotorMode(am, dAMotorUser);
+    dJointSetAMotorNumAxes(am, 1);
+    dJointSetAMotorAxis(am, 0, 1, 1.0, 0.0, 0.0);
+    add_link(Dof::theta, DofLink::Kind::amotor_turn, am);
+    DofLink& link = chain.links.back();
+    link.body1 = child_body;
+    link.body2 = parent_body;
+    link.base_angle = theta_parent;  // used only when the parent is the static environment
+    return true;
+  }
+  if (!parent_body) return false;  // a PU needs a body 1
+  if (is({Dof::axial, Dof::theta})) {
+    slide_and_turn(parent_body, Dof::axial, ua, us);
+    return true;
+  }
+  if (is({Dof::shear, Dof::theta})) {
+    slide_and_turn(parent_body, Dof::shear, us, ua);
+    return true;
+  }
+  if (is({Dof::shear, Dof::axial, Dof::theta})) {
+    // parent -PU(slide along shear; axes y, z: the turn about x locked)- I1
+    //        -PU(slide along axial, turn about x)- child
+    dBodyID i1 = make_body(world_, kIntermediateMass, kIntermediateInertia, kIntermediateInertia,
+                           kIntermediateInertia);
+    dBodySetGravityMode(i1, 0);
+    set_body_pose(i1, Pose2{anchor_W, theta_parent});
+    chain.intermediates.push_back(i1);
+    dJointID lock = dJointCreatePU(world_, nullptr);
+    dJointAttach(lock, parent_body, i1);
+    dJointSetPUAxis1(lock, 0.0, 1.0, 0.0);
+    dJointSetPUAxis2(lock, 0.0, 0.0, 1.0);
+    dJointSetPUAxisP(lock, 0.0, -us.x(), -us.y());
+    dJointSetPUAnchor(lock, 0.0, anchor_W.x(), anchor_W.y());
+    add_pu(lock);
+    add_link(Dof::shear, DofLink::Kind::pu_slide, lock);
+    slide_and_turn(i1, Dof::axial, ua, us);
+    return true;
+  }
+  return false;
 }
 
 void OdeMultibody::move_to(const Scene& scene) {
@@ -281,6 +394,17 @@ void OdeMultibody::read_state(SimState& s) const {
     const dReal* R = dBodyGetRotation(body);  // 3x4, row-major
     const dReal* v = dBodyGetLinearVel(body);
     const dReal* w = dBodyGetAngularVel(body);
+    // The chains leave out-of-plane directions to the plane's exact symmetry
+    // (ode_chain.hpp): anything but an exact zero there is a broken invariant.
+    if (p[0] != 0.0 || v[0] != 0.0 || w[1] != 0.0 || w[2] != 0.0 || R[1] != 0.0 || R[2] != 0.0) {
+      char nums[200];
+      std::snprintf(nums, sizeof nums, "x %.3g m, vx %.3g m/s, wy %.3g, wz %.3g rad/s, R01 %.3g, R02 %.3g",
+                    p[0], v[0], w[1], w[2], R[1], R[2]);
+      throw std::runtime_error("ODE backend: body '" + model_.body(b).name + "' left the sagittal plane (" +
+                               nums +
+                               "); a load, axis or anchor out of the plane, or a non-diagonal inertia? "
+                               "(docs/engines.md, ODE)");
+    }
     const double wrapped = std::atan2(R[9], R[5]);  // rotation about x: R21 = sin, R11 = cos
     bs.pose.theta += std::remainder(wrapped - bs.pose.theta, 2.0 * kPi);
     bs.pose.p = Vec2(p[1], p[2]);

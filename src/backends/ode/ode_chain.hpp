@@ -1,31 +1,53 @@
 // The model's bodies and joints as an ODE world (see docs/engines.md, "ODE").
 //
-// Every joint is a chain
+// The model is planar and ODE is not, so ODE needs rows for the three
+// out-of-plane directions of every body (x, and rotations about y and z) only
+// where nothing else keeps them at zero. Nothing moves them: every body starts
+// at x = 0 with its rotation about x, every load, axis and anchor lies in the
+// plane, and the inertias are diagonal, so every out-of-plane term ODE computes
+// (Jacobian couplings, right-hand sides, gyroscopic torques, quaternion
+// updates) is an exact zero of IEEE arithmetic, and the out-of-plane motion
+// stays exactly zero without a row for it. The chains use that symmetry
+// wherever ODE has a joint that leaves out-of-plane directions free:
+//   theta only:            ball (3 rows) + user-mode angular motor about x
+//                          (a row only while its stops are on)
+//   axial + theta,
+//   shear + theta:         PU (3 rows: slide along the parent's axis, turn
+//                          about x at the anchor; the universal's second axis
+//                          lies in the plane and never turns)
+//   shear + axial + theta: parent -PU(slide along shear, axes y and z: the
+//                          turn about x locked)- I1 -PU(axial, theta)- child
+// (a hinge has 5 rows, a slider 5, a PR 4; dWorldStep's factorisation is
+// O(rows³), docs/performance.md). Every other joint (a parent that is the
+// static environment with more than theta free, one translation only, or
+// none) keeps the chain that constrains the plane itself:
 //     parent -slider(parent y)- I1 -PR(slide along parent z, turn about x at the anchor)- child
-// with the locked DOFs skipped (all locked: a fixed joint). Where axial or theta
-// is locked, or the PR's parent side would be the static environment, the pair
-// is a slider(parent z) - I2 - hinge(x) instead. I1 and I2 are near-massless
-// intermediate bodies (1e-6 kg, gravity off). ODE's PR joint fixes its
-// prismatic axis in body1 and its rotoide anchor in body2, so a PR has body1 on
-// the parent side, with both axes reversed (-z, -x) so that its position and
-// angle increase with the core's axial and theta; sliders and hinges have body1
-// on the child side. The chain is built with every joint coordinate at zero, so
-// ODE's measures are the core's (shear, axial, theta) of JointSpec; the bodies
-// are then moved to the scene's initial poses, and the constructor checks that
-// every ODE measure equals the core's coordinate there.
+// with the locked DOFs skipped (all locked: a fixed joint), and slider(parent
+// z) - I2 - hinge(x) where axial or theta is locked or the PR's parent side
+// would be the static environment. I1 and I2 are near-massless intermediate
+// bodies (1e-6 kg, gravity off). ODE's PR and PU joints fix their prismatic
+// axis in body1 and their turning anchor in body2, so they have body1 on the
+// parent side, with the prismatic axis and the turning axis reversed so that
+// position and angle increase with the core's coordinate; sliders, hinges,
+// balls and motors have body1 on the child side. The chain is built with
+// every joint coordinate at zero, so ODE's measures are the core's (shear,
+// axial, theta) of JointSpec; the bodies are then moved to the scene's initial
+// poses, and the constructor checks that every ODE measure equals the core's
+// coordinate there.
 //
-// The PR joint has 4 constraint rows where slider + hinge have 10 and an
-// intermediate body less: dWorldStep's factorisation is O(rows³)
-// (docs/performance.md). ODE applies the force of a PR's prismatic limit (the
-// implicit axial spring) at the midpoint of the two bodies' centres, not at the
-// anchor where the core's law acts; OdeSimulation adds the couple that moves
-// it there (pr_limit_couple()).
-// The base is ODE's static environment (body 0), so the tree of y/z sliders and
-// x hinges from it keeps every body in the sagittal plane.
+// Two of ODE's joints do not apply their forces where the joint acts, and
+// OdeSimulation adds the couple that moves them there, from the force of the
+// step before (exact at rest; seeded before the first step with the force at
+// rest): a PR applies its prismatic limit's force (the implicit axial spring)
+// at the midpoint of its two bodies' centres (pr_limit_couple()); a PU
+// applies its perpendicular rows at each body's own anchor, which the slide
+// separates (pu_lever_couple()). A PU's prismatic limit ODE applies at the two
+// anchors, exactly.
 #pragma once
 #include <ode/ode.h>
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -40,11 +62,16 @@ inline constexpr double kIntermediateInertia = 1e-10;  ///< kg·m², 1e-6 kg at 
 
 /// One free DOF of a joint and the ODE joint that carries it.
 struct DofLink {
-  enum class Kind { slider, hinge, pr_slide, pr_turn };
+  enum class Kind { slider, hinge, pr_slide, pr_turn, pu_slide, pu_turn, amotor_turn };
   Dof dof = Dof::theta;
   Kind kind = Kind::hinge;
-  dJointID joint = nullptr;  ///< slider, hinge, or the PR joint carrying axial and theta
-  /// ODE's measure of the coordinate (slider position, hinge angle, PR position or angle).
+  dJointID joint = nullptr;  ///< slider, hinge, PR or PU joint, or the angular motor
+  /// The angular motor's bodies (child, parent; nullptr: the static environment).
+  dBodyID body1 = nullptr, body2 = nullptr;
+  double base_angle = 0.0;  ///< rad: the base's fixed rotation, where body2 is the static environment
+  /// ODE's measure of the coordinate (slider position, hinge angle, PR or PU
+  /// position or angle; for the user-mode angular motor, the bodies' relative
+  /// rotation about x, which set_stops() hands to the motor).
   double position() const;
   /// Sets the joint's stops and their ERP/CFM.
   void set_stops(double lo, double hi, double erp, double cfm) const;
@@ -62,6 +89,10 @@ struct JointChain {
   /// forces it applied in the last step (for the limit-force couple).
   dJointID pr = nullptr;
   std::unique_ptr<dJointFeedback> pr_feedback;
+  /// The PU joints (ode_chain.hpp: their lever correction) and ODE's feedback
+  /// of the forces each applied in the last step.
+  std::vector<dJointID> pus;
+  std::vector<std::unique_ptr<dJointFeedback>> pu_feedback;
   std::array<int, 3> link_index{-1, -1, -1};  ///< per Dof, index into links or -1
   const DofLink* link(Dof d) const {
     const int i = link_index[static_cast<int>(d)];
@@ -109,6 +140,11 @@ class OdeMultibody {
 
   void create_bodies(const std::vector<Pose2>& poses);
   void create_chain(int j, const std::vector<Pose2>& zero_poses);
+  /// The chains that leave the out-of-plane directions to the plane's exact
+  /// symmetry (ode_chain.hpp); false where it has none for `free`.
+  bool create_planar_chain(JointChain& chain, const std::vector<Dof>& free, dBodyID parent_body,
+                           dBodyID child_body, double theta_parent, const Vec2& anchor_W,
+                           const std::function<void(Dof, DofLink::Kind, dJointID)>& add_link);
   void move_to(const Scene& scene);
 };
 
@@ -118,6 +154,16 @@ class OdeMultibody {
 /// the prismatic axis; no other PR row has a component along it). Add it to
 /// the parent side and subtract it from the child. 0 without a PR.
 double pr_limit_couple(const JointChain& chain);
+
+/// The couple (N·m about x) that moves the force of a PU joint's constraint
+/// rows on its body1 in ODE's last step from body1's anchor point to body2's:
+/// ODE's PU applies the rows perpendicular to its prismatic axis at each
+/// body's own anchor, which the slide s separates, so the pair is not
+/// collinear and the two bodies together receive a couple s × F that a real
+/// joint does not transmit. Returns (A2 − A1) × F with F = `fb`.f1 (the slide
+/// is along the prismatic axis, so the prismatic limit's force, which ODE
+/// applies at the two anchors exactly, drops out). Add it to body1.
+double pu_lever_couple(dJointID pu, const dJointFeedback& fb);
 
 /// Sets an ODE body's pose (x = 0) and zero velocity.
 void set_body_pose(dBodyID b, const Pose2& pose);

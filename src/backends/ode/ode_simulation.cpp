@@ -1,5 +1,6 @@
 #include "ode_simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -22,7 +23,7 @@ constexpr double kMaxOffsetM = 0.05;
 
 OdeSimulation::OdeSimulation(ModelPtr model, const Scene& scene, const ForceModel& forces,
                              const BackendOptions& opt)
-    : model_(std::move(model)), dt_(opt.dt) {
+    : model_(std::move(model)), dt_(opt.dt), scene_gravity_(scene.gravity_W) {
   if (!model_) throw std::invalid_argument("ODE backend: no model");
   if (!(opt.dt > 0.0)) throw std::invalid_argument("ODE backend: dt must be > 0");
   ensure_ode_ready();
@@ -44,6 +45,7 @@ OdeSimulation::OdeSimulation(ModelPtr model, const Scene& scene, const ForceMode
   wrenches_.resize(m.body_count());
   dof_set_.resize(m.joint_count());
   seed_pr_feedback(forces);
+  seed_pu_feedback(forces);
 }
 
 // The couple that moves a PR limit's force to the anchor uses the force of
@@ -68,6 +70,38 @@ void OdeSimulation::seed_pr_feedback(const ForceModel& forces) {
     fb.f1[0] = 0.0;
     fb.f1[1] = -d.eval.elastic * z.x();
     fb.f1[2] = -d.eval.elastic * z.y();
+  }
+}
+
+// The PU lever couple (pu_lever_couple) uses the joint's force of the step
+// before; before the first step there is none. Seed it with what the joint
+// carries at rest at the initial state: everything that loads the bodies above
+// the joint (gravity, contacts, halter, muscles, tone, ligaments, and every
+// joint law but the joint's own, which its stops carry), i.e. the force the
+// joint passes down to its body1. At a static equilibrium start the trial is
+// then at rest from the first step.
+void OdeSimulation::seed_pu_feedback(const ForceModel& forces) {
+  const Model& m = *model_;
+  forces.evaluate(state_, loads_);
+  for (const JointChain& chain : mb_->chains()) {
+    if (chain.pus.empty()) continue;
+    LoadSet others = loads_;
+    others.dofs.erase(std::remove_if(others.dofs.begin(), others.dofs.end(),
+                                     [&](const DofLoad& d) { return d.joint == chain.joint; }),
+                      others.dofs.end());
+    const std::vector<Wrench> W = others.wrenches(m, state_);
+    std::vector<bool> above(m.body_count(), false);
+    above[m.joint_child(chain.joint)] = true;
+    for (int j : m.joint_order())  // parents before children
+      if (above[m.joint_parent(j)]) above[m.joint_child(j)] = true;
+    Vec2 f(0, 0);
+    for (int b = 0; b < m.body_count(); ++b)
+      if (above[b]) f += W[b].force + m.body(b).mass * scene_gravity_;
+    for (const auto& fb : chain.pu_feedback) {
+      fb->f1[0] = 0.0;
+      fb->f1[1] = f.x();
+      fb->f1[2] = f.y();
+    }
   }
 }
 
@@ -152,6 +186,11 @@ void OdeSimulation::internal_step(ForceModel& forces, double h) {
     const double tau = pr_limit_couple(chain);
     wrenches_[m.joint_parent(chain.joint)].torque += tau;
     wrenches_[m.joint_child(chain.joint)].torque -= tau;
+    // A PU's perpendicular rows: the last step's force moved to body2's
+    // anchor (one step late, so exact at rest; ode_chain.hpp).
+    for (std::size_t i = 0; i < chain.pus.size(); ++i)
+      dBodyAddTorque(dJointGetBody(chain.pus[i], 0), pu_lever_couple(chain.pus[i], *chain.pu_feedback[i]),
+                     0.0, 0.0);
   }
   apply_wrenches();
   adapter_timer.stop();
@@ -242,12 +281,14 @@ void OdeSimulation::apply_wrenches() {
 
 std::string OdeSimulation::describe() const {
   const Model& m = *model_;
-  int imp = 0, expl = 0, fixed = 0, free_dofs = 0, pr = 0;
+  int imp = 0, expl = 0, fixed = 0, free_dofs = 0, pr = 0, pu = 0, motors = 0;
   for (int j = 0; j < m.joint_count(); ++j) {
     const JointChain& chain = mb_->chains()[j];
     if (chain.fixed) ++fixed;
+    pu += static_cast<int>(chain.pus.size());
     for (const DofLink& link : chain.links) {
       pr += link.kind == DofLink::Kind::pr_slide;
+      motors += link.kind == DofLink::Kind::amotor_turn;
       if (!m.dof_law(j, link.dof)) {
         ++free_dofs;
         continue;
@@ -261,7 +302,11 @@ std::string OdeSimulation::describe() const {
   os << dGetConfiguration() << "; dWorldStep (direct solver), world CFM 1e-14\n"
      << "bodies: " << (m.body_count() - 1) << " moving + base as the static environment; "
      << mb_->intermediate_count()
-     << " intermediate bodies (1e-6 kg, gravity off) in slider(y)-PR(z, x) chains (" << pr
+     << " intermediate bodies (1e-6 kg, gravity off); out-of-plane directions left to the plane's exact "
+        "symmetry where ODE allows: "
+     << motors << " theta-only joints as ball + angular motor about x, " << pu
+     << " PU joints (slide and turn, or shear with the turn locked); elsewhere slider(y)-PR(z, x) chains ("
+     << pr
      << " PR joints; slider(z)-hinge(x) where axial or theta is locked or the parent is the base), "
         "locked DOFs skipped, "
      << fixed << " fixed joints\n"

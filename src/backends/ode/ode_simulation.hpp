@@ -32,6 +32,7 @@ class OdeSimulation final : public Simulation {
   std::unique_ptr<OdeMultibody> mb_;
   SimState state_;
   double dt_ = 0.0;
+  Vec2 scene_gravity_{0.0, 0.0};  ///< m/s², world
   int substeps_ = 1;
   std::string substep_reason_;
   /// Per joint and Dof: how its law is realised.
@@ -43,6 +44,7 @@ class OdeSimulation final : public Simulation {
 
   void choose_realisations(const ForceModel& forces);
   void seed_pr_feedback(const ForceModel& forces);
+  void seed_pu_feedback(const ForceModel& forces);
   void internal_step(ForceModel& forces, double h);
   void apply_dof(const DofLoad& d, double h);
   void apply_line(const LineLoad& l, double h);
