@@ -351,17 +351,32 @@ TEST(OdeRealisation, SimulationsOnSeparateThreadsAreIndependent) {
 
 // ---- the shipped model ------------------------------------------------------
 
+/// Model 2 in the inclined chair at 30°, or why its files could not be read.
+struct ShippedScene {
+  ModelPtr model;
+  Scene scene;
+  std::string missing;
+};
+ShippedScene model2_inclined_30() {
+  ShippedScene s;
+  try {
+    s.model = load_model("model2");
+    s.scene = place(*s.model, load_device("inclined"), deg2rad(30));
+  } catch (const std::exception& e) {
+    s.missing = e.what();
+  }
+  return s;
+}
+
+#define REQUIRE_MODEL2(s) \
+  if (!(s).missing.empty()) GTEST_SKIP() << "model files not available: " << (s).missing
+
 TEST(OdeRealisation, Model2UnderTractionSettlesToTheCoresEquilibrium) {
   REQUIRE_ODE();
-  ModelPtr m;
-  DeviceSpec dev;
-  try {
-    m = load_model("model2");
-    dev = load_device("inclined");
-  } catch (const std::exception& e) {
-    GTEST_SKIP() << "model files not available: " << e.what();
-  }
-  Scene sc = place(*m, dev, deg2rad(30));
+  const ShippedScene shipped = model2_inclined_30();
+  REQUIRE_MODEL2(shipped);
+  const ModelPtr& m = shipped.model;
+  const Scene& sc = shipped.scene;
   OdeRun r(m, sc);
   EXPECT_EQ(r.sim->substeps(), 1);
   r.advance(2.0);
@@ -380,18 +395,13 @@ TEST(OdeRealisation, Model2UnderTractionSettlesToTheCoresEquilibrium) {
 
 TEST(OdeRealisation, Model2LeavesTheOutOfPlaneDirectionsToThePlanesExactSymmetry) {
   REQUIRE_ODE();
-  ModelPtr m;
-  DeviceSpec dev;
-  try {
-    m = load_model("model2");
-    dev = load_device("inclined");
-  } catch (const std::exception& e) {
-    GTEST_SKIP() << "model files not available: " << e.what();
-  }
+  const ShippedScene shipped = model2_inclined_30();
+  REQUIRE_MODEL2(shipped);
+  const ModelPtr& m = shipped.model;
+  const Scene& sc = shipped.scene;
   // Every theta-only joint (hip, shoulders, elbows, C0-C1, C1-C2) is a ball
   // with an angular motor, every 3-DOF disc (C2-C3 ... C6-C7) two PU joints,
   // and no PR or hinge is left: about 81 rows where the slider-PR chains had 110.
-  Scene sc = place(*m, dev, deg2rad(30));
   OdeRun r(m, sc);
   const std::string d = r.sim->describe();
   EXPECT_NE(d.find("7 theta-only joints as ball + angular motor about x, 10 PU joints"), std::string::npos)
