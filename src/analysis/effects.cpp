@@ -404,23 +404,31 @@ std::vector<std::pair<std::string, Vec2>> spine_path(const ModelSpec& s) {
 }
 
 constexpr const char* kFollower = "follower";
+constexpr const char* kExtensor = "extensor";
+constexpr double kExtensorOffset = 0.030;  // m behind each centre of rotation [chosen]
 
-/// The follower muscle of the effects: the one named "follower", else a new one
-/// through the centres of rotation of the spine chain (every piece of it runs
-/// from one joint's centre to the next, so at the reference pose it loads each
-/// joint along the line through its centre: a follower load).
-MuscleSpec& follower(ModelSpec& s) {
-  if (MuscleSpec* m = s.find_muscle(kFollower)) return *m;
+/// The effects' muscle line `name`: the model's muscle of that name, else a new
+/// one through guide points `posterior` m behind (-x at the reference pose)
+/// each centre of rotation of the spine chain, halter body to C7. At 0 it is
+/// the follower: every piece runs from one joint's centre to the next, so at
+/// the reference pose it loads each joint along the line through its centre
+/// (a follower load). Behind the centres every piece also extends its joint
+/// by T x posterior (the extensor line).
+MuscleSpec& spine_muscle(ModelSpec& s, const char* name, double posterior) {
+  if (MuscleSpec* m = s.find_muscle(name)) return *m;
   MuscleSpec m;
-  m.name = kFollower;
-  for (const auto& [body, p] : spine_path(s)) m.via.push_back({body, p, {}});
+  m.name = name;
+  for (const auto& [body, p] : spine_path(s)) m.via.push_back({body, p - Vec2(posterior, 0.0), {}});
   s.muscles.push_back(std::move(m));
   return s.muscles.back();
 }
+MuscleSpec& follower(ModelSpec& s) { return spine_muscle(s, kFollower, 0.0); }
+MuscleSpec& extensor(ModelSpec& s) { return spine_muscle(s, kExtensor, kExtensorOffset); }
 
-std::string follower_applicable(const ModelSpec& s) {
+/// Why the muscle line `name` cannot be added to s (empty: it can).
+std::string spine_muscle_applicable(const ModelSpec& s, const char* name) {
   for (const auto& m : s.muscles)
-    if (m.name == kFollower) return {};
+    if (m.name == name) return {};
   if (spine_path(s).size() < 2) return "no spine chain below the halter's body '" + s.halter.body + "'";
   return {};
 }
@@ -436,7 +444,7 @@ class FollowerPreload final : public SimpleEffect {
             "Patwardhan et al. 2000, Spine 25:1548-1554 (cervical follower loads up to 250 N carried "
             "without buckling; 0-250 N is the range used in cervical specimen testing)",
             {{"preload", "N", "follower tension (compression of every disc)", 0.0, 250.0, 0.0, 25.0}}) {}
-  std::string applicable(const ModelSpec& s) const override { return follower_applicable(s); }
+  std::string applicable(const ModelSpec& s) const override { return spine_muscle_applicable(s, kFollower); }
   void apply(ModelSpec& s, const std::vector<double>& v) const override { follower(s).preload += v[0]; }
 };
 
@@ -452,26 +460,9 @@ class CoContraction final : public SimpleEffect {
             "activity during traction: the seed assumes none (§4.2.1, §5.2), the data's ~0 axial opening "
             "(docs/validation.md §1) asks for it",
             {{"gain", "", "muscle tension per newton of halter pull", 0.0, 1.5, 0.0, 0.1}}) {}
-  std::string applicable(const ModelSpec& s) const override { return follower_applicable(s); }
+  std::string applicable(const ModelSpec& s) const override { return spine_muscle_applicable(s, kFollower); }
   void apply(ModelSpec& s, const std::vector<double>& v) const override { follower(s).gain += v[0]; }
 };
-
-constexpr const char* kExtensor = "extensor";
-constexpr double kExtensorOffset = 0.030;  // m behind each centre of rotation [chosen]
-
-/// The extensor line of the effects: the muscle named "extensor", else a new
-/// one through guide points kExtensorOffset posterior (-x in the reference
-/// pose) of every centre of rotation of the spine chain, halter body to C7,
-/// so that each piece loads its joint with an extension moment T x offset on
-/// top of the compression T.
-MuscleSpec& extensor(ModelSpec& s) {
-  if (MuscleSpec* m = s.find_muscle(kExtensor)) return *m;
-  MuscleSpec m;
-  m.name = kExtensor;
-  for (const auto& [body, p] : spine_path(s)) m.via.push_back({body, p - Vec2(kExtensorOffset, 0.0), {}});
-  s.muscles.push_back(std::move(m));
-  return s.muscles.back();
-}
 
 class ExtensorCoContraction final : public SimpleEffect {
  public:
@@ -487,12 +478,7 @@ class ExtensorCoContraction final : public SimpleEffect {
             "[chosen]: 0-1 x the pull, at most 200 N x 30 mm = 6 Nm, well inside the neck's isometric "
             "extension strength; muscle guarding during traction: the seed assumes none (§4.2.1, §5.2)",
             {{"gain", "", "extensor tension per newton of halter pull", 0.0, 1.0, 0.0, 0.1}}) {}
-  std::string applicable(const ModelSpec& s) const override {
-    for (const auto& m : s.muscles)
-      if (m.name == kExtensor) return {};
-    if (spine_path(s).size() < 2) return "no spine chain below the halter's body '" + s.halter.body + "'";
-    return {};
-  }
+  std::string applicable(const ModelSpec& s) const override { return spine_muscle_applicable(s, kExtensor); }
   void apply(ModelSpec& s, const std::vector<double>& v) const override {
     if (v[0] == 0.0) return;  // neutral: the base, bit for bit (no muscle added)
     extensor(s).gain += v[0];

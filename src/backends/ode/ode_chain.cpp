@@ -10,9 +10,8 @@
 namespace traction::ode_detail {
 
 namespace {
-/// A body's rotation about x (its rotation matrix is a rotation about x).
+/// A moving body's rotation about x (its rotation matrix is a rotation about x).
 double body_angle(dBodyID b) {
-  if (!b) return 0.0;                    // the static environment
   const dReal* R = dBodyGetRotation(b);  // 3x4, row-major: R21 = sin, R11 = cos
   return std::atan2(R[9], R[5]);
 }
@@ -405,8 +404,7 @@ void OdeMultibody::read_state(SimState& s) const {
                                "); a load, axis or anchor out of the plane, or a non-diagonal inertia? "
                                "(docs/engines.md, ODE)");
     }
-    const double wrapped = std::atan2(R[9], R[5]);  // rotation about x: R21 = sin, R11 = cos
-    bs.pose.theta += std::remainder(wrapped - bs.pose.theta, 2.0 * kPi);
+    bs.pose.theta += std::remainder(body_angle(body) - bs.pose.theta, 2.0 * kPi);
     bs.pose.p = Vec2(p[1], p[2]);
     bs.v = Vec2(v[1], v[2]);
     bs.omega = w[0];
