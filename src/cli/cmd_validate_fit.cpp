@@ -76,6 +76,12 @@ void add_validate_fit_command(CLI::App& app, const CommandContext& ctx) {
       std::printf("%s on %zu values (%s):\n  in-sample RMSE %.3f mm (chi2 %.1f)\n", h.model.c_str(),
                   pts.size(), d.point_sigmas ? d.sigma_rule.c_str() : "one noise level",
                   h.rmse_in_sample * 1e3, h.chi2_in_sample);
+      if (!h.parameters.empty()) {
+        std::printf("  fitted on all values:");
+        for (std::size_t i = 0; i < h.parameters.size(); ++i)
+          std::printf("%s %s %.4g", i ? "," : "", h.parameters[i].c_str(), h.values[i]);
+        std::printf("; per fold below, in this order\n");
+      }
       if (h.rmse_angle >= 0)
         std::printf("  leave-one-angle-out RMSE %.3f mm (in-sample on the same values %.3f)\n",
                     h.rmse_angle * 1e3, h.rmse_angle_in_sample * 1e3);

@@ -53,6 +53,8 @@ std::vector<std::string> discovery_model_comment(const DiscoveryResult& r, const
             .append(num(iv.upper))
             .append("]");
         if (iv.touches_lower || iv.touches_upper) s += " (touches a bound)";
+        if (moved_since_naming(e) && j < e.values_at_naming.size())
+          s.append(" about ").append(num(e.values_at_naming[j])).append(", its value at naming");
       }
       if (j < e.on_bound.size() && e.on_bound[j])
         s.append(", ON ITS ").append(e.bound_side[j] < 0 ? "LOWER" : "UPPER").append(" BOUND");

@@ -54,15 +54,17 @@ nlohmann::ordered_json discovery_json(const DiscoveryResult& r, const DiscoveryR
     if (e.dropped) continue;
     nlohmann::ordered_json x;
     x["effect"] = e.effect;
-    nlohmann::ordered_json ps, iv;
+    nlohmann::ordered_json ps, iv, at;
     for (std::size_t i = 0; i < e.values.size(); ++i) {
       std::string n = e.parameters[i];
       if (auto d = n.find('.'); d != std::string::npos) n = n.substr(d + 1);
       ps[n] = e.values[i];
       iv[n] = {e.intervals[i].lower, e.intervals[i].upper};
+      if (i < e.values_at_naming.size()) at[n] = e.values_at_naming[i];
     }
     x["parameters"] = ps;
     x["interval"] = iv;
+    x["parameters_at_naming"] = at;  // the intervals lie about these
     x["interval_touches_bound"] = std::any_of(e.intervals.begin(), e.intervals.end(), [](const Interval& i) {
       return i.touches_lower || i.touches_upper;
     });
@@ -256,6 +258,9 @@ void result_section(std::ostream& md, const DiscoveryResult& r) {
     for (const auto& iv : e.intervals)
       md << " [" << f(iv.lower, 4) << ", " << f(iv.upper, 4) << "]"
          << (iv.touches_lower || iv.touches_upper ? " (touches a bound)" : "");
+    if (moved_since_naming(e))
+      md << " about the value at naming, " << values_text(e.parameters, e.values_at_naming)
+         << " (later fits moved it)";
     md << "; chosen in " << f(100 * e.bootstrap_frequency, 0) << "% of bootstrap resamples"
        << (e.bootstrap_frequency < 0.6 ? " (below 60%: tentative)" : "")
        << (e.holdout_note.empty() ? "" : "; held out: " + e.holdout_note) << ".\n";

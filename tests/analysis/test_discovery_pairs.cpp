@@ -305,6 +305,12 @@ TEST(DiscoveryLogic, BoundFlagsAreTheFinalValues) {
     }
   }
   EXPECT_NEAR(r.named[0].values[0], 1.2, 0.01);  // inside its bounds
+  // Its interval was profiled at naming, about the bound: the record keeps
+  // that value, and says the value moved since (the reports then say so).
+  ASSERT_EQ(r.named[0].values_at_naming.size(), 1u);
+  EXPECT_NEAR(r.named[0].values_at_naming[0], 1.5, 1e-3);
+  EXPECT_TRUE(moved_since_naming(r.named[0]));
+  EXPECT_FALSE(moved_since_naming(r.named[1]));  // named last, nothing moved it
 }
 
 TEST(DiscoveryLogic, FinalBaseValuesAreTheFinalModels) {

@@ -52,6 +52,9 @@ study_json hip-stiffness \
 study_json stiffness-sensitivity \
   'r["groups"] == ["axial"] and r["factors"] == [0.7] and len(r["rows"]) == 4 and "pass" in r["check8"]' \
   --groups axial --factors 0.7 --no-trial-outputs
+study_json held-out \
+  'r["study"] == "held-out" and len(r["rows"]) == 1 and r["rows"][0]["fitted"] == [] and r["n_values"] == 80 and abs(r["rows"][0]["rmse_leave_one_angle_out_mm"] - r["rows"][0]["rmse_in_sample_mm"]) < 1e-9 < r["rows"][0]["rmse_in_sample_mm"]' \
+  --models model1-ch5 --protocol quick
 
 # Without --json: the one line as before.
 out="$("$exe" study experiment --models model1-ch5 --angles 30 --out "$work/plain" 2>/dev/null)"

@@ -15,6 +15,8 @@
 // linearised around each candidate's fit (no simulation).
 // Evaluations are memoised by parameter values.
 #pragma once
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -143,8 +145,11 @@ struct Interval {
 struct NamedEffect {
   std::string effect;
   std::vector<std::string> parameters;
-  std::vector<double> values;
-  std::vector<Interval> intervals;  ///< 95% profile likelihood (Wald for >1 parameter)
+  std::vector<double> values;  ///< the final model's (later rounds and the joint refit move them)
+  /// The values when the effect was named: the intervals are profiled about
+  /// these, so a value that later fits moved may lie outside its interval.
+  std::vector<double> values_at_naming;
+  std::vector<Interval> intervals;  ///< 95% profile likelihood (Wald for >1 parameter), at naming
   double bootstrap_frequency = 0.0;
   int round = 0;
   bool dropped = false;  ///< removed by a later backward check
@@ -154,6 +159,17 @@ struct NamedEffect {
   std::vector<int> bound_side;
   std::string holdout_note;  ///< the held-out check's verdict in words (empty: not run)
 };
+
+/// True when a later round or the joint refit moved a value of `e` since it
+/// was named (by more than 1e-6 relative): its interval then lies about the
+/// naming values, not the final ones, and the reports say so.
+inline bool moved_since_naming(const NamedEffect& e) {
+  if (e.values_at_naming.size() != e.values.size()) return false;
+  for (std::size_t j = 0; j < e.values.size(); ++j)
+    if (std::abs(e.values[j] - e.values_at_naming[j]) > 1e-6 * std::max(1.0, std::abs(e.values_at_naming[j])))
+      return true;
+  return false;
+}
 
 struct DisagreementRow {
   std::string device, side;

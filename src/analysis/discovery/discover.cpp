@@ -128,6 +128,7 @@ void add_named(Evaluator& ev, State& s, Screen& sc, const NamingDecision& dec, i
   ne.effect = win.term->label;
   ne.parameters = win.term->names;
   ne.values.assign(win.fit.x.data() + q, win.fit.x.data() + win.fit.x.size());
+  ne.values_at_naming = ne.values;
   ne.round = round;
   set_bound_flags(ne, *win.term);
   ne.bootstrap_frequency = bootstrap_frequency(ev, s, sc, dec, round, o);
