@@ -90,6 +90,20 @@ double spread_sigma(const SpreadRow& row, int n_subjects, const NoiseRule& rule)
                   sd / std::sqrt(double(rule.segments)) / std::sqrt(double(n_subjects)));
 }
 
+double rule_sd(const SpreadData& spread, const std::string& device, const std::string& side, double angle_deg,
+               const NoiseRule& rule) {
+  double sum = 0;
+  int n = 0;
+  for (const auto& r : spread.rows)
+    if (r.device == device && r.side == side &&
+        (rule.pool_angles || std::abs(r.angle_deg - angle_deg) < 1e-9)) {
+      const double sd = std::max(r.sd_table6, r.sd_table14);
+      sum += sd * sd;
+      ++n;
+    }
+  return n > 0 ? std::sqrt(sum / n) : 0.0;
+}
+
 std::string apply_spread_sigmas(std::vector<FitPoint>& points, const SpreadData& spread,
                                 const NoiseRule& rule) {
   int floored = 0;
@@ -102,15 +116,19 @@ std::string apply_spread_sigmas(std::vector<FitPoint>& points, const SpreadData&
     if (!row || n == spread.subjects_in_mean.end())
       throw std::invalid_argument("no subjects' spread for " + p.device + " " + p.side + " at " +
                                   std::to_string(p.angle_deg) + " deg (Tables 6/14 give the seed's grid)");
-    p.sigma = spread_sigma(*row, n->second, rule);
+    SpreadRow used = *row;
+    if (rule.pool_angles)
+      used.sd_table6 = rule_sd(spread, p.device, p.side, p.angle_deg, rule), used.sd_table14 = 0;
+    p.sigma = spread_sigma(used, n->second, rule);
     floored += p.sigma <= rule.floor_mm * 1e-3;
     lo = std::min(lo, p.sigma), hi = std::max(hi, p.sigma);
   }
-  char b[320];
+  char b[360];
   std::snprintf(b, sizeof b,
-                "per-value sigma from the subjects' spread: max(%.3g mm, SD_C2-C7 / sqrt(%d) / sqrt(n)), "
+                "per-value sigma from the subjects' spread: max(%.3g mm, SD_C2-C7%s / sqrt(%d) / sqrt(n)), "
                 "%.3f to %.3f mm, %d of %zu values at the floor",
-                rule.floor_mm, rule.segments, lo * 1e3, hi * 1e3, floored, points.size());
+                rule.floor_mm, rule.pool_angles ? " pooled over the angles" : "", rule.segments, lo * 1e3,
+                hi * 1e3, floored, points.size());
   return b;
 }
 

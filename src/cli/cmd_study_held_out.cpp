@@ -40,6 +40,8 @@ void add_held_out_study(CLI::App& study, const CommandContext& ctx) {
   s->add_option("--noise-floor-mm", c->o.noise_floor_mm, "floor of the per-value sigmas, mm")
       ->capture_default_str()
       ->check(decimal_number("--noise-floor-mm", kMinNoiseMm, kMaxNoiseMm, "mm"));
+  s->add_flag("--noise-pooled", c->o.noise_pooled,
+              "each device and side's C2-C7 SD pooled over the angles (docs/discovery.md)");
   add_study_options(s, c->o);
   set_study_run(s, ctx, [c](const auto& progress) {
     const auto defaults = report::default_held_out_entries();

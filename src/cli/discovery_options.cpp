@@ -20,6 +20,9 @@ void DiscoveryCli::add_to(CLI::App& c, const std::string& model_flag) {
                      ->check(decimal_number("--noise-mm", kMinNoiseMm, kMaxNoiseMm, "mm"));
   c.add_flag("--noise-from-data", noise_from_data,
              "per-value sigmas from the subjects' spread (Tables 6, 14 and 5 next to the data file)");
+  c.add_flag(
+      "--noise-pooled", noise_pooled,
+      "with --noise-from-data: each device and side's C2-C7 SD pooled over the angles (docs/discovery.md)");
   c.add_option("--noise-floor-mm", noise_floor, "floor of the per-value sigmas, mm (with --noise-from-data)")
       ->capture_default_str()
       ->check(decimal_number("--noise-floor-mm", kMinNoiseMm, kMaxNoiseMm, "mm"));
@@ -119,11 +122,13 @@ std::vector<FitPoint> DiscoveryCli::points(DiscoveryOptions& d) const {
   d.predict.engine = engine;
   d.predict.protocol = discovery_protocol(protocol);
   d.predict.jobs = jobs;
+  if (noise_pooled && !noise_from_data) throw std::invalid_argument("--noise-pooled needs --noise-from-data");
   if (noise_from_data) {
     if (noise_option && noise_option->count() > 0)
       throw std::invalid_argument("give either --noise-mm or --noise-from-data, not both");
     NoiseRule rule;
     rule.floor_mm = noise_floor;
+    rule.pool_angles = noise_pooled;
     const auto dir = std::filesystem::path(path).parent_path().string();
     d.sigma_rule = apply_spread_sigmas(pts, read_spread(dir.empty() ? "." : dir), rule);
     d.point_sigmas = true;

@@ -29,7 +29,7 @@ std::pair<std::string, std::vector<double>> parse_effect_values(const std::strin
 struct DiscoveryCli {
   std::string base = "model1-ch5", data = "segment_changes.csv", engine = kDefaultEngine, protocol = "ch45";
   double noise = 0.3, noise_floor = 0.05;
-  bool noise_from_data = false;
+  bool noise_from_data = false, noise_pooled = false;
   std::vector<std::string> free, holdout;
   std::vector<double> angles;
   int jobs = 2;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <sstream>
 
 #include "report/atomic_file.hpp"
@@ -9,6 +10,7 @@
 #include "report/report_format.hpp"
 #include "report/svg_plot.hpp"
 #include "report/trial_output.hpp"
+#include "studies/experiment_targets.hpp"
 #include "studies/study_batch.hpp"
 #include "traction/parse/model_io.hpp"
 #include "traction/sim/batch.hpp"
@@ -310,15 +312,24 @@ std::string experiment_segments_md(const ExperimentStudyOptions& o, const Experi
 std::string write_experiment_report(const ExperimentStudyOptions& o, const ExperimentResults& res) {
   const MeasuredData data = read_measured_csv(resolve_data_path(o.data));
   const Measured measured{data};
+  std::optional<SpreadData> spread;  // the subjects' spread next to the data, if there
+  try {
+    const auto dir = std::filesystem::path(data.file).parent_path().string();
+    spread = read_spread(dir.empty() ? "." : dir);
+  } catch (const std::exception&) {
+  }
+  const ExperimentTargets targets = experiment_targets(o, res, data, spread);
   write_file_atomic(o.out + "/results.csv", experiment_results_csv(res, measured));
   write_file_atomic(o.out + "/rmse.csv", experiment_rmse_csv(o, res));
-  write_file_atomic(o.out + "/results.json", experiment_results_json(o, res).dump(2) + "\n");
+  auto js = experiment_results_json(o, res);
+  if (targets.available) js["targets"] = experiment_targets_json(targets);
+  write_file_atomic(o.out + "/results.json", js.dump(2) + "\n");
   FigureSet figs{o.out, {}};
   experiment_line_figures(o, res, measured, figs);
   experiment_rmse_figure(o, res, figs);
   std::ostringstream md;
-  md << experiment_rmse_md(o, res, data) << experiment_sums_md(o, res, measured)
-     << experiment_segments_md(o, res, measured) << "## Figures\n\n";
+  md << experiment_rmse_md(o, res, data) << experiment_targets_md(targets)
+     << experiment_sums_md(o, res, measured) << experiment_segments_md(o, res, measured) << "## Figures\n\n";
   for (const auto& [f, caption] : figs.files_and_captions) md << "![" << f << "](" << f << ")\n\n";
   md << "## How this was made\n\n```\n"
      << (o.command_line.empty() ? "(library call)" : o.command_line) << "\n```\n\n"

@@ -78,7 +78,12 @@ std::string intro_md(const HeldOutResult& r) {
      << "- **cross-device**: the parameters fitted on one chair predict the other (pooled);\n"
      << "- a row with nothing fitted predicts the same held out as in sample.\n\n"
      << "The issue's guard against over-fitting: the leave-one-angle-out RMSE within 0.1 mm of the fit's. "
-        "RMSEs are unweighted, per segment value, mm; χ² is against the sigmas.\n\n";
+        "RMSEs are unweighted, per segment value, mm; χ² is against the sigmas.\n\n"
+     << "**The noise's own RMSE**: a model exact in expectation would still miss these means by the RMS of "
+        "their sigmas, "
+     << mm3(r.rms_sigma) << " mm";
+  for (const auto& [dev, v] : r.rms_sigma_by_device) md << " (" << dev << " " << mm3(v) << ")";
+  md << ", with χ²/dof ≈ 1; an RMSE below that is fitting the subjects' noise.\n\n";
   return md.str();
 }
 
@@ -173,6 +178,8 @@ nlohmann::ordered_json results_json(const HeldOutResult& r) {
   js["data"] = r.data;
   js["sigma_rule"] = r.sigma_rule;
   js["n_values"] = r.n_values;
+  js["rms_sigma_mm"] = r.rms_sigma * kMmPerM;
+  for (const auto& [dev, v] : r.rms_sigma_by_device) js["rms_sigma_mm_by_device"][dev] = v * kMmPerM;
   auto rows = nlohmann::ordered_json::array();
   for (const auto& row : r.rows) {
     const auto& h = row.summary;
@@ -280,9 +287,18 @@ HeldOutResult compute_held_out(const HeldOutOptions& o, const StudyProgress& pro
   auto points = fit_points(read_measured_csv(res.data));
   NoiseRule rule;
   rule.floor_mm = o.noise_floor_mm;
+  rule.pool_angles = o.noise_pooled;
   const auto dir = std::filesystem::path(res.data).parent_path().string();
   res.sigma_rule = apply_spread_sigmas(points, read_spread(dir.empty() ? "." : dir), rule);
   res.n_values = points.size();
+  std::map<std::string, std::pair<double, int>> by_device;
+  for (const auto& p : points) {
+    res.rms_sigma += p.sigma * p.sigma;
+    by_device[p.device].first += p.sigma * p.sigma;
+    ++by_device[p.device].second;
+  }
+  res.rms_sigma = std::sqrt(res.rms_sigma / double(points.size()));
+  for (const auto& [dev, acc] : by_device) res.rms_sigma_by_device[dev] = std::sqrt(acc.first / acc.second);
   DiscoveryOptions d;
   d.point_sigmas = true;
   d.sigma_rule = res.sigma_rule;

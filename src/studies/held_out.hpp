@@ -13,6 +13,7 @@
 // calibration.hpp) fitted inside their default bounds.
 #pragma once
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -47,6 +48,7 @@ struct HeldOutOptions {
   std::string protocol = "ch45";             ///< ch45, ch3 or quick (discovery_protocol())
   std::string data = "segment_changes.csv";  ///< Tables 7/8; the spread tables next to it
   double noise_floor_mm = 0.05;              ///< floor of the per-value sigmas
+  bool noise_pooled = false;                 ///< each device and side's SD pooled over the angles (noise.hpp)
   std::string out = "results/held-out";
   std::string command_line;
   int jobs = 2;
@@ -66,6 +68,10 @@ struct HeldOutRow {
 struct HeldOutResult {
   std::string engine, protocol, data, sigma_rule;
   std::size_t n_values = 0;
+  /// The RMS of the sigmas, all values and per device ("inclined", "sitting"),
+  /// m: the RMSE a model exact in expectation would show against these means.
+  double rms_sigma = 0;
+  std::map<std::string, double> rms_sigma_by_device;
   std::vector<HeldOutRow> rows;
   double total_wall_time_s = 0;
 };

@@ -38,6 +38,27 @@ TEST(NoiseFromSpread, ReadsTheSeedsTables) {
   }
 }
 
+TEST(NoiseFromSpread, PooledOverTheAngles) {
+  // Per device and side, the rule's SD (the larger of Tables 6 and 14 at each
+  // angle) pooled as the root mean square over the four angles.
+  const SpreadData s = read_spread(data_dir());
+  NoiseRule pooled;
+  pooled.pool_angles = true;
+  auto pts = seed_grid();
+  const std::string words = apply_spread_sigmas(pts, s, pooled);
+  EXPECT_NE(words.find("pooled over the angles"), std::string::npos) << words;
+  const double ant = std::sqrt((0.27 * 0.27 + 1.40 * 1.40 + 1.46 * 1.46 + 1.29 * 1.29) / 4) * 1e-3;
+  const double post = std::sqrt((0.16 * 0.16 + 0.97 * 0.97 + 0.79 * 0.79 + 0.19 * 0.19) / 4) * 1e-3;
+  EXPECT_NEAR(rule_sd(s, "inclined", "anterior", 10, pooled), ant, 1e-12);
+  EXPECT_NEAR(rule_sd(s, "inclined", "anterior", 10, NoiseRule{}), 0.27e-3, 1e-12);  // per angle
+  for (const auto& p : pts)
+    if (p.device == "inclined") {
+      // Every angle of a side gets the same sigma: SD / sqrt(5) / sqrt(4 subjects).
+      EXPECT_NEAR(p.sigma, (p.side == "anterior" ? ant : post) / std::sqrt(5.0) / 2.0, 1e-12)
+          << p.side << " " << p.angle_deg;
+    }
+}
+
 TEST(NoiseFromSpread, TheRule) {
   const SpreadData s = read_spread(data_dir());
   auto pts = seed_grid();

@@ -10,6 +10,7 @@
 
 #include "fixtures/study_test_protocol.hpp"
 #include "studies/experiment.hpp"
+#include "studies/experiment_targets.hpp"
 #include "studies/findings.hpp"
 #include "traction/sim/backend.hpp"
 
@@ -70,6 +71,42 @@ TEST(ExperimentStudy, SmallRunWritesTheReportAndShowsTheModelsDiffer) {
   // Model 2 at 40° inclined flexes: the posterior opens more than the anterior.
   const auto& m2 = res.find("model2-calibrated", "inclined", 40)->r.changes.c2c7;
   EXPECT_GT(m2.posterior, m2.anterior);
+
+  // The issue-13 targets, against the trials and the data by hand.
+  const MeasuredData data = read_measured_csv(resolve_data_path(o.data));
+  const SpreadData spread = read_spread(fs::path(data.file).parent_path().string());
+  const ExperimentTargets t = experiment_targets(o, res, data, spread);
+  ASSERT_TRUE(t.available);
+  ASSERT_EQ(t.models.size(), 2u);
+  // Data (Tables 7/8): (post - ant) C2-C7 inclined 3.76 mm at 10 deg, 8.08 at 40.
+  EXPECT_NEAR(t.data_jump.size, (3.65 + 4.43) - (1.81 + 1.95), 1e-9);
+  // Table 6 SDs (ant, post) 0.27/0.16 at 10 deg, 1.29/0.19 at 40, 4 inclined subjects.
+  EXPECT_NEAR(t.data_jump_se, std::sqrt((0.27 * 0.27 + 0.16 * 0.16 + 1.29 * 1.29 + 0.19 * 0.19) / 4), 1e-9);
+  EXPECT_EQ(t.data_inclined_opens_more, 2);  // 1.81 > 1.15 and 3.65 > 2.55
+  for (const auto& mt : t.models) {
+    auto c2c7 = [&](const char* dev, double a) { return res.find(mt.model, dev, a)->r.changes.c2c7; };
+    const double jump = ((c2c7("inclined", 40).posterior - c2c7("inclined", 40).anterior) -
+                         (c2c7("inclined", 10).posterior - c2c7("inclined", 10).anterior)) *
+                        1e3;
+    EXPECT_NEAR(mt.jump.size, jump, 1e-9) << mt.model;
+    int more = 0, sign = 0;
+    const double ant_data[2][2] = {{-1.95, -4.43}, {+0.39, -1.28}};  // inclined, sitting at 10, 40
+    for (int k = 0; k < 2; ++k) {
+      const double a = k ? 40 : 10;
+      more += c2c7("inclined", a).posterior > c2c7("sitting", a).posterior;
+      sign += (c2c7("inclined", a).anterior > 0) == (ant_data[0][k] > 0);
+      sign += (c2c7("sitting", a).anterior > 0) == (ant_data[1][k] > 0);
+    }
+    EXPECT_EQ(mt.inclined_opens_more, more) << mt.model;
+    EXPECT_EQ(mt.anterior_sign_right, sign) << mt.model;
+    EXPECT_EQ(mt.anterior_cells, 4);
+    EXPECT_NEAR(mt.rmse_inclined, res.rmse.at(mt.model).by_group.at("inclined") * 1e3, 1e-12);
+  }
+  EXPECT_GT(t.noise_rmse.at("sitting"), 0.1);
+  std::ifstream rep(report);
+  std::stringstream md;
+  md << rep.rdbuf();
+  EXPECT_NE(md.str().find("## Against the radiographs' targets"), std::string::npos);
 }
 
 TEST(FindingsStudy, SmallRunReportsEveryCheckWithNumbers) {

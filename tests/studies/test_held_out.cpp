@@ -37,13 +37,18 @@ std::string slurp(const std::string& path) {
   return s.str();
 }
 
-/// Σ (offset / σ)² over the data's values with the study's sigmas.
-double chi2_of_offset(double offset_m) {
+/// The data's values with the study's sigmas.
+std::vector<FitPoint> points_with_sigmas() {
   auto pts = fit_points(read_measured_csv(resolve_data_path("segment_changes.csv")));
   const auto dir = fs::path(resolve_data_path("segment_changes.csv")).parent_path().string();
   apply_spread_sigmas(pts, read_spread(dir));
+  return pts;
+}
+
+/// Σ (offset / σ)² over the data's values.
+double chi2_of_offset(double offset_m) {
   double c = 0;
-  for (const auto& p : pts) c += (offset_m / p.sigma) * (offset_m / p.sigma);
+  for (const auto& p : points_with_sigmas()) c += (offset_m / p.sigma) * (offset_m / p.sigma);
   return c;
 }
 
@@ -80,6 +85,13 @@ TEST(HeldOutStudy, ShippedMissesByTheOffsetAndTheRefitRemovesItHeldOutToo) {
   EXPECT_NEAR(shipped.rmse_device, 0.15e-3, 1e-12);
   EXPECT_NEAR(shipped.chi2_in_sample, chi2_of_offset(0.15e-3), 1e-9 * shipped.chi2_in_sample);
   EXPECT_NEAR(r.rows[0].chi2_per_dof, shipped.chi2_in_sample / 80.0, 1e-12);
+  double s2 = 0, s2_sitting = 0;
+  for (const auto& p : points_with_sigmas()) {
+    s2 += p.sigma * p.sigma / 80;
+    if (p.device == "sitting") s2_sitting += p.sigma * p.sigma / 40;
+  }
+  EXPECT_NEAR(r.rms_sigma, std::sqrt(s2), 1e-15);
+  EXPECT_NEAR(r.rms_sigma_by_device.at("sitting"), std::sqrt(s2_sitting), 1e-15);
   const auto& fitted = r.rows[1];
   ASSERT_EQ(fitted.summary.values.size(), 1u);
   EXPECT_NEAR(fitted.summary.values[0], 0.35, 1e-4);

@@ -14,6 +14,14 @@
 // device, side and angle, and floor 0.05 mm: a 3-subject SD is itself uncertain
 // (for 2 degrees of freedom its 95% range is x0.52 to x6.3 of the true SD),
 // so a near-zero one must not give a value an overwhelming weight.
+//
+// Pooled over the angles (NoiseRule::pool_angles, `--noise-pooled`) [chosen,
+// an alternative]: SD_C27 is then, per device and side, the root mean square of
+// that SD over the angles (the pooled variance, 8 degrees of freedom instead
+// of 2). The seed's per-angle SDs do not reject equal variances: Hartley's
+// F_max = largest / smallest variance over the 4 angles is at most 36.8
+// (inclined posterior; 29 anterior), under its 5% critical value 142 for 4
+// groups of 2 degrees of freedom (Hartley 1950, Biometrika 37:308).
 #pragma once
 #include <map>
 #include <string>
@@ -44,8 +52,9 @@ struct SpreadData {
 SpreadData read_spread(const std::string& dir);
 
 struct NoiseRule {
-  double floor_mm = 0.05;  ///< [chosen], see above
-  int segments = 5;        ///< segments in the C2–C7 sum
+  double floor_mm = 0.05;    ///< [chosen], see above
+  int segments = 5;          ///< segments in the C2–C7 sum
+  bool pool_angles = false;  ///< SD_C27 pooled over the angles per device and side (see above)
 };
 
 /// Sets each point's sigma by the rule above; returns the rule in words.
@@ -54,7 +63,14 @@ struct NoiseRule {
 std::string apply_spread_sigmas(std::vector<FitPoint>& points, const SpreadData& spread,
                                 const NoiseRule& rule = {});
 
-/// The sigma the rule gives for one row of the spread and a device mean of n subjects, m.
+/// The sigma the rule gives for one row of the spread and a device mean of n
+/// subjects, m (per angle: pool_angles is applied by apply_spread_sigmas).
 double spread_sigma(const SpreadRow& row, int n_subjects, const NoiseRule& rule = {});
+
+/// The C2–C7 SD the rule uses for a device, side and angle, m: the larger of
+/// Table 6's and Table 14's, or with pool_angles the root mean square of that
+/// over every angle of the device and side. Nullopt-like 0 when absent.
+double rule_sd(const SpreadData& spread, const std::string& device, const std::string& side, double angle_deg,
+               const NoiseRule& rule);
 
 }  // namespace traction
