@@ -61,8 +61,17 @@ same "$W/ref" "$W/mpi" "mpirun -n 3 differs from --jobs 2"
 [ "$(wc -l < "$W/mpi/timing.csv")" -eq $((n + 1)) ] || fail "timing.csv should have $n lines"
 echo "ok: mpirun -n 3 traction-mpi sweep: byte-identical to traction sweep --jobs 2 ($n trials)"
 
+# The kill tests (2 and 3) run a grid of longer trials (25.5 s simulated, about
+# 0.3-1 s of wall each), so that the job is still working when it is killed:
+# with the short grid's trials (milliseconds) every trial could be done by
+# then, and the job finish anyway.
+sed -e 's/"ramp_s": 1.0, "hold_s": 0.5/"ramp_s": 20.0, "hold_s": 5.0/' -e 's/"name": "short"/"name": "long"/' \
+  "$W/grid.json" > "$W/grid3.json"
+grep -q '"ramp_s": 20.0' "$W/grid3.json" || fail "could not make the longer grid"
+"$T" sweep "$W/grid3.json" --jobs 2 --out "$W/ref3" -q > "$W/ref3.out" 2>&1 || { cat "$W/ref3.out"; fail "reference sweep (long)"; }
+
 # 2. The whole job killed with SIGKILL (mpirun and every rank) after 3 trials, then restarted.
-"${MPIRUN[@]}" "$TM" sweep "$W/grid.json" --jobs 1 --out "$W/killed" -q > /dev/null 2>&1 &
+"${MPIRUN[@]}" "$TM" sweep "$W/grid3.json" --jobs 1 --out "$W/killed" -q > /dev/null 2>&1 &
 pid=$!
 for _ in $(seq 1 2400); do [ "$(count "$W/killed")" -ge 3 ] && break; sleep 0.05; done
 kill -KILL $(ranks_of "$pid") "$pid" 2>/dev/null
@@ -71,14 +80,14 @@ sleep 0.5
 done_before=$(count "$W/killed")
 [ -e "$W/killed/results.csv" ] && fail "the killed sweep finished before it was killed (grid too small?)"
 [ "$done_before" -lt "$n" ] || fail "all trials were done before the kill"
-timeout 300 "${MPIRUN[@]}" "$TM" sweep "$W/grid.json" --jobs 1 --out "$W/killed" > "$W/resume.out" 2>&1 || { cat "$W/resume.out"; fail "restart after kill -9"; }
+timeout 300 "${MPIRUN[@]}" "$TM" sweep "$W/grid3.json" --jobs 1 --out "$W/killed" > "$W/resume.out" 2>&1 || { cat "$W/resume.out"; fail "restart after kill -9"; }
 grep -q "$((n - done_before)) computed, $done_before from earlier runs" "$W/resume.out" || { cat "$W/resume.out"; fail "the restart did not skip exactly the $done_before done trials"; }
 ls "$W/killed/trials" | grep -q '\.tmp\.' && fail "temporary files left behind"
-same "$W/ref" "$W/killed" "killed + restarted differs from the one-machine sweep"
+same "$W/ref3" "$W/killed" "killed + restarted differs from the one-machine sweep"
 echo "ok: MPI job killed (SIGKILL) after $done_before of $n trials, restarted: $((n - done_before)) computed, byte-identical"
 
 # 3. One rank (1) killed mid-trial: the job ends with an error, no hang; a restart completes.
-"${MPIRUN[@]}" "$TM" sweep "$W/grid.json" --jobs 1 --out "$W/rank" -q > "$W/rank.out" 2>&1 &
+"${MPIRUN[@]}" "$TM" sweep "$W/grid3.json" --jobs 1 --out "$W/rank" -q > "$W/rank.out" 2>&1 &
 pid=$!
 for _ in $(seq 1 2400); do [ "$(count "$W/rank")" -ge 2 ] && break; sleep 0.05; done
 victim=""
@@ -94,7 +103,7 @@ rc=$?
 [ "$rc" -ne 0 ] || fail "the job exited 0 although rank 1 died"
 [ -e "$W/rank/results.csv" ] && fail "results.csv written although rank 1 died"
 done_before=$(count "$W/rank")
-timeout 300 "${MPIRUN[@]}" "$TM" sweep "$W/grid.json" --jobs 1 --out "$W/rank" > "$W/rank2.out" 2>&1 || { cat "$W/rank2.out"; fail "restart after a rank died"; }
+timeout 300 "${MPIRUN[@]}" "$TM" sweep "$W/grid3.json" --jobs 1 --out "$W/rank" > "$W/rank2.out" 2>&1 || { cat "$W/rank2.out"; fail "restart after a rank died"; }
 grep -q "$((n - done_before)) computed, $done_before from earlier runs" "$W/rank2.out" || { cat "$W/rank2.out"; fail "the restart did not skip exactly the $done_before done trials"; }
-same "$W/ref" "$W/rank" "restart after a dead rank differs from the one-machine sweep"
+same "$W/ref3" "$W/rank" "restart after a dead rank differs from the one-machine sweep"
 echo "ok: rank 1 killed mid-sweep: job ended (exit $rc) after $done_before of $n trials; restart completed, byte-identical"
