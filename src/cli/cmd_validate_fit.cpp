@@ -7,6 +7,7 @@
 #include "cli/discovery_options.hpp"
 #include "cli/registry.hpp"
 #include "report/atomic_file.hpp"
+#include "report/holdout_json.hpp"
 #include "traction/analysis/discrepancy.hpp"
 
 namespace traction::cli {
@@ -25,32 +26,7 @@ nlohmann::ordered_json summary_json(const HoldoutSummary& h, const DiscoveryOpti
   j["engine"] = o.engine;
   j["protocol"] = o.protocol;
   j["noise"] = d.point_sigmas ? d.sigma_rule : std::to_string(d.noise_mm) + " mm per value";
-  nlohmann::ordered_json p;
-  for (std::size_t i = 0; i < h.parameters.size(); ++i) p[h.parameters[i]] = h.values[i];
-  j["fitted"] = p;
-  j["rmse_in_sample_mm"] = h.rmse_in_sample * 1e3;
-  j["chi2_in_sample"] = h.chi2_in_sample;
-  j["rmse_leave_one_angle_out_mm"] = h.rmse_angle >= 0 ? nlohmann::ordered_json(h.rmse_angle * 1e3) : nullptr;
-  j["rmse_leave_one_angle_out_in_sample_mm"] =
-      h.rmse_angle >= 0 ? nlohmann::ordered_json(h.rmse_angle_in_sample * 1e3) : nullptr;
-  j["rmse_cross_device_mm"] = h.rmse_device >= 0 ? nlohmann::ordered_json(h.rmse_device * 1e3) : nullptr;
-  j["rmse_cross_device_in_sample_mm"] =
-      h.rmse_device >= 0 ? nlohmann::ordered_json(h.rmse_device_in_sample * 1e3) : nullptr;
-  j["chi2_leave_one_angle_out"] = h.chi2_angle >= 0 ? nlohmann::ordered_json(h.chi2_angle) : nullptr;
-  j["chi2_cross_device"] = h.chi2_device >= 0 ? nlohmann::ordered_json(h.chi2_device) : nullptr;
-  auto fs = nlohmann::ordered_json::array();
-  for (const auto& f : h.folds)
-    fs.push_back({{"scheme", f.scheme},
-                  {"held_out", f.name},
-                  {"n_train", f.n_train},
-                  {"n_test", f.n_test},
-                  {"values", f.values},
-                  {"rmse_train_mm", f.rmse_train * 1e3},
-                  {"rmse_test_mm", f.rmse_test * 1e3},
-                  {"rmse_test_in_sample_mm", f.rmse_test_in_sample * 1e3},
-                  {"chi2_test", f.chi2_test}});
-  j["folds"] = fs;
-  j["evaluations"] = h.evaluations;
+  j.update(report::holdout_summary_json(h));
   return j;
 }
 

@@ -1,5 +1,7 @@
 #include "report/discovery_sections.hpp"
 
+#include "report/holdout_json.hpp"
+
 #include <cmath>
 #include <map>
 #include <set>
@@ -190,27 +192,7 @@ void add_sections_json(nlohmann::ordered_json& j, const DiscoveryResult& r) {
   n["within_2sigma_after"] = a.within2;
   j["noise"] = n;
   auto hs = nlohmann::ordered_json::array();
-  for (const auto& h : r.holdout) {
-    nlohmann::ordered_json x;
-    x["model"] = h.model;
-    x["rmse_in_sample_mm"] = h.rmse_in_sample * kMmPerM;
-    x["rmse_leave_one_angle_out_mm"] =
-        h.rmse_angle >= 0 ? nlohmann::ordered_json(h.rmse_angle * kMmPerM) : nullptr;
-    x["rmse_cross_device_mm"] =
-        h.rmse_device >= 0 ? nlohmann::ordered_json(h.rmse_device * kMmPerM) : nullptr;
-    x["chi2_leave_one_angle_out"] = h.chi2_angle >= 0 ? nlohmann::ordered_json(h.chi2_angle) : nullptr;
-    x["chi2_cross_device"] = h.chi2_device >= 0 ? nlohmann::ordered_json(h.chi2_device) : nullptr;
-    auto fs = nlohmann::ordered_json::array();
-    for (const auto& fr : h.folds)
-      fs.push_back({{"scheme", fr.scheme},
-                    {"held_out", fr.name},
-                    {"rmse_test_mm", fr.rmse_test * kMmPerM},
-                    {"rmse_test_in_sample_mm", fr.rmse_test_in_sample * kMmPerM},
-                    {"rmse_train_mm", fr.rmse_train * kMmPerM},
-                    {"values", fr.values}});
-    x["folds"] = fs;
-    hs.push_back(x);
-  }
+  for (const auto& h : r.holdout) hs.push_back(holdout_summary_json(h));
   j["holdout"] = hs;
   auto rounds = nlohmann::ordered_json::array();
   for (const auto& rd : r.rounds)

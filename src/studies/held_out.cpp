@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "report/atomic_file.hpp"
+#include "report/holdout_json.hpp"
 #include "report/provenance.hpp"
 #include "report/report_format.hpp"
 #include "report/svg_plot.hpp"
@@ -182,37 +183,18 @@ nlohmann::ordered_json results_json(const HeldOutResult& r) {
   for (const auto& [dev, v] : r.rms_sigma_by_device) js["rms_sigma_mm_by_device"][dev] = v * kMmPerM;
   auto rows = nlohmann::ordered_json::array();
   for (const auto& row : r.rows) {
-    const auto& h = row.summary;
-    nlohmann::ordered_json j;
+    nlohmann::ordered_json j = holdout_summary_json(row.summary);
     j["model"] = row.entry.model;
     j["note"] = row.entry.note;
-    auto ps = nlohmann::ordered_json::array();
+    auto ps = nlohmann::ordered_json::array();  // with the bounds, in place of the shared name -> value
     for (std::size_t k = 0; k < row.parameters.size(); ++k)
       ps.push_back({{"name", row.parameters[k].name},
-                    {"value", h.values[k]},
+                    {"value", row.summary.values[k]},
                     {"lower", row.parameters[k].lower},
                     {"upper", row.parameters[k].upper},
                     {"on_bound", bool(row.on_bound[k])}});
     j["fitted"] = ps;
-    j["chi2_in_sample"] = h.chi2_in_sample;
     j["chi2_per_dof"] = row.chi2_per_dof;
-    j["rmse_in_sample_mm"] = h.rmse_in_sample * kMmPerM;
-    j["rmse_leave_one_angle_out_mm"] =
-        h.rmse_angle >= 0 ? nlohmann::ordered_json(h.rmse_angle * kMmPerM) : nullptr;
-    j["rmse_cross_device_mm"] =
-        h.rmse_device >= 0 ? nlohmann::ordered_json(h.rmse_device * kMmPerM) : nullptr;
-    j["chi2_leave_one_angle_out"] = h.chi2_angle >= 0 ? nlohmann::ordered_json(h.chi2_angle) : nullptr;
-    j["chi2_cross_device"] = h.chi2_device >= 0 ? nlohmann::ordered_json(h.chi2_device) : nullptr;
-    auto fs = nlohmann::ordered_json::array();
-    for (const auto& f : h.folds)
-      fs.push_back({{"scheme", f.scheme},
-                    {"held_out", f.name},
-                    {"values", f.values},
-                    {"rmse_test_mm", f.rmse_test * kMmPerM},
-                    {"rmse_test_in_sample_mm", f.rmse_test_in_sample * kMmPerM},
-                    {"chi2_test", f.chi2_test}});
-    j["folds"] = fs;
-    j["simulations"] = h.evaluations;
     j["wall_time_s"] = row.wall_time_s;
     rows.push_back(j);
   }
