@@ -1,5 +1,5 @@
 // traction study held-out: Model 1 -> Model 2 -> Model 3 side by side against
-// Tables 7/8, in sample, leave one angle out and cross-device (issue 13).
+// Tables 7/8, in sample, leave one angle out and cross-device (docs/studies.md).
 #include <memory>
 
 #include "cli/discovery_options.hpp"

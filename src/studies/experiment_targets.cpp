@@ -97,7 +97,7 @@ ExperimentTargets experiment_targets(const ExperimentStudyOptions& o, const Expe
 std::string experiment_targets_md(const ExperimentTargets& t) {
   if (!t.available) return "";
   std::ostringstream md;
-  md << "## Against the radiographs' targets (issue 13, docs/validation.md §7)\n\n"
+  md << "## Against the radiographs' targets (docs/validation.md §7)\n\n"
      << "| model | RMSE inclined (≤ 0.25) | RMSE sitting (≤ 0.20) | inclined > sitting posterior C2–C7 | "
         "anterior C2–C7 sign right (≥ 7 of 8) | largest inclined flexion jump, mm "
         "|\n|---|---|---|---|---|---|\n";

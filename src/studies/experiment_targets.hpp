@@ -1,5 +1,5 @@
-// The radiographs' targets of issue 13, measured on the experiment study's
-// trials, per model (docs/validation.md §7):
+// The radiographs' targets, measured on the experiment study's trials, per
+// model (docs/validation.md §7):
 //   - per-segment RMSE, inclined and sitting, beside the noise's own RMSE (the
 //     RMS of the per-value sigmas from the subjects' spread, noise.hpp: what a
 //     model exact in expectation would still show against these means);

@@ -1,4 +1,4 @@
-// The `held-out` study (issue 13, "guard against over-fitting"): Model 1,
+// The `held-out` study (docs/studies.md; the guard against over-fitting): Model 1,
 // Model 2 and Model 3 side by side against Tables 7/8, each as shipped and with
 // its free parameters refitted, in sample and held out:
 //   - leave one angle out: fit on three angles, predict the fourth;
