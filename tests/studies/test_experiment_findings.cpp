@@ -72,7 +72,7 @@ TEST(ExperimentStudy, SmallRunWritesTheReportAndShowsTheModelsDiffer) {
   const auto& m2 = res.find("model2-calibrated", "inclined", 40)->r.changes.c2c7;
   EXPECT_GT(m2.posterior, m2.anterior);
 
-  // The issue-13 targets, against the trials and the data by hand.
+  // The radiographs' targets (docs/validation.md §7), against the trials and the data by hand.
   const MeasuredData data = read_measured_csv(resolve_data_path(o.data));
   const SpreadData spread = read_spread(fs::path(data.file).parent_path().string());
   const ExperimentTargets t = experiment_targets(o, res, data, spread);
