@@ -132,4 +132,12 @@ std::string apply_spread_sigmas(std::vector<FitPoint>& points, const SpreadData&
   return b;
 }
 
+double rms_sigma(const std::vector<FitPoint>& points, const std::string& device) {
+  double sum = 0;
+  int n = 0;
+  for (const auto& p : points)
+    if (device.empty() || p.device == device) sum += p.sigma * p.sigma, ++n;
+  return n > 0 ? std::sqrt(sum / n) : 0.0;
+}
+
 }  // namespace traction

@@ -78,9 +78,8 @@ ExperimentTargets experiment_targets(const ExperimentStudyOptions& o, const Expe
   if (spread) {
     auto pts = res.points;
     apply_spread_sigmas(pts, *spread);
-    std::map<std::string, std::pair<double, int>> acc;
-    for (const auto& p : pts) acc[p.device].first += p.sigma * p.sigma, ++acc[p.device].second;
-    for (const auto& [dev, a] : acc) t.noise_rmse[dev] = std::sqrt(a.first / a.second) * kMmPerM;
+    for (const char* dev : kDevices)
+      if (const double v = rms_sigma(pts, dev); v > 0) t.noise_rmse[dev] = v * kMmPerM;
     const auto n = spread->subjects_in_mean.find("inclined");
     if (n != spread->subjects_in_mean.end() && std::isfinite(t.data_jump.size)) {
       auto var = [&](double a) {

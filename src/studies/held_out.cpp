@@ -273,14 +273,9 @@ HeldOutResult compute_held_out(const HeldOutOptions& o, const StudyProgress& pro
   const auto dir = std::filesystem::path(res.data).parent_path().string();
   res.sigma_rule = apply_spread_sigmas(points, read_spread(dir.empty() ? "." : dir), rule);
   res.n_values = points.size();
-  std::map<std::string, std::pair<double, int>> by_device;
-  for (const auto& p : points) {
-    res.rms_sigma += p.sigma * p.sigma;
-    by_device[p.device].first += p.sigma * p.sigma;
-    ++by_device[p.device].second;
-  }
-  res.rms_sigma = std::sqrt(res.rms_sigma / double(points.size()));
-  for (const auto& [dev, acc] : by_device) res.rms_sigma_by_device[dev] = std::sqrt(acc.first / acc.second);
+  res.rms_sigma = rms_sigma(points);
+  for (const char* dev : kDevices)
+    if (const double v = rms_sigma(points, dev); v > 0) res.rms_sigma_by_device[dev] = v;
   DiscoveryOptions d;
   d.point_sigmas = true;
   d.sigma_rule = res.sigma_rule;

@@ -69,8 +69,12 @@ double spread_sigma(const SpreadRow& row, int n_subjects, const NoiseRule& rule 
 
 /// The C2–C7 SD the rule uses for a device, side and angle, m: the larger of
 /// Table 6's and Table 14's, or with pool_angles the root mean square of that
-/// over every angle of the device and side. Nullopt-like 0 when absent.
+/// over every angle of the device and side in the spread; 0 when it has none.
 double rule_sd(const SpreadData& spread, const std::string& device, const std::string& side, double angle_deg,
                const NoiseRule& rule);
+
+/// The RMS of the points' sigmas (those of `device`, or all when empty), m:
+/// the RMSE a model exact in expectation would show against their means. 0 for none.
+double rms_sigma(const std::vector<FitPoint>& points, const std::string& device = "");
 
 }  // namespace traction
