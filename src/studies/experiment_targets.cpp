@@ -25,13 +25,6 @@ FlexionJump largest_jump(const std::vector<double>& angles, const Flexion& flexi
   return j;
 }
 
-/// Table 6's SD of a device, side and angle (m), NaN if the spread lacks it.
-double table6_sd(const SpreadData& s, const std::string& dev, const std::string& side, double a) {
-  for (const auto& r : s.rows)
-    if (r.device == dev && r.side == side && std::abs(r.angle_deg - a) < 1e-9) return r.sd_table6;
-  return NAN;
-}
-
 std::string mm(double v, int prec = 2) { return fixed(v, prec); }
 
 }  // namespace
@@ -83,8 +76,8 @@ ExperimentTargets experiment_targets(const ExperimentStudyOptions& o, const Expe
     const auto n = spread->subjects_in_mean.find("inclined");
     if (n != spread->subjects_in_mean.end() && std::isfinite(t.data_jump.size)) {
       auto var = [&](double a) {
-        const double sa = table6_sd(*spread, "inclined", "anterior", a),
-                     sp = table6_sd(*spread, "inclined", "posterior", a);
+        const double sa = rule_sd(*spread, "inclined", "anterior", a, NoiseRule{}),
+                     sp = rule_sd(*spread, "inclined", "posterior", a, NoiseRule{});
         return (sa * sa + sp * sp) / n->second;
       };
       t.data_jump_se = std::sqrt(var(t.data_jump.from_deg) + var(t.data_jump.to_deg)) * kMmPerM;
@@ -116,7 +109,8 @@ std::string experiment_targets_md(const ExperimentTargets& t) {
     md << " *noise*: the RMS of the per-value sigmas from the subjects' spread (docs/discovery.md, \"Noise "
           "from "
           "the data\"), the RMSE a model exact in expectation would still show against these means. The "
-          "data's jump ± one standard error from Table 6 (anterior and posterior taken as independent).";
+          "data's jump ± one standard error from the subjects' spread (Tables 6/14; anterior and posterior "
+          "taken as independent).";
   md << "\n\n";
   for (const auto& m : t.models)
     if (std::isfinite(t.data_jump_se) && std::isfinite(m.jump.size) && m.jump.size > t.data_jump.size)

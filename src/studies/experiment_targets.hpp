@@ -7,9 +7,11 @@
 //   - the device × angle cells where the anterior C2–C7 change has the data's sign;
 //   - the largest jump of the inclined flexion, (posterior − anterior) C2–C7,
 //     between neighbouring angles, beside the data's largest jump and its
-//     standard error: per angle sqrt(SD_ant² + SD_post²) / sqrt(n) from Table 6
-//     (the anterior and posterior changes taken as independent; n the subjects
-//     in the inclined mean), and for a jump the two angles' in quadrature.
+//     standard error: per angle sqrt(SD_ant² + SD_post²) / sqrt(n), each SD the
+//     noise rule's per angle (rule_sd(), noise.hpp: the larger of Tables 6 and
+//     14; on the seed's inclined rows Table 6's), the anterior and posterior
+//     changes taken as independent, n the subjects in the inclined mean; for a
+//     jump the two angles' in quadrature.
 #pragma once
 #include <cmath>
 #include <map>
